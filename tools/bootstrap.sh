@@ -17,6 +17,14 @@ packages=(
   libglfw3-dev libglx-mesa0  # csgray view: the GLFW window and Mesa's GLX behind it
   xvfb xauth                 # tests: the viewer runs under xvfb-run
   openscad                   # .scad input runs the real openscad; its tests and examples need it
+  libzip-dev libpugixml-dev  # importers/freecad: the .FCStd zip and its Document.xml
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
+                             # importers/freecad: PartShapeN.brp BReps read and tessellated by OpenCASCADE
+  freecad-python3            # tests: freecadcmd builds the .FCStd fixtures and opens converted files
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # ground_truth: exact CGAL booleans
+  libvtk9-dev                # ground_truth: .vtp mesh export through VTK's IOXML
+  clang libclang-rt-14-dev   # fuzz/: libFuzzer targets
+  chromium                   # tests: compare's HTML report opened headless
 )
 missing=()
 for p in "${packages[@]}"; do
