@@ -90,7 +90,7 @@ Status bench_one(const BenchArgs& a, const std::string& path, int w, int h, Row&
     RendererOptions ropt;
     ropt.threads = a.threads;
     std::unique_ptr<Renderer> renderer;
-    if (Status st = make_renderer(a.renderer, model.scene, ropt, renderer); !st.ok) return st;
+    if (Status st = make_renderer(a.renderer, model.scene, ropt, renderer, &model.tree); !st.ok) return st;
     row.build_s = seconds_since(t1);
 
     Camera base = fit_camera(model.scene.bounds, w, h);

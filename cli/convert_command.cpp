@@ -13,7 +13,7 @@ namespace csgray::cli {
 namespace {
 
 struct ConvertArgs {
-    std::string input, output, size = "800x600";
+    std::string input, output, size = "800x600", format;
     bool force = false;
 };
 
@@ -34,14 +34,17 @@ int run_convert(const ConvertArgs& a) {
             return fail(Status::error({a.output}, "output is the input file; convert never overwrites its input"));
         if (!a.force) return fail(Status::error({a.output}, "output exists; pass --force to replace it"));
     }
-    if (Status st = check_save_format(a.output); !st.ok) return fail(st);
+    if (Status st = check_save_format(a.output, a.format); !st.ok) return fail(st);
+    save.format = a.format;
 
     Tree tree;
     std::vector<Status> warnings;
     if (Status st = load_tree(a.input, tree, &warnings); !st.ok) return fail(st);
     for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     save.source_name = a.input;
-    if (Status st = save_model(a.output, tree, save); !st.ok) return fail(st);
+    warnings.clear();
+    if (Status st = save_model(a.output, tree, save, &warnings); !st.ok) return fail(st);
+    for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     return 0;
 }
 
@@ -49,9 +52,10 @@ int run_convert(const ConvertArgs& a) {
 
 void add_convert_command(CLI::App& app) {
     auto args = std::make_shared<ConvertArgs>();
-    CLI::App* cmd = app.add_subcommand("convert", "Convert a model between .csg, .csgb and .json (also to .scad and .pov)");
-    cmd->add_option("input", args->input, "Model file (.csg, .csgb, .json)")->required()->check(CLI::ExistingFile);
-    cmd->add_option("output", args->output, "Output file (.csg, .scad, .csgb, .json, .pov)")->required();
+    CLI::App* cmd = app.add_subcommand("convert", "Convert a model between .scad/.csg, .FCStd, .csgb and .json (also to .pov)");
+    cmd->add_option("input", args->input, "Model file (.scad, .csg, .FCStd, .csgb, .json)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("output", args->output, "Output file (.csg, .scad, .FCStd, .csgb, .json, .pov)")->required();
+    cmd->add_option("--to", args->format, "Output format regardless of OUT's extension (csg, scad, fcstd, csgb, json, pov)");
     cmd->add_flag("--force", args->force, "Replace an existing output file (never the input)");
     cmd->add_option("--size", args->size, "Image size WxH the .pov camera is fitted for")->capture_default_str();
     cmd->callback([args] { throw CLI::RuntimeError(run_convert(*args)); });

@@ -5,6 +5,7 @@
 
 #include "cli/fidelity_option.h"
 #include "cli/load_model.h"
+#include "cli/scad_options.h"
 #include "core/flatten.h"
 #include "optimizer/optimize.h"
 
@@ -15,7 +16,10 @@ namespace {
 struct InfoArgs {
     std::string input;
     bool no_optimize = false;
+    bool type1_only = false;
     openscad::Fidelity fidelity = openscad::Fidelity::Smooth;
+    std::string openscad;              // .scad input only
+    std::vector<std::string> defines;  // .scad input only: -D name=value
 };
 
 void print_row(const char* label, const FlatScene& s, double seconds) {
@@ -30,6 +34,8 @@ int run_info(const InfoArgs& a) {
     LoadOptions options;
     options.optimize = false;
     options.fidelity = a.fidelity;
+    options.scad.openscad = a.openscad;
+    options.scad.defines = a.defines;
     if (Status st = load_model(a.input, model, options); !st.ok) {
         std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
         return 1;
@@ -41,8 +47,12 @@ int run_info(const InfoArgs& a) {
     print_row("input", model.scene, -1);
     if (!a.no_optimize) {
         optimizer::OptimizeReport report;
-        FlatScene optimized = optimizer::optimize(model.tree, &report);
+        optimizer::OptimizeOptions optimize_options;
+        optimize_options.type2_rotations = !a.type1_only;
+        FlatScene optimized = optimizer::optimize(model.tree, &report, {}, optimize_options);
         print_row("optimized", optimized, report.seconds);
+        std::printf("rotations: %llu (type 2: %llu)\n", (unsigned long long)report.rotations,
+                    (unsigned long long)report.rotations_type2);
     }
     return 0;
 }
@@ -55,7 +65,11 @@ void add_info_command(CLI::App& app) {
         "info", "Print primitives, nodes, height, SAH cost, stack bound and optimize time, before and after");
     cmd->add_option("input", args->input, "Model file")->required()->check(CLI::ExistingFile);
     cmd->add_flag("--no-optimize", args->no_optimize, "Only describe the tree as written");
+    cmd->add_flag("--type1-only", args->type1_only,
+                  "Lower the height with associative (type 1) rotations only, to compare with the default, which "
+                  "adds type 2 (docs/optimizer.md)");
     add_fidelity_option(*cmd, args->fidelity);
+    add_scad_options(*cmd, args->openscad, args->defines);
     cmd->callback([args] { throw CLI::RuntimeError(run_info(*args)); });
 }
 

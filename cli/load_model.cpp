@@ -3,6 +3,8 @@
 #include <filesystem>
 
 #include "core/flatten.h"
+#include "core/limits.h"
+#include "importers/freecad/fcstd_reader.h"
 #include "importers/native/csgb.h"
 #include "importers/native/scene_json.h"
 #include "importers/openscad/csg_reader.h"
@@ -26,7 +28,17 @@ Status load_tree(const std::string& path, Tree& tree, std::vector<Status>* warni
     }
     if (ext == ".csgb") return native::read_csgb_file(path, tree);
     if (ext == ".json") return native::read_json_file(path, tree);
-    return Status::error({path}, "unsupported input format '" + ext + "' (supported: .scad, .csg, .csgb, .json)");
+    if (ext == ".fcstd") {
+        // The configured limits (--max-zip-entry-bytes, --max-zip-total-bytes, --max-nodes) in
+        // the FreeCAD reader's own terms; it checks them before inflating or building.
+        freecad::FcstdReadOptions fc;
+        fc.archive.max_entry_bytes = limits().zip_entry_bytes;
+        fc.archive.max_total_bytes = limits().zip_total_bytes;
+        fc.document.max_objects = limits().nodes;
+        fc.max_primitives = limits().nodes;
+        return freecad::read_fcstd_file(path, tree, warnings, fc);
+    }
+    return Status::error({path}, "unsupported input format '" + ext + "' (supported: .scad, .csg, .csgb, .json, .FCStd)");
 }
 
 Status load_model(const std::string& path, LoadedModel& out, const LoadOptions& options) {

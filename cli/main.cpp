@@ -6,7 +6,9 @@
 #include <new>
 
 #include "cli/bench_command.h"
+#include "cli/compare_command.h"
 #include "cli/info_command.h"
+#include "cli/limits_option.h"
 #include "cli/convert_command.h"
 #include "cli/render_command.h"
 #include "cli/scene_command.h"
@@ -15,12 +17,14 @@
 int main(int argc, char** argv) {
     CLI::App app{"csgray: ray-trace OpenSCAD CSG models directly (no meshing)"};
     app.require_subcommand(1);
+    csgray::cli::add_limits_options(app);  // first: the commands inherit its fallthrough
     csgray::cli::add_render_command(app);
     csgray::cli::add_scene_command(app);
     csgray::cli::add_convert_command(app);
     csgray::cli::add_info_command(app);
     csgray::cli::add_bench_command(app);
     csgray::cli::add_view_command(app);
+    csgray::cli::add_compare_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/camera_options.h"
 #include "cli/fidelity_option.h"
 #include "cli/load_model.h"
+#include "cli/scad_options.h"
 #include "cli/renderer_factory.h"
 #include "cli/vector_option.h"
 #include "core/camera.h"
@@ -28,6 +30,7 @@ struct RenderArgs {
     std::string openscad;              // .scad input only
     openscad::Fidelity fidelity = openscad::Fidelity::Smooth;  // .csg / .scad: --fidelity
     std::vector<std::string> defines;  // .scad input only: -D name=value
+    OpenScadCameraArgs openscad_camera;  // --camera, --imgsize, --viewall, ... as openscad takes them
 };
 
 int fail(const Status& st) {
@@ -36,6 +39,11 @@ int fail(const Status& st) {
 }
 
 Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Camera& cam) {
+    if (a.openscad_camera.any()) {
+        if (!a.eye.empty() || !a.target.empty())
+            return Status::error({}, "give either OpenSCAD's --camera flags or --eye/--target, not both");
+        return openscad_camera(a.openscad_camera, scene.bounds, w, h, cam);
+    }
     cam = fit_camera(scene.bounds, w, h, a.fov);
     if (!a.eye.empty() || !a.target.empty()) {
         if (!a.eye.empty()) {
@@ -59,6 +67,7 @@ Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Ca
 int run_render(const RenderArgs& a) {
     int w = 0, h = 0;
     if (!parse_size(a.size, w, h)) return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return fail(st);
     if (a.output.empty() && a.depth.empty() && a.normals.empty() && a.ids.empty() && !a.stats)
         return fail(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
 
@@ -79,7 +88,7 @@ int run_render(const RenderArgs& a) {
     options.threads = a.threads;
     options.max_iterations = a.max_iterations;
     std::unique_ptr<Renderer> renderer;
-    if (Status st = make_renderer(a.renderer, model.scene, options, renderer); !st.ok) return fail(st);
+    if (Status st = make_renderer(a.renderer, model.scene, options, renderer, &model.tree); !st.ok) return fail(st);
 
     TraceStats stats;
     Frame frame = render_frame(*renderer, model.scene, cam, w, h, stats);
@@ -147,9 +156,8 @@ void add_render_command(CLI::App& app) {
                     "Per-ray bound on traversal steps; a ray past it is counted and shown as a miss (0: automatic)")
         ->capture_default_str();
     add_fidelity_option(*cmd, args->fidelity);
-    cmd->add_option("--openscad", args->openscad, "The openscad program for .scad input (default: openscad on PATH)");
-    cmd->add_option("-D", args->defines, "For .scad input: set a variable, name=value (passed to openscad as -D)")
-        ->allow_extra_args(false);
+    add_openscad_camera_options(*cmd, args->openscad_camera);
+    add_scad_options(*cmd, args->openscad, args->defines);
     cmd->callback([args] { throw CLI::RuntimeError(run_render(*args)); });
 }
 

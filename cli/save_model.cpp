@@ -1,10 +1,14 @@
 #include "cli/save_model.h"
 
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/camera.h"
 #include "core/flatten.h"
+#include "exporters/freecad/fcstd_writer.h"
+#include "exporters/mesh/mesh_writer.h"
+#include "ground_truth/ground_truth.h"
 #include "exporters/openscad/csg_writer.h"
 #include "exporters/povray/pov_writer.h"
 #include "importers/native/csgb.h"
@@ -12,36 +16,110 @@
 
 namespace csgray::cli {
 
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
-const std::vector<std::string>& save_extensions() {
-    static const std::vector<std::string> exts{".csg", ".scad", ".pov", ".csgb", ".json"};
-    return exts;
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
 }
 
-Status check_save_format(const std::string& path) {
-    const std::string ext = lower_extension(path);
-    std::string known;
-    for (const std::string& e : save_extensions()) {
-        if (e == ext) return Status::success();
-        known += (known.empty() ? "" : ", ") + e;
+size_t torus_count(const Tree& tree) {
+    size_t n = 0;
+    for (const Primitive& p : tree.primitives) n += p.kind == PrimitiveKind::Torus;
+    return n;
+}
+
+Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& options, std::vector<Status>* warnings) {
+    exporters::FcstdWriteOptions o;
+    if (!options.source_name.empty()) o.comment = "written by csgray from " + options.source_name;
+    exporters::FcstdReport report;
+    if (Status st = exporters::write_fcstd_file(path, tree, o, &report); !st.ok) return st;
+    if (warnings && report.brep_features > 0) {
+        std::string names = joined(report.brep_names);
+        if (report.brep_features > report.brep_names.size()) names += ", ...";
+        // Exact, but no longer editable by parameters: worth telling, not worth failing.
+        warnings->push_back(Status::error({path}, std::to_string(report.brep_features) +
+                                                      " leaves stored as exact but fixed BRep shapes (Part::Feature), since a Placement "
+                                                      "cannot hold their shear or unequal scale, or they are polyhedra/meshes: " +
+                                                      names));
     }
-    return Status::error({path}, "unsupported output format '" + ext + "' (supported: " + known + ")");
+    return Status::success();
 }
 
-Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options) {
-    if (Status st = check_save_format(path); !st.ok) return st;
-    const std::string ext = lower_extension(path);
-    if (ext == ".csg" || ext == ".scad") {
+bool is_mesh_format(const std::string& format) {
+    return format == "stl" || format == "off" || format == "obj" || format == "ply" || format == "vtp";
+}
+
+// Meshes: the tree evaluated by CGAL's exact booleans (ground_truth/), curved leaves inscribed
+// to the ground truth's default chord error, then written in the mesh format.
+Status save_mesh(const std::string& path, const std::string& format, const Tree& tree, std::vector<Status>* warnings) {
+    exporters::MeshFormat mesh_format;
+    if (!exporters::mesh_format_from_path("x." + format, mesh_format)) return Status::error({path}, "no mesh writer for " + format);
+    ground_truth::EvaluateOptions o;
+    o.use_cache = false;  // a conversion leaves nothing behind but its output
+    o.progress = true;
+    ground_truth::EvaluatedMesh evaluated;
+    if (Status st = ground_truth::evaluate(tree, o, evaluated); !st.ok) return st;
+    bool curved = false;
+    for (const Primitive& p : tree.primitives)
+        curved = curved || p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Torus;
+    if (curved && warnings) {
+        char tol[64];
+        std::snprintf(tol, sizeof tol, "%.3g", evaluated.chord_error);
+        warnings->push_back(Status::error({path}, "spheres, cones and tori approximated by inscribed triangles (chord error " +
+                                                      std::string(tol) + "); the solid's volume is " +
+                                                      std::to_string(evaluated.volume)));
+    }
+    return exporters::write_mesh_file(path, evaluated.mesh, mesh_format, &evaluated.face_leaf);
+}
+
+}  // namespace
+
+std::string lower_extension(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
+
+const std::vector<std::string>& save_formats() {
+    static const std::vector<std::string> formats{"csg", "scad", "pov", "csgb", "json", "fcstd", "stl", "off", "obj", "ply", "vtp"};
+    return formats;
+}
+
+Status save_format(const std::string& path, const std::string& forced, std::string& format) {
+    format = forced.empty() ? lower_extension(path) : lower(forced);
+    if (!format.empty() && format[0] == '.') format.erase(0, 1);
+    for (const std::string& f : save_formats())
+        if (f == format) return Status::success();
+    if (!forced.empty()) return Status::error({path}, "unsupported output format '" + forced + "' given to --to (supported: " + joined(save_formats()) + ")");
+    return Status::error({path}, "unsupported output format '" + lower_extension(path) + "' (supported: ." +
+                                     [] {
+                                         std::string s;
+                                         for (const std::string& f : save_formats()) s += (s.empty() ? "" : ", .") + f;
+                                         return s;
+                                     }() +
+                                     "; or force one with --to)");
+}
+
+Status check_save_format(const std::string& path, const std::string& forced) {
+    std::string format;
+    return save_format(path, forced, format);
+}
+
+Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options, std::vector<Status>* warnings) {
+    std::string format;
+    if (Status st = save_format(path, options.format, format); !st.ok) return st;
+    if (format == "csg" || format == "scad") {
         exporters::CsgWriteOptions o;
         if (!options.source_name.empty()) o.header_comment = "written by csgray from " + options.source_name;
+        if (size_t tori = torus_count(tree); tori > 0 && warnings)
+            warnings->push_back(Status::error({path}, std::to_string(tori) + " torus leaves written as rotate_extrude of a circle: OpenSCAD facets them ($fn = " +
+                                                          std::to_string(o.fragments) + ")"));
         return exporters::write_csg_file(path, tree, o);
     }
-    if (ext == ".pov") {
+    if (format == "pov") {
         // The camera csgray's render would fit by default, on the same Cameron bounds.
         exporters::PovOptions o;
         o.width = options.width, o.height = options.height;
@@ -49,7 +127,9 @@ Status save_model(const std::string& path, const Tree& tree, const SaveOptions& 
         o.source_name = options.source_name;
         return exporters::write_pov_file(path, tree, o);
     }
-    if (ext == ".csgb") return native::write_csgb_file(path, tree);
+    if (format == "fcstd") return save_fcstd(path, tree, options, warnings);
+    if (is_mesh_format(format)) return save_mesh(path, format, tree, warnings);
+    if (format == "csgb") return native::write_csgb_file(path, tree);
     return native::write_json_file(path, tree);
 }
 

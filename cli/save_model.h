@@ -1,5 +1,5 @@
-// A tree to a file, the format chosen by extension: the one place the CLI knows every writer
-// (load_model.h is its mirror). Every format is written atomically.
+// A tree to a file, the format chosen by extension or forced by name (`--to`): the one place the
+// CLI knows every writer (load_model.h is its mirror). Every format is written atomically.
 #pragma once
 #include <string>
 #include <vector>
@@ -12,17 +12,25 @@ namespace csgray::cli {
 struct SaveOptions {
     int width = 800, height = 600;  // .pov: the fitted camera's aspect, as `render --size`
     std::string source_name;        // for the header comments of text formats
+    std::string format;             // a name from save_formats() to override the extension; empty: by extension
 };
 
 // ".csg" for "x/Y.CSG"; empty without an extension.
 std::string lower_extension(const std::string& path);
 
-// The extensions save_model accepts, for help texts and errors.
-const std::vector<std::string>& save_extensions();
+// The format names save_model accepts ("csg", "scad", "fcstd", ...), each also an extension.
+const std::vector<std::string>& save_formats();
 
-// The error save_model would give for this path's extension, before any work is done.
-Status check_save_format(const std::string& path);
+// The format a path is written in: `forced` when given, else the path's extension; an error
+// naming the path and the known formats when neither is one of save_formats().
+Status save_format(const std::string& path, const std::string& forced, std::string& format);
 
-Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options = {});
+// The error save_model would give for this path's format, before any work is done.
+Status check_save_format(const std::string& path, const std::string& forced = {});
+
+// Lossy steps (a torus OpenSCAD can only facet, ...) append a warning naming what was
+// approximated; notes on exact but non-parametric steps go there too. Both may be null.
+Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options = {},
+                  std::vector<Status>* warnings = nullptr);
 
 }  // namespace csgray::cli

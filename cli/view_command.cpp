@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/camera_options.h"
 #include "cli/load_model.h"
 #include "cli/paper_scene.h"
+#include "cli/scad_options.h"
 #include "core/flatten.h"
 #include "optimizer/optimize.h"
 #include "cli/vector_option.h"
@@ -21,6 +23,8 @@ struct ViewArgs {
     bool no_optimize = false, animate = false;
     double speed = 600;  // simulated seconds per second of --animate
     int frames = 0;
+    OpenScadCameraArgs openscad;  // --imgsize only: the viewer picks its own starting view
+    openscad::ScadOptions scad;   // .scad input: --openscad PATH, -D name=value
 };
 
 int fail(const std::string& message) {
@@ -32,6 +36,7 @@ int run_view(const ViewArgs& a) {
     viewer::ViewOptions o;
     o.path = a.input;
     if (!parse_size(a.size, o.width, o.height)) return fail("--size expects WxH (e.g. 1280x720), got '" + a.size + "'");
+    if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return fail(st.to_string());
     o.optimize = !a.no_optimize;
     o.frames = a.frames;
     o.screenshot = a.screenshot;
@@ -71,10 +76,11 @@ int run_view(const ViewArgs& a) {
     }
     if (a.animate) return fail("--animate needs a satellites scene by name (satellites-a|b|c)");
     // The viewer reloads through this on every change; warnings are printed each time.
-    viewer::ModelLoader loader = [](const std::string& path, bool optimize, FlatScene& out) {
+    viewer::ModelLoader loader = [scad = a.scad](const std::string& path, bool optimize, FlatScene& out) {
         LoadedModel model;
         LoadOptions options;
         options.optimize = optimize;
+        options.scad = scad;
         Status st = load_model(path, model, options);
         if (!st.ok) return st;
         for (const Status& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
@@ -97,7 +103,9 @@ void add_view_command(CLI::App& app) {
     cmd->add_flag("--animate", args->animate, "Satellites orbit (satellites-a|b|c): the top level is rebuilt every frame");
     cmd->add_option("--speed", args->speed, "Simulated seconds per second with --animate")->capture_default_str();
     cmd->add_option("--size", args->size, "Window size WxH")->capture_default_str();
+    cmd->add_option("--imgsize", args->openscad.imgsize, "Window size W,H, as openscad's --imgsize (replaces --size)");
     cmd->add_flag("--no-optimize", args->no_optimize, "Start with the tree as written (O toggles)");
+    add_scad_options(*cmd, args->scad.openscad, args->scad.defines);
     cmd->add_option("--frames", args->frames, "Draw N frames, then exit (0: until the window closes)")
         ->capture_default_str();
     cmd->add_option("--screenshot", args->screenshot, "Write the last frame (grid included) as PNG; needs --frames");

@@ -10,6 +10,7 @@ add_library(csgray_core STATIC
   flatten.cpp
   frame_io.cpp
   kernel.cpp
+  limits.cpp
   box_bvh.cpp
   mesh_bvh.cpp
   object_level.cpp

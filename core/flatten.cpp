@@ -114,7 +114,8 @@ kernel::CsgPrimitive make_primitive(const Tree& tree, const Primitive& p, FlatSc
         out.world_to_local[i] = {float(inv.m[i][0]), float(inv.m[i][1]), float(inv.m[i][2]), float(inv.m[i][3])};
     Color c = p.has_color ? p.color : Color{};
     out.color = {c.r, c.g, c.b, c.a};
-    out.params = {float(p.cone_r0), float(p.cone_r1), 0, 0};
+    out.params = p.kind == PrimitiveKind::Torus ? kernel::vec4{float(p.torus_minor), 0, 0, 0}
+                                                : kernel::vec4{float(p.cone_r0), float(p.cone_r1), 0, 0};
     out.info = {uint32_t(p.kind), p.input_index, 0, 0};
     if (p.kind == PrimitiveKind::ConvexPolyhedron) {
         auto it = plane_slots.find(p.shape);

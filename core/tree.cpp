@@ -11,6 +11,7 @@ const char* to_string(PrimitiveKind kind) {
         case PrimitiveKind::Cone: return "cone";
         case PrimitiveKind::ConvexPolyhedron: return "convex polyhedron";
         case PrimitiveKind::Mesh: return "mesh";
+        case PrimitiveKind::Torus: return "torus";
     }
     return "?";
 }
@@ -83,6 +84,18 @@ Box primitive_bounds(const Tree& tree, const Primitive& p) {
         case PrimitiveKind::Mesh:
             for (const Vec3& v : tree.meshes[p.shape].vertices) box.expand(a.point(v));
             break;
+        case PrimitiveKind::Torus: {
+            // The torus is the Minkowski sum of the unit circle in z = 0 and a ball of radius m,
+            // so its image extends (circle's extent + ball's extent) along each axis: exact.
+            Vec3 c = a.point({0, 0, 0});
+            Vec3 e;
+            for (int i = 0; i < 3; ++i)
+                e[i] = std::hypot(a.m[i][0], a.m[i][1]) +
+                       p.torus_minor * std::sqrt(a.m[i][0] * a.m[i][0] + a.m[i][1] * a.m[i][1] + a.m[i][2] * a.m[i][2]);
+            box.expand(c - e);
+            box.expand(c + e);
+            break;
+        }
     }
     return box;
 }

@@ -19,6 +19,8 @@ enum class PrimitiveKind : uint32_t {
     Cone = 2,              // frustum 0<=z<=1, radius cone_r0 at z=0, cone_r1 at z=1 (an apex when 0)
     ConvexPolyhedron = 3,  // intersection of half-spaces, tree.polyhedra[shape]
     Mesh = 4,              // closed, consistently outward-oriented triangle mesh, tree.meshes[shape]
+    Torus = 5,             // ring of major radius 1 around the z axis, centred at the origin, tube
+                           // radius torus_minor in (0,1] (1 = the horn torus, closed hole)
 };
 const char* to_string(PrimitiveKind kind);
 
@@ -45,6 +47,7 @@ struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Box;
     Affine transform;          // local -> world; must be invertible
     double cone_r0 = 1, cone_r1 = 1;  // Cone only; both in [0,1], at least one equal to 1
+    double torus_minor = 0.25;        // Torus only: tube radius relative to the major radius 1, in (0,1]
     uint32_t shape = kNoIndex;        // ConvexPolyhedron / Mesh: index into Tree::polyhedra / meshes
     Color color;
     bool has_color = false;  // false: the renderer's default color
@@ -75,8 +78,8 @@ struct Tree {
     uint32_t add_operation(NodeKind kind, std::vector<uint32_t> children);
 };
 
-// World-space axis-aligned bounds of one primitive (exact for box, sphere, cone; vertex hull
-// for polyhedra and meshes).
+// World-space axis-aligned bounds of one primitive (exact for box, sphere, cone, torus; vertex
+// hull for polyhedra and meshes).
 Box primitive_bounds(const Tree& tree, const Primitive& p);
 
 }  // namespace csgray

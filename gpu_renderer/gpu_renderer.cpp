@@ -61,6 +61,9 @@ Status GpuRenderer::create(const FlatScene& scene, const RendererOptions& option
     const gpu::GlLimits& limits = device->limits();
     im.batch = std::min<size_t>({kMaxBatch, size_t(limits.max_storage_block_bytes / sizeof(gpu::GpuRay)),
                                  size_t(limits.max_work_groups_x) * kGroupSize});
+    if (im.batch == 0)  // a device (or CSGRAY_GPU_MAX_STORAGE_BYTES) too small for a single ray
+        return Status::error({}, "GPU renderer: this device's shader storage block limit of " +
+                                     std::to_string(limits.max_storage_block_bytes) + " bytes cannot hold one ray; use --renderer cpu");
     // Declared after `r`, so it ends first: r's destructor on an error path takes the device again.
     gpu::GpuSession session(*device);
     if (!session.status().ok) return session.status();

@@ -1,2 +1,3 @@
 add_subdirectory(openscad)
 add_subdirectory(native)
+add_subdirectory(freecad)

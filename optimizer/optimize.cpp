@@ -48,17 +48,20 @@ void describe(const BinaryTree& bin, uint32_t& height, uint64_t& nodes, double& 
 
 }  // namespace
 
-FlatScene optimize(const Tree& tree, OptimizeReport* report, const FlattenOptions& options) {
+FlatScene optimize(const Tree& tree, OptimizeReport* report, const FlattenOptions& options,
+                   const OptimizeOptions& optimize_options) {
     auto start = std::chrono::steady_clock::now();
-    PositiveTree positive;
-    {
-        BinaryTree input = binarize(tree, options);
-        if (report) describe(input, report->height_before, report->nodes_before, report->sah_before);
-        positive = to_positive(input);
-    }  // the input's nodes are freed before the rebuild allocates its own
-    rebuild_treelets(positive);
-    uint64_t rotations = minimize_height(positive);
-    BinaryTree general;
+    // Memory is reused along the pipeline rather than freed and allocated again: for a million
+    // primitives each array is a hundred MB or more, and faulting in fresh pages costs more
+    // than the work on them (a third of the time in a profile on the shared 2-core machine).
+    // The input's node buffer becomes the general form's, the proxies' the rotations' bounds.
+    BinaryTree general = binarize(tree, options);
+    if (report) describe(general, report->height_before, report->nodes_before, report->sah_before);
+    PositiveTree positive = to_positive(general);
+    std::vector<Box> scratch;
+    rebuild_treelets(positive, scratch);
+    RotationCounts rotations = minimize_height(positive, optimize_options.type2_rotations, scratch);
+    scratch = {};
     bool ok = to_general(positive, general);
     positive = {};
     // A bounded input cannot come back as a complement; if it ever did, the input is safe.
@@ -69,7 +72,8 @@ FlatScene optimize(const Tree& tree, OptimizeReport* report, const FlattenOption
         report->height_after = out.height;
         report->nodes_after = out.nodes.size();
         report->sah_after = sah_cost(out);
-        report->rotations = rotations;
+        report->rotations = rotations.type1 + rotations.type2;
+        report->rotations_type2 = rotations.type2;
         report->seconds = seconds;
     }
     return out;

@@ -107,8 +107,13 @@ General combine(BinaryTree& out, NodeKind op, General a, General b) {
 }  // namespace
 
 bool to_general(const PositiveTree& in, BinaryTree& out) {
-    out = {};
+    out.nodes.clear();
+    out.objects.clear();
+    out.root = kNoIndex;
     if (in.root == kNoIndex) return true;
+    // Never more nodes than the positive form: growing by doubling would copy and fault in
+    // twice the memory.
+    out.nodes.reserve(in.nodes.size());
     std::vector<General> result(in.nodes.size());
     for (uint32_t n : post_order(in)) {
         const PositiveNode& p = in.nodes[n];

@@ -31,7 +31,7 @@ PositiveTree to_positive(const BinaryTree& tree);
 // Back to union/intersection/difference without complements (post-order: each subtree comes
 // back as itself or as the complement of a general tree, and its parent absorbs the complement
 // into a difference or a De Morgan swap), with Cameron bounds recomputed and empty subtrees
-// dropped. Returns false if the root would be a complement (an unbounded set), which a
+// dropped. `out`'s node buffer is reused (cleared, capacity kept). Returns false if the root would be a complement (an unbounded set), which a
 // positive form of a bounded input never yields.
 bool to_general(const PositiveTree& tree, BinaryTree& out);
 

@@ -1,20 +1,52 @@
 #include "optimizer/treelet_sah.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for_each.h>
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace csgray::optimizer {
 
 namespace {
 
 constexpr int kBins = 16;
+constexpr float kInfinityF = std::numeric_limits<float>::infinity();
+// Ranges at least this large on both sides of a split are built as parallel tasks; below it a
+// task costs more than it saves.
+constexpr uint32_t kParallelGrain = 4096;
+// From this many operands on, a split bins one axis instead of three (see split()).
+constexpr uint32_t kSingleAxisCount = 4096;
 
-// A treelet operand: a subtree whose root is not the treelet's operation.
+// A treelet operand: a subtree whose root is not the treelet's operation. Floats, 32 bytes:
+// splitting a million-operand treelet streams this array once per level, and that memory
+// traffic, not the arithmetic, is what the build costs; the SAH is a heuristic, so float
+// precision changes no result that matters (the tree's sets never depend on it).
 struct Operand {
+    float lo[3], hi[3];  // proxy bounds for the SAH (below)
+    float weight;        // primitives below it: what a ray that enters its box may have to visit
     uint32_t node;
-    Box box;        // proxy bounds for the SAH (below)
-    Vec3 centroid;
-    double weight;  // primitives below it: what a ray that enters its box may have to visit
+    float centroid(int axis) const { return 0.5f * (lo[axis] + hi[axis]); }
+};
+
+Operand make_operand(uint32_t node, const Box& b, double weight) {
+    return {{float(b.min.x), float(b.min.y), float(b.min.z)}, {float(b.max.x), float(b.max.y), float(b.max.z)},
+            float(weight), node};
+}
+
+// Bin bounds in float, empty as +inf/-inf.
+struct BinBox {
+    float lo[3] = {kInfinityF, kInfinityF, kInfinityF}, hi[3] = {-kInfinityF, -kInfinityF, -kInfinityF};
+    void add(const float* l, const float* h) {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], l[a]), hi[a] = std::max(hi[a], h[a]);
+    }
+    double area() const {
+        if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return 0.0;
+        double x = double(hi[0]) - lo[0], y = double(hi[1]) - lo[1], z = double(hi[2]) - lo[2];
+        return 2 * (x * y + y * z + z * x);
+    }
 };
 
 // Proxy bounds: the paper builds the treelet BVH over bounds "precomputed for the input tree in
@@ -24,7 +56,7 @@ struct Operand {
 void compute_proxies(const PositiveTree& t, std::vector<Box>& proxy, std::vector<double>& leaves) {
     proxy.assign(t.nodes.size(), Box{});
     leaves.assign(t.nodes.size(), 0);
-    for (uint32_t n : post_order(t)) {
+    auto visit = [&](uint32_t n) {
         const PositiveNode& p = t.nodes[n];
         if (p.kind == NodeKind::Leaf) {
             proxy[n] = p.box;
@@ -33,157 +65,169 @@ void compute_proxies(const PositiveTree& t, std::vector<Box>& proxy, std::vector
             proxy[n] = merge(proxy[p.left], proxy[p.right]);
             leaves[n] = leaves[p.left] + leaves[p.right];
         }
+    };
+    // to_positive numbers nodes in pre-order, so a reverse index sweep visits children before
+    // parents without building a post-order list of millions of nodes; any other numbering
+    // takes the general walk.
+    bool pre_order = true;
+    for (uint32_t n = 0; n < t.nodes.size() && pre_order; ++n)
+        if (t.nodes[n].kind != NodeKind::Leaf) pre_order = t.nodes[n].left > n && t.nodes[n].right > n;
+    if (pre_order) {
+        for (uint32_t n = uint32_t(t.nodes.size()); n-- > 0;) visit(n);
+    } else {
+        for (uint32_t n : post_order(t)) visit(n);
     }
 }
 
-double area(const Box& b) { return b.empty() ? 0.0 : b.surface_area(); }
-
-// Binned SAH over operands[begin, end), building nodes of operation `op`; returns the subtree root.
+// Binned SAH split of ops[0, count): reorders the range and returns the size of its left part.
 // The cost is the one single-hit CSG pays: a ray that misses a node's box skips the whole
 // subtree (the traversal tests every node's box), so a child costs its box's chance of being hit
 // given its parent's (surface area ratio) times the primitives below it. That is the BVH SAH,
 // because the Cameron bounds of a union are the merge of its children's, and for intersections
 // the merged proxy is the bound that reorders operands without changing the result.
-uint32_t build(PositiveTree& t, NodeKind op, std::vector<Operand>& ops, uint32_t begin, uint32_t end) {
+uint32_t split(Operand* ops, uint32_t count) {
+    float cmin[3] = {kInfinityF, kInfinityF, kInfinityF}, cmax[3] = {-kInfinityF, -kInfinityF, -kInfinityF};
+    for (uint32_t i = 0; i < count; ++i)
+        for (int a = 0; a < 3; ++a) {
+            float c = ops[i].centroid(a);
+            cmin[a] = std::min(cmin[a], c), cmax[a] = std::max(cmax[a], c);
+        }
+    float extent[3];
+    for (int a = 0; a < 3; ++a) extent[a] = std::max(0.0f, cmax[a] - cmin[a]);
+    double best_cost = kInfinity;
+    int best_axis = -1, best_split = 0;
+    // Large ranges are binned on the centroids' longest axis only (Wald 2007's choice), a third
+    // of the binning at the top levels of a million-operand treelet, where the other axes
+    // rarely win (Satellites (b): SAH cost 151.50 -> 151.55). Smaller ones try all three.
+    int first_axis = 0, last_axis = 2;
+    if (count >= kSingleAxisCount) {
+        first_axis = extent[0] >= extent[1] && extent[0] >= extent[2] ? 0 : extent[1] >= extent[2] ? 1 : 2;
+        last_axis = first_axis;
+    }
+    std::array<std::array<BinBox, kBins>, 3> bin_box{};
+    std::array<std::array<double, kBins>, 3> bin_weight{};
+    float scale[3];
+    for (int axis = 0; axis < 3; ++axis) scale[axis] = extent[axis] > 0 ? kBins / extent[axis] : 0.0f;
+    auto bin_of = [&](const Operand& o, int axis) {
+        return std::clamp(int((o.centroid(axis) - cmin[axis]) * scale[axis]), 0, kBins - 1);
+    };
+    for (uint32_t i = 0; i < count; ++i) {
+        const Operand& o = ops[i];
+        for (int axis = first_axis; axis <= last_axis; ++axis) {
+            int b = bin_of(o, axis);
+            bin_box[axis][b].add(o.lo, o.hi);
+            bin_weight[axis][b] += o.weight;
+        }
+    }
+    for (int axis = first_axis; axis <= last_axis; ++axis) {
+        if (extent[axis] <= 0) continue;
+        // Sweep: right-side areas and weights, then left side against them.
+        std::array<double, kBins> right_area{}, right_weight{};
+        BinBox acc;
+        double w = 0;
+        for (int b = kBins - 1; b > 0; --b) {
+            acc.add(bin_box[axis][b].lo, bin_box[axis][b].hi);
+            w += bin_weight[axis][b];
+            right_area[b] = acc.area();
+            right_weight[b] = w;
+        }
+        acc = BinBox{};
+        w = 0;
+        for (int b = 0; b < kBins - 1; ++b) {
+            acc.add(bin_box[axis][b].lo, bin_box[axis][b].hi);
+            w += bin_weight[axis][b];
+            if (w == 0 || right_weight[b + 1] == 0) continue;
+            double cost = acc.area() * w + right_area[b + 1] * right_weight[b + 1];
+            if (cost < best_cost) best_cost = cost, best_axis = axis, best_split = b;
+        }
+    }
+    if (best_axis < 0) return count / 2;  // all centroids coincide: any balanced split
+    Operand* it = std::partition(ops, ops + count, [&](const Operand& o) { return bin_of(o, best_axis) <= best_split; });
+    uint32_t left = uint32_t(it - ops);
+    return left == 0 || left == count ? count / 2 : left;
+}
+
+// Builds a binary tree of operation `op` over ops[0, count) into the inner nodes slots[0,
+// count - 1), slots[0] becoming its root. A range's left part takes the slots right after its
+// own and its right part the rest, so every node's index follows from the splits alone: the
+// tree is the same whichever thread builds which part.
+void build(PositiveTree& t, NodeKind op, Operand* ops, uint32_t count, const uint32_t* slots) {
     struct Task {
-        uint32_t begin, end, parent;
-        bool is_right;
+        Operand* ops;
+        uint32_t count;
+        const uint32_t* slots;
     };
-    uint32_t root = kNoIndex;
-    std::vector<Task> todo{{begin, end, kNoIndex, false}};
-    auto link = [&](const Task& task, uint32_t node) {
-        if (task.parent == kNoIndex) root = node;
-        else (task.is_right ? t.nodes[task.parent].right : t.nodes[task.parent].left) = node;
-    };
+    std::vector<Task> todo{{ops, count, slots}};
     while (!todo.empty()) {
         Task task = todo.back();
         todo.pop_back();
-        uint32_t count = task.end - task.begin;
-        if (count == 1) {
-            link(task, ops[task.begin].node);
-            continue;
-        }
-        Box cbox;
-        for (uint32_t i = task.begin; i < task.end; ++i) cbox.expand(ops[i].centroid);
-        Vec3 extent = cbox.extent();
-        double best_cost = kInfinity;
-        int best_axis = -1, best_split = 0;
-        // One pass bins every operand on all three axes.
-        std::array<std::array<Box, kBins>, 3> bin_box{};
-        std::array<std::array<double, kBins>, 3> bin_weight{};
-        Vec3 scale;
-        for (int axis = 0; axis < 3; ++axis) scale[axis] = extent[axis] > 0 ? kBins / extent[axis] : 0.0;
-        for (uint32_t i = task.begin; i < task.end; ++i) {
-            const Operand& o = ops[i];
-            for (int axis = 0; axis < 3; ++axis) {
-                int b = std::min(kBins - 1, int((o.centroid[axis] - cbox.min[axis]) * scale[axis]));
-                bin_box[axis][b] = merge(bin_box[axis][b], o.box);
-                bin_weight[axis][b] += o.weight;
-            }
-        }
-        for (int axis = 0; axis < 3; ++axis) {
-            if (extent[axis] <= 0) continue;
-            // Sweep: right-side areas and weights, then left side against them.
-            std::array<double, kBins> right_area{}, right_weight{};
-            Box acc;
-            double w = 0;
-            for (int b = kBins - 1; b > 0; --b) {
-                acc = merge(acc, bin_box[axis][b]);
-                w += bin_weight[axis][b];
-                right_area[b] = area(acc);
-                right_weight[b] = w;
-            }
-            acc = Box{};
-            w = 0;
-            for (int b = 0; b < kBins - 1; ++b) {
-                acc = merge(acc, bin_box[axis][b]);
-                w += bin_weight[axis][b];
-                if (w == 0 || right_weight[b + 1] == 0) continue;
-                double cost = area(acc) * w + right_area[b + 1] * right_weight[b + 1];
-                if (cost < best_cost) best_cost = cost, best_axis = axis, best_split = b;
-            }
-        }
-        uint32_t mid;
-        if (best_axis < 0) {
-            mid = task.begin + count / 2;  // all centroids coincide: any balanced split
+        if (task.count < 2) continue;
+        // Two operands make the same node whichever way they are split.
+        uint32_t lc = task.count == 2 ? 1 : split(task.ops, task.count), rc = task.count - lc;
+        PositiveNode& n = t.nodes[task.slots[0]];
+        n.kind = op;
+        n.left = lc == 1 ? task.ops[0].node : task.slots[1];
+        n.right = rc == 1 ? task.ops[lc].node : task.slots[lc];
+        Task left{task.ops, lc, task.slots + 1}, right{task.ops + lc, rc, task.slots + lc};
+        if (lc >= kParallelGrain && rc >= kParallelGrain) {
+            // Both halves are large: the other core may take one (recursion depth is at most
+            // log2(count / kParallelGrain), since each level at least halves the smaller side).
+            tbb::parallel_invoke([&] { build(t, op, left.ops, left.count, left.slots); },
+                                 [&] { build(t, op, right.ops, right.count, right.slots); });
         } else {
-            double s_axis = scale[best_axis];
-            auto it = std::partition(ops.begin() + task.begin, ops.begin() + task.end, [&](const Operand& o) {
-                return std::min(kBins - 1, int((o.centroid[best_axis] - cbox.min[best_axis]) * s_axis)) <= best_split;
-            });
-            mid = uint32_t(it - ops.begin());
-            if (mid == task.begin || mid == task.end) mid = task.begin + count / 2;
+            todo.push_back(right);
+            todo.push_back(left);
         }
-        uint32_t node = uint32_t(t.nodes.size());
-        PositiveNode p;
-        p.kind = op;
-        t.nodes.push_back(p);
-        link(task, node);
-        todo.push_back({mid, task.end, node, true});
-        todo.push_back({task.begin, mid, node, false});
     }
-    return root;
 }
+
+struct Scratch {
+    std::vector<Operand> ops;
+    std::vector<uint32_t> inner, expand;
+};
 
 }  // namespace
 
-void rebuild_treelets(PositiveTree& t) {
+void rebuild_treelets(PositiveTree& t, std::vector<Box>& proxy) {
     if (t.root == kNoIndex) return;
-    std::vector<Box> proxy;
     std::vector<double> leaves;
     compute_proxies(t, proxy, leaves);
-    // Work list of treelet roots, each with where its rebuilt subtree must be linked.
-    struct Slot {
-        uint32_t node, parent;
-        bool is_right;
-    };
-    std::vector<Slot> roots{{t.root, kNoIndex, false}};
-    std::vector<Operand> ops;
-    std::vector<uint32_t> expand;
-    while (!roots.empty()) {
-        Slot s = roots.back();
-        roots.pop_back();
-        const NodeKind op = t.nodes[s.node].kind;
-        if (op == NodeKind::Leaf) continue;
+    tbb::enumerable_thread_specific<Scratch> scratch;
+    // A treelet's rebuild reuses its own inner nodes (a binary treelet over k operands has k - 1
+    // of them, the root staying where it was), so no node moves, nothing is appended, parents'
+    // links stay valid, and treelets are disjoint: each operand's treelet is rebuilt as its own
+    // parallel task, and what it becomes depends only on its own subtree.
+    auto rebuild = [&](uint32_t root, tbb::feeder<uint32_t>& feeder) {
+        // Moved out, not referenced: while build() waits in parallel_invoke this thread may run
+        // another treelet's task, which then takes an empty buffer instead of clobbering ours.
+        Scratch s = std::move(scratch.local());
+        const NodeKind op = t.nodes[root].kind;
+        s.ops.clear();
+        s.inner.clear();
+        s.expand.assign(1, root);
         // Collect the treelet's operands: descend through nodes of the same operation.
-        ops.clear();
-        expand.assign(1, s.node);
-        while (!expand.empty()) {
-            uint32_t n = expand.back();
-            expand.pop_back();
+        while (!s.expand.empty()) {
+            uint32_t n = s.expand.back();
+            s.expand.pop_back();
             const PositiveNode& p = t.nodes[n];
             // An object root inside the treelet is an operand: its subtree stays whole.
-            if (p.kind == op && (n == s.node || p.object < 0)) {
-                expand.push_back(p.right);
-                expand.push_back(p.left);
+            if (p.kind == op && (n == root || p.object < 0)) {
+                s.inner.push_back(n);
+                s.expand.push_back(p.right);
+                s.expand.push_back(p.left);
             } else {
-                ops.push_back({n, proxy[n], proxy[n].center(), leaves[n]});
+                s.ops.push_back(make_operand(n, proxy[n], leaves[n]));
             }
         }
-        uint32_t rebuilt = build(t, op, ops, 0, uint32_t(ops.size()));
-        if (int32_t object = t.nodes[s.node].object; object >= 0) {
-            // The object's root moved to the rebuilt node; the set is the same.
-            t.nodes[rebuilt].object = object;
-            t.objects[size_t(object)] = rebuilt;
-        }
-        // New inner nodes have no proxies yet; only operands (old nodes) are looked up later.
-        if (s.parent == kNoIndex) t.root = rebuilt;
-        else (s.is_right ? t.nodes[s.parent].right : t.nodes[s.parent].left) = rebuilt;
+        build(t, op, s.ops.data(), uint32_t(s.ops.size()), s.inner.data());
         // Continue with the treelet's outer nodes: each operand roots a treelet of its own.
-        // Their parents are new nodes; find them by scanning the rebuilt subtree.
-        std::vector<uint32_t> walk{rebuilt};
-        while (!walk.empty()) {
-            uint32_t n = walk.back();
-            walk.pop_back();
-            const PositiveNode& p = t.nodes[n];
-            if (p.kind != op || n < proxy.size()) continue;  // an operand, not a rebuilt node
-            for (int side = 0; side < 2; ++side) {
-                uint32_t c = side ? p.right : p.left;
-                if (c >= proxy.size()) walk.push_back(c);  // rebuilt inner node
-                else if (t.nodes[c].kind != NodeKind::Leaf) roots.push_back({c, n, side == 1});
-            }
-        }
-    }
+        for (const Operand& o : s.ops)
+            if (t.nodes[o.node].kind != NodeKind::Leaf) feeder.add(o.node);
+        scratch.local() = std::move(s);
+    };
+    if (t.nodes[t.root].kind == NodeKind::Leaf) return;
+    uint32_t first[1] = {t.root};
+    tbb::parallel_for_each(first, first + 1, rebuild);
 }
 
 }  // namespace csgray::optimizer

@@ -6,7 +6,9 @@
 
 namespace csgray::optimizer {
 
-// Rewrites `tree` in place (nodes are appended; unreachable ones stay behind until to_general).
-void rebuild_treelets(PositiveTree& tree);
+// Rewrites `tree` in place: each treelet reuses its own inner nodes, so no node is added or
+// moved. `scratch` holds per-node proxy boxes meanwhile; passing the same buffer on to
+// minimize_height saves faulting in a fresh one (hundreds of MB for a million primitives).
+void rebuild_treelets(PositiveTree& tree, std::vector<Box>& scratch);
 
 }  // namespace csgray::optimizer

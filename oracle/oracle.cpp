@@ -96,6 +96,7 @@ RayHit oracle_trace(const FlatScene& scene, const Ray& ray) {
     // "before the first group"), where no primitive's membership is in doubt. Only meshes need
     // it: their membership is a parity, and a line through an edge or vertex crosses several
     // triangles at once, so counting the line's own crossings would miscount exactly there.
+    // Tori use it too: a tangent gives two crossings at one t that must cancel.
     const size_t kBefore = groups.size();
     auto sample_t = [&](size_t g) {
         size_t next = g == kBefore ? 0 : g + 1;
@@ -110,9 +111,9 @@ RayHit oracle_trace(const FlatScene& scene, const Ray& ray) {
         const PrimitiveLine& line = s.lines[p];
         if (line.is_interval)
             return line.interval.contains_after(g == kBefore ? ray.tmin : group_end_t(g));
-        if (line.crossings.empty()) return 0;  // the whole line misses the mesh
+        if (line.crossings.empty()) return 0;  // the whole line misses the mesh or torus
         Vec3 at = s.origin[p] + s.direction[p] * sample_t(g);
-        return oracle::mesh_contains(scene, scene.primitives[p], at);
+        return oracle::primitive_contains(scene, p, at);
     };
 
     size_t n = scene.primitives.size();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "oracle/torus_line.h"
 #include "oracle/triangle_line.h"
 
 namespace csgray::oracle {
@@ -74,6 +75,7 @@ bool primitive_contains(const FlatScene& scene, uint32_t primitive, Vec3 p) {
                 if (dot(xyz(scene.planes[i]), p) > static_cast<double>(scene.planes[i].w)) return false;
             return true;
         case CSG_PRIM_MESH: return mesh_contains(scene, prim, p);
+        case CSG_PRIM_TORUS: return torus_contains(prim.params.x, p);
         default: return false;
     }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "oracle/torus_line.h"
 #include "oracle/triangle_line.h"
 
 namespace csgray::oracle {
@@ -189,6 +190,11 @@ PrimitiveLine primitive_line(const FlatScene& scene, uint32_t primitive, Vec3 o,
             line.crossings = mesh_crossings(scene, prim, o, d);
             std::sort(line.crossings.begin(), line.crossings.end(),
                       [](const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; });
+            return line;
+        case CSG_PRIM_TORUS:
+            // Not convex: up to four crossings, membership between them by point tests.
+            line.is_interval = false;
+            line.crossings = torus_crossings(prim.params.x, o, d);
             return line;
         default: break;  // an unknown kind is empty space
     }

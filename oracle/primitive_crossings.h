@@ -44,7 +44,7 @@ std::vector<LocalCrossing> mesh_crossings(const FlatScene& scene, const kernel::
 std::vector<HalfSpace> convex_half_spaces(const FlatScene& scene, const kernel::CsgPrimitive& prim);
 
 struct PrimitiveLine {
-    bool is_interval = true;  // every kind but the mesh
+    bool is_interval = true;  // every kind but the mesh and the torus
     LineInterval interval;    // is_interval only
     std::vector<LocalCrossing> crossings;  // all of them, sorted by t
 };

@@ -6,6 +6,10 @@ file(GLOB_RECURSE CSGRAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_executable(csgray_tests ${CSGRAY_TEST_SOURCES} test_helpers.cpp)
 target_link_libraries(csgray_tests PRIVATE csgray_cli_lib GTest::gtest GTest::gtest_main)
 target_include_directories(csgray_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The mesh export tests read files back with VTK's own readers (STL, OBJ, PLY, .vtp).
+find_package(VTK COMPONENTS IOGeometry IOPLY IOXML CommonCore CommonDataModel REQUIRED)
+target_link_libraries(csgray_tests PRIVATE csgray_ground_truth csgray_mesh_export VTK::IOGeometry VTK::IOPLY VTK::IOXML
+  VTK::CommonCore VTK::CommonDataModel)
 # CLI tests run the real binary; examples are read from the source tree.
 target_compile_definitions(csgray_tests PRIVATE
   CSGRAY_BINARY="$<TARGET_FILE:csgray>"

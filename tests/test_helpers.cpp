@@ -82,7 +82,7 @@ TriangleMesh l_prism() {
 Primitive random_primitive(Rng& rng, Tree& tree, uint32_t index, double spread) {
     Primitive p;
     p.input_index = index;
-    p.kind = PrimitiveKind(rng() % 5);
+    p.kind = PrimitiveKind(rng() % 6);
     Affine center;
     switch (p.kind) {
         case PrimitiveKind::Box: center = Affine::translation({-0.5, -0.5, -0.5}); break;
@@ -104,6 +104,14 @@ Primitive random_primitive(Rng& rng, Tree& tree, uint32_t index, double spread) 
             center = Affine::scaling({0.5, 0.5, 0.5});
             break;
         case PrimitiveKind::Sphere: center = Affine::scaling({0.5, 0.5, 0.5}); break;
+        case PrimitiveKind::Torus: {
+            // Mostly ordinary rings, plus the extremes: thin tubes and the horn torus.
+            uint64_t pick = rng() % 8;
+            p.torus_minor = pick == 0 ? 0.01 : pick == 1 ? 1.0 : uniform(rng, 0.05, 0.7);
+            double s = 0.6 / (1 + p.torus_minor);
+            center = Affine::scaling({s, s, s});
+            break;
+        }
     }
     Vec3 scale{uniform(rng, 0.4, 1.8), uniform(rng, 0.4, 1.8), uniform(rng, 0.4, 1.8)};
     if (rng() % 8 == 0) scale.x = -scale.x;  // mirrors flip orientation; normals must survive it
@@ -248,6 +256,9 @@ std::string to_csg_text(const Tree& tree) {
                 out << "]);";
                 break;
             }
+            case PrimitiveKind::Torus:
+                out << "rotate_extrude($fn = 96) translate([1, 0, 0]) circle(r = " << p.torus_minor << ", $fn = 48);";
+                break;
         }
         out << "  // id " << p.input_index << "\n";
     }

@@ -13,6 +13,7 @@
 #define CSG_PRIM_CONE 2u
 #define CSG_PRIM_CONVEX 3u
 #define CSG_PRIM_MESH 4u
+#define CSG_PRIM_TORUS 5u
 
 #define CSG_NONE 0xffffffffu
 #define CSG_INF 1e30
@@ -27,7 +28,7 @@ struct CsgNode {
 
 struct CsgPrimitive {
     vec4 world_to_local[3];  // rows of the inverse affine map; its 3x3 transposed maps normals out
-    vec4 params;  // cone: x = radius at z=0, y = radius at z=1 (local frame, see core/tree.h)
+    vec4 params;  // cone: x = radius at z=0, y = radius at z=1; torus: x = tube radius (local frame, see core/tree.h)
     vec4 color;   // rgba
     uvec4 info;   // x: kind (CSG_PRIM_*), y: leaf id (the input order of the primitive)
     uvec4 shape;  // convex: x first plane, y plane count; mesh: x BVH root, y first triangle, z count

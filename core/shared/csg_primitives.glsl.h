@@ -205,6 +205,171 @@ CsgHit csg_intersect_convex(CSG_CTX_PARAM vec3 o, vec3 d, uint first, uint count
     return csg_interval_hit(t_near, n_near, t_far, n_far, tmin, leaf);
 }
 
+// Torus: major radius 1 around the z axis, tube radius m (see docs/traversal.md, "The torus").
+// Along the line p(u) = c + u e, with e = d / |d| and c the line's point nearest the centre,
+// f(u) = (rho - 1)^2 + z^2 - m^2 is the squared distance to the core circle minus m^2: negative
+// inside. It is evaluated in this form, never as the expanded quartic, so its rounding error
+// is about one ulp of the tube's size whatever m is.
+real csg_torus_f(vec3 c, vec3 e, real m, real u) {
+    vec3 p = c + u * e;
+    real s = sqrt(p.x * p.x + p.y * p.y) - 1.0;
+    return s * s + p.z * p.z - m * m;
+}
+
+// f'(u) / 2. With v = u - us the offset from the line's point nearest the z axis, rho(u) is the
+// hyperbola rho^2 = rho_min^2 + alpha v^2, so rho' = alpha v / rho, both taken from the hyperbola
+// (not from p's rounded x, y) so that near the axis the slope keeps its size. Where the line
+// crosses the axis itself (rho_min = 0) rho has a kink at v = 0 and `side` picks the one-sided
+// slope; elsewhere side is 0.
+real csg_torus_df(vec3 c, vec3 e, real alpha, real rmin, real u, real v, real side) {
+    vec3 p = c + u * e;
+    real rho = sqrt(rmin * rmin + alpha * v * v);
+    real drho = rho > 0.0 ? alpha * v / rho : side * sqrt(alpha);
+    return (rho - 1.0) * drho + p.z * e.z;
+}
+
+// The sign change of f (what = 0) or f' (what = 1) in [a, b], whose ends have opposite signs
+// (f: inside-ness f < 0; f': the sign): regula falsi, Illinois-weighted, with a bisection every
+// third step so that the bracket always shrinks, down to a few ulps of the parameter.
+real csg_torus_solve(vec3 c, vec3 e, real m, real alpha, real rmin, real us, uint what, real a, real b, real ga, real gb) {
+    int kept = 0;  // which end survived the last step: -1 a, 1 b
+    for (int i = 0; i < 200; i++) {
+        if (b - a <= 4.0 * CSG_REAL_EPSILON * max(1.0, max(abs(a), abs(b)))) break;
+        real x = 0.5 * (a + b);
+        if (i % 3 != 2 && gb != ga) {
+            real xs = (a * gb - b * ga) / (gb - ga);
+            if (xs > a && xs < b) x = xs;
+        }
+        if (!(x > a && x < b)) break;
+        real gx = what == 0u ? csg_torus_f(c, e, m, x)
+                             : csg_torus_df(c, e, alpha, rmin, x, x - us, 0.0);
+        if (what == 1u && gx == 0.0) return x;
+        if ((gx < 0.0) == (ga < 0.0)) {
+            a = x;
+            ga = gx;
+            if (kept == -1) gb = 0.5 * gb;
+            kept = -1;
+        } else {
+            b = x;
+            gb = gx;
+            if (kept == 1) ga = 0.5 * ga;
+            kept = 1;
+        }
+    }
+    return 0.5 * (a + b);
+}
+
+// The line is cut into at most three pieces where f is convex, concave, convex (f'' = 2 -
+// 2 kappa / rho^3 is negative only where rho^3 < kappa = rho_min^2 alpha, a stretch |v| < w around
+// the point nearest the axis), each piece at its extremum (f' is monotone there), and the at
+// most six monotone stretches are searched in order for sign changes of f. Every root depends
+// only on the line, never on tmin, so re-shooting from a returned t finds the same t again and
+// `> tmin` skips it.
+CsgHit csg_intersect_torus(vec3 o, vec3 d, real m, real tmin, uint leaf) {
+    real dd = dot(d, d);
+    if (dd == 0.0) return csg_miss();
+    real len = sqrt(dd);
+    vec3 e = d / len;
+    real tc = -dot(o, d) / dd;
+    vec3 c = o + tc * d;
+    // A sphere strictly around the torus, so f > 0 at both ends of the searched stretch.
+    real rb = 1.0 + 1.25 * m;
+    real cc = dot(c, c);
+    if (cc >= rb * rb) return csg_miss();
+    real hi = sqrt(rb * rb - cc);
+    real lo = -hi;
+    if (tc + hi / len <= tmin) return csg_miss();
+
+    real alpha = e.x * e.x + e.y * e.y;
+    real us = 0.0;
+    real w = 0.0;
+    real rmin = sqrt(c.x * c.x + c.y * c.y);
+    bool split = false;
+    if (alpha > 0.0) {
+        us = -(c.x * e.x + c.y * e.y) / alpha;
+        // The distance from the axis by the cross product: c + us e cancels when us is large.
+        rmin = abs(c.x * e.y - c.y * e.x) / sqrt(alpha);
+        // rho_min < alpha is kappa^(2/3) > rho_min^2: a concave stretch (or, at 0, a kink).
+        if (rmin < alpha) {
+            split = true;
+            real k = rmin * rmin * alpha;
+            real k23 = k > 0.0 ? pow(k, 2.0 / 3.0) : 0.0;
+            w = sqrt(max((k23 - rmin * rmin) / alpha, 0.0));
+        }
+    }
+    real pa_u[3];
+    real pb_u[3];
+    real pa_v[3];
+    real pb_v[3];
+    real pa_s[3];
+    real pb_s[3];
+    int pieces = 0;
+    if (!split) {
+        pa_u[0] = lo; pa_v[0] = lo - us; pa_s[0] = 0.0;
+        pb_u[0] = hi; pb_v[0] = hi - us; pb_s[0] = 0.0;
+        pieces = 1;
+    } else {
+        // The split points carry their exact offsets +-w and, for a kink (w = 0), the side each
+        // piece approaches it from.
+        real cut_u[4];
+        real cut_v[4];
+        real cut_s[4];
+        cut_u[0] = lo; cut_v[0] = lo - us; cut_s[0] = 0.0;
+        cut_u[1] = us - w; cut_v[1] = -w; cut_s[1] = -1.0;
+        cut_u[2] = us + w; cut_v[2] = w; cut_s[2] = 1.0;
+        cut_u[3] = hi; cut_v[3] = hi - us; cut_s[3] = 0.0;
+        for (int k = 0; k < 3; k++) {
+            real ua = cut_u[k];
+            real va = cut_v[k];
+            real sa = cut_s[k];
+            real ub = cut_u[k + 1];
+            real vb = cut_v[k + 1];
+            real sb = cut_s[k + 1];
+            if (ua < lo) { ua = lo; va = lo - us; sa = 0.0; }
+            if (ub > hi) { ub = hi; vb = hi - us; sb = 0.0; }
+            if (!(ub > ua)) continue;
+            pa_u[pieces] = ua; pa_v[pieces] = va; pa_s[pieces] = sa;
+            pb_u[pieces] = ub; pb_v[pieces] = vb; pb_s[pieces] = sb;
+            pieces += 1;
+        }
+    }
+    real fa = csg_torus_f(c, e, m, lo);
+    for (int k = 0; k < 3; k++) {
+        if (k >= pieces) break;
+        real a = pa_u[k];
+        real b = pb_u[k];
+        // The piece's monotone stretches: [a, x], [x, b] when f' changes sign at x, else [a, b].
+        real x = b;
+        if (tc + b / len > tmin) {
+            real da = csg_torus_df(c, e, alpha, rmin, a, pa_v[k], pa_s[k]);
+            real db = csg_torus_df(c, e, alpha, rmin, b, pb_v[k], pb_s[k]);
+            if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))
+                x = csg_torus_solve(c, e, m, alpha, rmin, us, 1u, a, b, da, db);
+        }
+        for (int j = 0; j < 2; j++) {
+            real sa = j == 0 ? a : x;
+            real sb = j == 0 ? x : b;
+            if (!(sb > sa)) continue;
+            real fb = csg_torus_f(c, e, m, sb);
+            if ((fa < 0.0) != (fb < 0.0) && tc + sb / len > tmin) {
+                real u = csg_torus_solve(c, e, m, alpha, rmin, us, 0u, sa, sb, fa, fb);
+                real t = tc + u / len;
+                if (t > tmin) {
+                    vec3 p = c + u * e;
+                    real rho = sqrt(p.x * p.x + p.y * p.y);
+                    // From the nearest point of the core circle out to p: the outward normal.
+                    vec3 n = rho > 0.0 ? vec3(p.x * (rho - 1.0) / rho, p.y * (rho - 1.0) / rho, p.z) : vec3(0.0, 0.0, p.z);
+                    uint enter = fb < 0.0 ? 1u : 0u;
+                    if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0) n = enter == 1u ? -e : e;
+                    return csg_hit(t, n, leaf, enter);
+                }
+            }
+            fa = fb;
+        }
+    }
+    return csg_miss();
+}
+
 #define CSG_BVH_STACK 64
 
 // Closest triangle crossing after tmin in a closed mesh, through the mesh's own BVH.
@@ -269,6 +434,7 @@ CsgHit csg_intersect_primitive(CSG_CTX_PARAM uint index, vec3 wo, vec3 wd, real 
     else if (kind == CSG_PRIM_SPHERE) h = csg_intersect_sphere(o, d, tmin, index);
     else if (kind == CSG_PRIM_CONE) h = csg_intersect_cone(o, d, real(p.params.x), real(p.params.y), tmin, index);
     else if (kind == CSG_PRIM_CONVEX) h = csg_intersect_convex(CSG_CTX_ARG o, d, p.shape.x, p.shape.y, tmin, index);
+    else if (kind == CSG_PRIM_TORUS) h = csg_intersect_torus(o, d, real(p.params.x), tmin, index);
     else h = csg_intersect_mesh(CSG_CTX_ARG o, d, p.shape.x, tmin, index);
     // Normals map out by the transposed inverse, whose columns are the rows of world_to_local.
     if (h.leaf != CSG_NONE) h.n = h.n.x * r0 + h.n.y * r1 + h.n.z * r2;

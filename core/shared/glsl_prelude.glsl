@@ -4,6 +4,7 @@
 // csg_actions.glsl.h, csg_table.glsl.h, csg_primitives.glsl.h, csg_traversal.glsl.h,
 // csg_objects.glsl.h, then its own main().
 #define real float
+#define CSG_REAL_EPSILON 1.1920929e-7  // float's machine epsilon: stops the torus root refinement
 #define CSG_INOUT(T) inout T
 #define CSG_CTX_PARAM
 #define CSG_CTX_ARG

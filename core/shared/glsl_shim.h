@@ -11,6 +11,7 @@ namespace csgray::kernel {
 
 using uint = std::uint32_t;
 using real = double;
+#define CSG_REAL_EPSILON 2.220446049250313e-16  // double's machine epsilon: stops the torus root refinement
 
 struct vec3 {
     real x = 0, y = 0, z = 0;
@@ -39,6 +40,7 @@ inline vec3 min(vec3 a, vec3 b) { return {min(a.x, b.x), min(a.y, b.y), min(a.z,
 inline vec3 max(vec3 a, vec3 b) { return {max(a.x, b.x), max(a.y, b.y), max(a.z, b.z)}; }
 inline real abs(real a) { return std::fabs(a); }
 inline real sqrt(real a) { return std::sqrt(a); }
+inline real pow(real a, real b) { return std::pow(a, b); }
 
 struct vec4 {
     float x = 0, y = 0, z = 0, w = 0;

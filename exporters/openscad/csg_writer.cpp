@@ -89,6 +89,14 @@ void append_primitive(std::string& out, const Tree& tree, const Primitive& p, co
             append_polyhedron(out, soup.points, soup.faces);
             break;
         }
+        case PrimitiveKind::Torus:
+            // OpenSCAD has no torus: the same solid is a circle of radius `minor` around (1, 0)
+            // in the xz half-plane swept about z, written as OpenSCAD itself exports it.
+            out += "rotate_extrude(angle = 360, convexity = 2, ", append_fragments(out, options.fragments);
+            out.resize(out.size() - 2);
+            out += ") multmatrix([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) circle(";
+            append_fragments(out, options.fragments), out += "r = ", append_number(out, p.torus_minor), out += ");";
+            break;
         case PrimitiveKind::Mesh: {
             const TriangleMesh& m = tree.meshes[p.shape];
             std::vector<std::vector<uint32_t>> faces;
@@ -98,6 +106,12 @@ void append_primitive(std::string& out, const Tree& tree, const Primitive& p, co
             break;
         }
     }
+}
+
+// One line only: a newline in the name would end the comment and leak text into the model.
+void append_name_comment(std::string& out, const std::string& name) {
+    out += " // ";
+    for (char c : name) out += (c == '\n' || c == '\r') ? ' ' : c;
 }
 
 }  // namespace
@@ -128,7 +142,10 @@ Status write_csg_text(const Tree& tree, std::string& out, const CsgWriteOptions&
             const TreeNode& n = tree.nodes[node];
             indent(out, depth);
             if (n.kind == NodeKind::Leaf) {
-                append_primitive(out, tree, tree.primitives[n.primitive], options);
+                const Primitive& p = tree.primitives[n.primitive];
+                append_primitive(out, tree, p, options);
+                // A FreeCAD object's name (or any named provenance) survives as a comment.
+                if (!p.where.object.empty()) append_name_comment(out, p.where.object);
             } else {
                 out += to_string(n.kind), out += "() {";
             }

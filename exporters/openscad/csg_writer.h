@@ -1,6 +1,8 @@
 // csgray::Tree -> OpenSCAD .csg text (also valid .scad) that OpenSCAD 2021.01 and csgray's own
-// reader accept: one `multmatrix(...) cube/sphere/cylinder/polyhedron` per primitive, colours
-// kept, numbers in shortest round-trip form, so reading the text back gives the same doubles.
+// reader accept: one `multmatrix(...) cube/sphere/cylinder/polyhedron` per primitive (a torus,
+// which OpenSCAD lacks, as `rotate_extrude` of a circle), colours kept, a leaf's provenance
+// object name (a FreeCAD object's) as a `// name` comment after it, numbers in shortest
+// round-trip form, so reading the text back gives the same doubles.
 #pragma once
 #include <string>
 

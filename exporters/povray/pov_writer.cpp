@@ -73,6 +73,11 @@ void append_primitive(std::string& out, const Primitive& p) {
             break;
         case PrimitiveKind::ConvexPolyhedron: out += "object { csgray_polyhedron_" + std::to_string(p.shape); break;
         case PrimitiveKind::Mesh: out += "object { csgray_mesh_" + std::to_string(p.shape); break;
+        case PrimitiveKind::Torus:
+            // POV-Ray's torus circles its local y axis, csgray's the local z axis: turned before
+            // the placement. sturm: POV-Ray's more careful quartic solver, for thin and horn tori.
+            out += "torus { 1, ", append_number(out, p.torus_minor), out += " sturm rotate <90, 0, 0>";
+            break;
     }
     append_modifiers(out, p);
     out += " }";

@@ -24,6 +24,7 @@ const char* kind_name(uint32_t kind) {
         case CSG_PRIM_SPHERE: return "sphere";
         case CSG_PRIM_CONE: return "cylinder";
         case CSG_PRIM_CONVEX: return "polyhedron";
+        case CSG_PRIM_TORUS: return "torus";
         default: return "mesh";
     }
 }

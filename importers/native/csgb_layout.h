@@ -9,7 +9,8 @@
 namespace csgray::native {
 
 inline constexpr unsigned char kCsgbMagic[8] = {0x89, 'C', 'S', 'G', 'B', '\r', '\n', 0x1a};
-inline constexpr uint32_t kCsgbVersion = 1;
+inline constexpr uint32_t kCsgbVersion = 2;        // what the writer writes: 2 added the torus
+inline constexpr uint32_t kCsgbOldestVersion = 1;  // still read: version 1 lacks the torus field
 inline constexpr uint64_t kCsgbHeaderBytes = 112;
 inline constexpr uint32_t kCsgbNone = 0xffffffffu;     // "no index": empty model, no shape, empty string
 inline constexpr uint64_t kCsgbMaxCount = 0xfffffffeu;  // indices are u32 and kCsgbNone is reserved
@@ -22,15 +23,16 @@ enum Section : int {
     kNodes, kChildren, kPrimitives, kPolyhedra, kPlanes, kPolyVertices, kMeshes, kMeshVertices, kTriangles,
     kStrings, kStringBytes, kSectionCount
 };
-inline constexpr std::array<uint64_t, kSectionCount> kRecordBytes = {12, 4, 160, 16, 32, 24, 16, 24, 12, 8, 1};
+inline constexpr std::array<uint64_t, kSectionCount> kRecordBytes = {12, 4, 168, 16, 32, 24, 16, 24, 12, 8, 1};
+inline constexpr uint64_t kPrimitiveBytesV1 = 160;  // version 1's primitive record: no torus_minor
 inline constexpr std::array<std::string_view, kSectionCount> kSectionNames = {
     "nodes", "children", "primitives", "polyhedra", "planes", "polyhedron vertices", "meshes", "mesh vertices",
     "triangles", "strings", "string bytes"};
 
-// Primitive record field offsets (160 bytes).
+// Primitive record field offsets (168 bytes; version 1 ends at 160).
 inline constexpr size_t kPrimKind = 0, kPrimShape = 4, kPrimInputIndex = 8, kPrimHasColor = 12, kPrimTransform = 16,
                         kPrimConeR0 = 112, kPrimConeR1 = 120, kPrimColor = 128, kPrimFile = 144, kPrimObject = 148,
-                        kPrimLine = 152, kPrimColumn = 156;
+                        kPrimLine = 152, kPrimColumn = 156, kPrimTorusMinor = 160;
 
 struct CsgbSections {
     std::array<uint64_t, kSectionCount> count{};
@@ -41,14 +43,18 @@ struct CsgbSections {
 
 constexpr uint64_t align8(uint64_t x) { return (x + 7) & ~uint64_t(7); }
 
+constexpr uint64_t record_bytes(int section, uint32_t version) {
+    return section == kPrimitives && version == 1 ? kPrimitiveBytesV1 : kRecordBytes[size_t(section)];
+}
+
 // Counts must be <= kCsgbMaxCount (string bytes <= 2^32 - 1), so no sum below can overflow.
-inline CsgbSections csgb_sections(const std::array<uint64_t, kSectionCount>& count) {
+inline CsgbSections csgb_sections(const std::array<uint64_t, kSectionCount>& count, uint32_t version = kCsgbVersion) {
     CsgbSections s;
     s.count = count;
     uint64_t at = kCsgbHeaderBytes;
     for (int i = 0; i < kSectionCount; ++i) {
         s.offset[i] = at;
-        s.end[i] = at + count[i] * kRecordBytes[i];
+        s.end[i] = at + count[i] * record_bytes(i, version);
         at = align8(s.end[i]);
     }
     s.file_bytes = at;

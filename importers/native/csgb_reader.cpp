@@ -1,6 +1,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "importers/native/csgb.h"
 #include "importers/native/csgb_layout.h"
 #include "importers/native/file_bytes.h"
@@ -23,6 +24,7 @@ private:
     uint64_t size_;
     const std::string& name_;
     CsgbSections sec_;
+    uint32_t version_ = kCsgbVersion;  // from the header: record sizes depend on it
     std::vector<std::string> strings_;
 
     Status fail(uint64_t offset, const std::string& message) const {
@@ -31,7 +33,7 @@ private:
     uint32_t u32(uint64_t offset) const { return load_le<uint32_t>(base_ + offset); }
     double f64(uint64_t offset) const { return load_le<double>(base_ + offset); }
     Vec3 vec3(uint64_t offset) const { return {f64(offset), f64(offset + 8), f64(offset + 16)}; }
-    uint64_t record(Section s, uint64_t i) const { return sec_.offset[s] + i * kRecordBytes[s]; }
+    uint64_t record(Section s, uint64_t i) const { return sec_.offset[s] + i * record_bytes(s, version_); }
 
     Status header();
     Status nodes(Tree& out);
@@ -45,9 +47,10 @@ Status Decoder::header() {
     if (size_ < 8 || std::memcmp(base_, kCsgbMagic, 8) != 0)
         return fail(0, "not a csgray binary scene (.csgb): the first 8 bytes are not the magic 89 43 53 47 42 0d 0a 1a");
     if (size_ < kOffVersion + 4) return fail(size_, "truncated inside the header (" + std::to_string(size_) + " bytes)");
-    if (uint32_t v = u32(kOffVersion); v != kCsgbVersion)
-        return fail(kOffVersion, "unsupported .csgb version " + std::to_string(v) + "; this csgray reads version " +
-                                     std::to_string(kCsgbVersion));
+    version_ = u32(kOffVersion);
+    if (version_ < kCsgbOldestVersion || version_ > kCsgbVersion)
+        return fail(kOffVersion, "unsupported .csgb version " + std::to_string(version_) + "; this csgray reads versions " +
+                                     std::to_string(kCsgbOldestVersion) + " to " + std::to_string(kCsgbVersion));
     if (size_ < kCsgbHeaderBytes)
         return fail(size_, "truncated inside the header: " + std::to_string(size_) + " bytes of " + std::to_string(kCsgbHeaderBytes));
     if (uint32_t h = u32(kOffHeaderBytes); h != kCsgbHeaderBytes)
@@ -63,7 +66,7 @@ Status Decoder::header() {
     }
     // Counts are bounded, so the layout is computed without overflow and compared with the real
     // size before a single array is allocated.
-    sec_ = csgb_sections(count);
+    sec_ = csgb_sections(count, version_);
     if (sec_.file_bytes != size_) {
         for (int s = 0; s < kSectionCount; ++s)
             if (sec_.end[s] > size_)
@@ -150,6 +153,9 @@ Status Decoder::primitives(Tree& out) {
             for (int k = 0; k < 4; ++k) p.transform.m[row][k] = load_le<double>(r + kPrimTransform + 8 * (4 * row + k));
         p.cone_r0 = load_le<double>(r + kPrimConeR0);
         p.cone_r1 = load_le<double>(r + kPrimConeR1);
+        if (version_ >= 2) p.torus_minor = load_le<double>(r + kPrimTorusMinor);
+        else if (p.kind == PrimitiveKind::Torus)
+            return fail(at + kPrimKind, "primitive " + std::to_string(i) + " is a torus, which version 1 files cannot hold");
         p.color = {load_le<float>(r + kPrimColor), load_le<float>(r + kPrimColor + 4), load_le<float>(r + kPrimColor + 8),
                    load_le<float>(r + kPrimColor + 12)};
         for (size_t field : {kPrimFile, kPrimObject}) {
@@ -249,6 +255,9 @@ Status Decoder::locate(const Tree& tree, const TreeIssue& issue) const {
 Status Decoder::run(Tree& out) {
     out = Tree{};
     if (Status st = header(); !st.ok) return st;
+    // The header's counts, against the configured limits, before any array is allocated.
+    if (Status st = check_nodes(sec_.count[kNodes], {name_}); !st.ok) return st;
+    if (Status st = check_mesh_triangles(sec_.count[kTriangles], {name_}); !st.ok) return st;
     out.root = u32(kOffRoot);
     if (Status st = nodes(out); !st.ok) return st;
     if (Status st = strings(); !st.ok) return st;

@@ -100,6 +100,7 @@ Status encode_csgb(const Tree& tree, const std::string& display_name, std::strin
             for (int k = 0; k < 4; ++k) store_le<double>(p + kPrimTransform + 8 * (4 * r + k), prim.transform.m[r][k]);
         store_le<double>(p + kPrimConeR0, prim.cone_r0);
         store_le<double>(p + kPrimConeR1, prim.cone_r1);
+        store_le<double>(p + kPrimTorusMinor, prim.torus_minor);
         const float rgba[4] = {prim.color.r, prim.color.g, prim.color.b, prim.color.a};
         for (int k = 0; k < 4; ++k) store_le<float>(p + kPrimColor + 4 * k, rgba[k]);
         store_le<uint32_t>(p + kPrimFile, where[i].first);

@@ -1,18 +1,15 @@
 #include "importers/native/file_bytes.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 
-namespace csgray::native {
+#include "core/limits.h"
 
-FileBytes::~FileBytes() {
-    if (map_) ::munmap(map_, size_);
-}
+namespace csgray::native {
 
 Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& out) {
     const SourceLocation where{path, 0, 0, {}};
@@ -28,25 +25,37 @@ Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& o
         ::close(fd);
         return Status::error(where, "not a regular file");
     }
+    if (Status lim = check_file_bytes(uint64_t(st.st_size), where); !lim.ok) {
+        ::close(fd);
+        return lim;
+    }
     if (uint64_t(st.st_size) > max_bytes) {
         ::close(fd);
         return Status::error(where, "file is " + std::to_string(st.st_size) + " bytes, more than the limit of " + std::to_string(max_bytes));
     }
-    if (st.st_size == 0) {
-        ::close(fd);
-        return Status::success();
+    // Exactly the size fstat gave, then one byte more to see whether the file grew: a file that
+    // shrinks or grows while read (being rewritten) is reported as such; any other change is
+    // caught by the decoders, which validate every byte.
+    std::string bytes(size_t(st.st_size), '\0');
+    size_t got = 0;
+    while (got < bytes.size()) {
+        // pread: plain reads from the descriptor, no mapping that truncation could invalidate.
+        ssize_t r = ::pread(fd, bytes.data() + got, bytes.size() - got, off_t(got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) {
+            int err = errno;
+            ::close(fd);
+            if (r == 0) return Status::error(where, "the file shrank while it was read (" + std::to_string(got) + " of " +
+                                                        std::to_string(bytes.size()) + " bytes); is it being written?");
+            return Status::error(where, std::string("cannot read: ") + std::strerror(err));
+        }
+        got += size_t(r);
     }
-    // Read-only and private. The readers copy every byte into the tree once, so nothing they
-    // validated can change under them; a file truncated by another process while mapped would
-    // raise SIGBUS, which csgray's own writers never cause (they rename a new file into place).
-    void* map = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-    int err = errno;
+    char extra = 0;
+    ssize_t more = ::pread(fd, &extra, 1, off_t(got));
     ::close(fd);
-    if (map == MAP_FAILED) return Status::error(where, std::string("cannot read: ") + std::strerror(err));
-    if (out.map_) ::munmap(out.map_, out.size_);
-    out.map_ = map;
-    out.data_ = static_cast<const char*>(map);
-    out.size_ = size_t(st.st_size);
+    if (more > 0) return Status::error(where, "the file grew while it was read (past " + std::to_string(got) + " bytes); is it being written?");
+    out.bytes_ = std::move(bytes);
     return Status::success();
 }
 

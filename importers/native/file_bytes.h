@@ -1,6 +1,8 @@
 // A whole file in memory: the native readers decode from bytes, and a size known up front is
-// what lets them check counts before allocating. Regular files are mapped rather than copied
-// (the page cache is the buffer: no copy, no fresh pages to fault in).
+// what lets them check counts before allocating. The bytes are copied out of the file, not
+// mapped: a mapped file that another program truncates while we decode (an editor or `cp`
+// rewriting it in place as the viewer reloads) raises SIGBUS on the next byte touched, a crash
+// no check can prevent; a copy is one memcpy from the page cache.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -15,15 +17,13 @@ public:
     FileBytes() = default;
     FileBytes(const FileBytes&) = delete;
     FileBytes& operator=(const FileBytes&) = delete;
-    ~FileBytes();
+    ~FileBytes() = default;
 
-    std::string_view view() const { return {data_, size_}; }
+    std::string_view view() const { return bytes_; }
 
 private:
     friend Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& out);
-    const char* data_ = "";
-    size_t size_ = 0;
-    void* map_ = nullptr;  // munmap'ed on destruction
+    std::string bytes_;
 };
 
 // A missing, unreadable or over-limit file gives a Status naming `path`.

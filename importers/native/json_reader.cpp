@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/limits.h"
 #include "importers/native/file_bytes.h"
 #include "importers/native/json_position.h"
 #include "importers/native/scene_json.h"
@@ -131,7 +132,7 @@ bool Decoder::node(const json& v, const Path& p, TreeNode& out) {
 
 bool Decoder::primitive(const json& v, const Path& p, uint32_t position, Primitive& out) {
     if (!v.is_object()) return fail(p, "a primitive is an object");
-    if (!only_keys(v, p, {"kind", "transform", "r0", "r1", "shape", "color", "has_color", "input_index", "where"})) return false;
+    if (!only_keys(v, p, {"kind", "transform", "r0", "r1", "minor", "shape", "color", "has_color", "input_index", "where"})) return false;
     const json* kind = member(v, p, "kind", true);
     if (!kind) return false;
     std::string k;
@@ -141,7 +142,8 @@ bool Decoder::primitive(const json& v, const Path& p, uint32_t position, Primiti
     else if (k == "cone") out.kind = PrimitiveKind::Cone;
     else if (k == "polyhedron") out.kind = PrimitiveKind::ConvexPolyhedron;
     else if (k == "mesh") out.kind = PrimitiveKind::Mesh;
-    else return fail(p / "kind", "unknown primitive kind \"" + k + "\" (box, sphere, cone, polyhedron, mesh)");
+    else if (k == "torus") out.kind = PrimitiveKind::Torus;
+    else return fail(p / "kind", "unknown primitive kind \"" + k + "\" (box, sphere, cone, polyhedron, mesh, torus)");
 
     if (const json* t = member(v, p, "transform", false)) {
         const Path tp = p / "transform";
@@ -156,6 +158,7 @@ bool Decoder::primitive(const json& v, const Path& p, uint32_t position, Primiti
     }
     if (const json* r0 = member(v, p, "r0", false); r0 && !number(*r0, p / "r0", out.cone_r0)) return false;
     if (const json* r1 = member(v, p, "r1", false); r1 && !number(*r1, p / "r1", out.cone_r1)) return false;
+    if (const json* m = member(v, p, "minor", false); m && !number(*m, p / "minor", out.torus_minor)) return false;
     if (const json* s = member(v, p, "shape", false); s && !index(*s, p / "shape", out.shape)) return false;
     const json* color = member(v, p, "color", false);
     if (color) {
@@ -303,7 +306,20 @@ Status decode_json(std::string_view text, const std::string& display_name, Tree&
         if (size_t cut = what.find(": syntax error"); cut != std::string::npos) what = what.substr(cut + 2);
         else if (size_t colon = what.rfind("]: "); colon != std::string::npos) what = what.substr(colon + 3);
         return located(text, display_name, std::min(at, text.size()), "invalid JSON: " + what);
+    } catch (const json::exception& e) {
+        // A number beyond double's range (1e999) is out_of_range, not parse_error, and carries no
+        // offset: located at the number it quotes (found by fuzz/json_reader_fuzz; it escaped
+        // as an exception before).
+        std::string what = e.what();
+        size_t at = 0;
+        if (size_t q = what.find('\''), q2 = what.rfind('\''); q != std::string::npos && q2 > q)
+            if (size_t pos = text.find(what.substr(q + 1, q2 - q - 1)); pos != std::string_view::npos) at = pos;
+        if (size_t cut = what.find("] "); cut != std::string::npos) what = what.substr(cut + 2);
+        return located(text, display_name, at, "invalid JSON: " + what);
     }
+    // The configured node limit, before the tree is built from the document.
+    if (auto it = doc.find("nodes"); it != doc.end() && it->is_array())
+        if (Status lim = check_nodes(it->size(), {display_name}); !lim.ok) return lim;
     std::optional<Problem> problem;
     Decoder decoder(problem);
     if (!decoder.run(doc, out) || problem) {

@@ -65,6 +65,7 @@ const char* kind_name(PrimitiveKind k) {
         case PrimitiveKind::Cone: return "cone";
         case PrimitiveKind::ConvexPolyhedron: return "polyhedron";
         case PrimitiveKind::Mesh: return "mesh";
+        case PrimitiveKind::Torus: return "torus";
     }
     return "?";
 }
@@ -90,6 +91,8 @@ void put_primitive(std::string& out, const Primitive& p) {
         out += ", \"r0\": ", put_double(out, p.cone_r0);
         out += ", \"r1\": ", put_double(out, p.cone_r1);
     }
+    if (p.kind == PrimitiveKind::Torus || p.torus_minor != Primitive{}.torus_minor)
+        out += ", \"minor\": ", put_double(out, p.torus_minor);
     if (p.shape != kNoIndex) out += ", \"shape\": ", put_uint(out, p.shape);
     if (p.has_color || !is_default(p.color)) {
         out += ", \"color\": [";

@@ -16,12 +16,16 @@ TreeIssue issue(TreePart part, size_t index, size_t sub, std::string message) {
 std::optional<TreeIssue> check_one_primitive(const Tree& tree, size_t i) {
     const Primitive& p = tree.primitives[i];
     auto bad = [&](std::string m) { return issue(TreePart::Primitive, i, 0, "primitive " + std::to_string(i) + ": " + m); };
-    if (uint32_t(p.kind) > uint32_t(PrimitiveKind::Mesh)) return bad("unknown kind " + std::to_string(uint32_t(p.kind)));
+    if (uint32_t(p.kind) > uint32_t(PrimitiveKind::Torus)) return bad("unknown kind " + std::to_string(uint32_t(p.kind)));
     if (!p.transform.finite()) return bad("transform is not finite");
     if (!finite(p.cone_r0) || !finite(p.cone_r1)) return bad("cone radii are not finite");
     if (p.kind == PrimitiveKind::Cone &&
         !(p.cone_r0 >= 0 && p.cone_r0 <= 1 && p.cone_r1 >= 0 && p.cone_r1 <= 1 && (p.cone_r0 == 1 || p.cone_r1 == 1)))
         return bad("cone radii must lie in [0, 1] with at least one equal to 1");
+    if (!finite(p.torus_minor)) return bad("torus tube radius is not finite");
+    // Above 1 the tube would pass through the axis and the solid would overlap itself.
+    if (p.kind == PrimitiveKind::Torus && !(p.torus_minor > 0 && p.torus_minor <= 1))
+        return bad("torus tube radius must lie in (0, 1]");
     if (p.kind == PrimitiveKind::ConvexPolyhedron) {
         if (p.shape >= tree.polyhedra.size())
             return bad("polyhedron " + std::to_string(p.shape) + " does not exist (there are " +

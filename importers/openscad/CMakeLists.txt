@@ -10,5 +10,6 @@ add_library(csgray_openscad STATIC
   polyhedron.cpp
   scad_runner.cpp
   stl_reader.cpp
+  torus_pattern.cpp
 )
 target_link_libraries(csgray_openscad PUBLIC csgray_core)

@@ -5,8 +5,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/limits.h"
 #include "importers/openscad/csg_nodes.h"
 #include "importers/openscad/csg_parser.h"
+#include "importers/openscad/torus_pattern.h"
 
 namespace csgray::openscad {
 
@@ -132,8 +134,15 @@ private:
     bool external_ = false;
     Statement external_statement_;
     uint32_t external_input_index_ = 0;
+    // A rotate_extrude being skipped that may be a torus (torus_pattern.h): its body is kept
+    // until its close decides.
+    bool torus_candidate_ = false;
+    Statement torus_statement_;
+    std::vector<NestedStatement> torus_body_;
+    uint32_t torus_input_index_ = 0;
 
     Status finish_external(size_t end);
+    Status finish_torus_candidate(size_t end);
 
     void skip_subtree(const Statement& s, bool primitive) {
         skip_depth_ = 1;
@@ -166,12 +175,17 @@ Status Builder::open(const Statement& s) {
     // it may contain no primitive at all (linear_extrude() { square(); }).
     if (is_primitive(s.name) || (evaluate_ && !is_operation(s.name))) ++next_input_index_;
     ++depth_;
+    // Statements bound the nodes built (one each at most); both checked before building.
+    if (Status lim = check_nodes(uint64_t(ordinal) + 1, diag_.at(s)); !lim.ok) return lim;
+    if (Status lim = check_depth(depth_, diag_.at(s)); !lim.ok) return lim;
     if (mode_ == Mode::Before && ordinal == root_) {
         mode_ = Mode::Model;
         root_depth_ = depth_ - 1;
     }
     if (mode_ != Mode::Model) return Status::success();
     if (skip_depth_ > 0) {
+        if (torus_candidate_ && torus_body_.size() <= kTorusPatternMaxStatements)
+            torus_body_.push_back({skip_depth_, s});  // depth 1 = a direct child
         if (++skip_depth_ == 2 && skipping_primitive_ && !warned_children_) {
             // OpenSCAD's primitives never instantiate their children.
             diag_.warn(diag_.at(skipped_line_, skipped_col_),
@@ -189,6 +203,16 @@ Status Builder::open(const Statement& s) {
         return Status::success();
     }
     if (is_primitive(s.name)) return primitive(s, input_index);
+    if (s.name == "rotate_extrude" && !faceted_) {
+        // Faceted, openscad's own facets are wanted, so only the smooth fidelity looks for tori.
+        if (!evaluate_) ++next_input_index_;  // an id of its own either way
+        skip_subtree(s, false);
+        torus_candidate_ = true;
+        torus_statement_ = s;
+        torus_body_.clear();
+        torus_input_index_ = input_index;
+        return Status::success();
+    }
     if (evaluate_ && !is_operation(s.name)) {
         skip_subtree(s, false);  // its body is OpenSCAD's to evaluate, not ours to read
         external_ = true;
@@ -205,6 +229,9 @@ Status Builder::close(size_t end) {
     if (skip_depth_ > 0) {
         if (--skip_depth_ == 0 && external_) {
             Status st = finish_external(end);
+            if (!st.ok) return st;
+        } else if (skip_depth_ == 0 && torus_candidate_) {
+            Status st = finish_torus_candidate(end);
             if (!st.ok) return st;
         }
     } else {
@@ -328,6 +355,40 @@ Status Builder::finish_external(size_t end) {
         result.empty = false;
         result.node = tree_.add_leaf(std::move(p));
     }
+    parent.children.push_back(result);
+    return Status::success();
+}
+
+Status Builder::finish_torus_candidate(size_t end) {
+    torus_candidate_ = false;
+    const Statement& s = torus_statement_;
+    std::optional<TorusShape> torus = match_torus(s, torus_body_, diag_.file);
+    if (!torus) {
+        if (!evaluate_)
+            return Status::error(diag_.at(s), "'rotate_extrude' is supported only as a torus (one circle, off the "
+                                              "axis by at least its radius, swept a full turn) unless openscad "
+                                              "evaluates it");
+        external_statement_ = s;
+        external_input_index_ = torus_input_index_;
+        return finish_external(end);
+    }
+    Frame& parent = frames_.back();
+    Primitive p;
+    p.kind = PrimitiveKind::Torus;
+    p.transform = transforms_[parent.transform] * torus->local;
+    p.torus_minor = torus->minor;
+    Child result;
+    if (!is_invertible(p.transform)) {
+        diag_.warn(diag_.at(s), "the transform of the torus is singular or not finite; it is empty");
+        parent.children.push_back(result);
+        return Status::success();
+    }
+    p.color = parent.color;
+    p.has_color = parent.has_color;
+    p.where = diag_.at(s);
+    p.input_index = torus_input_index_;
+    result.empty = false;
+    result.node = tree_.add_leaf(std::move(p));
     parent.children.push_back(result);
     return Status::success();
 }

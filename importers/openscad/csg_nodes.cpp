@@ -6,6 +6,7 @@
 #include <vector>
 #include <string>
 
+#include "core/limits.h"
 #include "importers/openscad/color_names.h"
 
 namespace csgray::openscad {
@@ -109,8 +110,11 @@ int openscad_fragments(double r, double fn, double fs, double fa) {
     if (fs < kMinimum) fs = kMinimum;
     if (fa < kMinimum) fa = kMinimum;
     if (r < kGridFine || std::isinf(fn) || std::isnan(fn)) return 3;
-    if (fn > 0.0) return static_cast<int>(fn >= 3 ? fn : 3);
-    return static_cast<int>(std::ceil(std::fmax(std::fmin(360.0 / fa, r * 2 * M_PI / fs), 5)));
+    // Clamped before the cast (a double beyond int's range is undefined behaviour); any count
+    // this large is refused by the triangle limit anyway.
+    constexpr double kMaxFragments = 1 << 30;
+    if (fn > 0.0) return static_cast<int>(std::fmin(fn >= 3 ? fn : 3, kMaxFragments));
+    return static_cast<int>(std::fmin(std::ceil(std::fmax(std::fmin(360.0 / fa, r * 2 * M_PI / fs), 5)), kMaxFragments));
 }
 
 namespace {
@@ -157,6 +161,8 @@ Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool
         Resolution res = read_resolution(a);
         const int fragments = openscad_fragments(r, res.fn, res.fs, res.fa);
         const int rings = (fragments + 1) / 2;
+        // Checked before a single point exists: `sphere($fn=1e6)` alone would be 5e11 quads.
+        if (Status lim = check_mesh_triangles(2 * uint64_t(fragments) * uint64_t(rings), diag.at(s)); !lim.ok) return lim;
         std::vector<Vec3> points;
         PolyhedronFaces faces;
         for (int i = 0; i < rings; ++i) {
@@ -208,6 +214,7 @@ Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bo
         // radius is one apex point.
         Resolution res = read_resolution(a);
         const int fragments = openscad_fragments(rmax, res.fn, res.fs, res.fa);
+        if (Status lim = check_mesh_triangles(4 * uint64_t(fragments), diag.at(s)); !lim.ok) return lim;
         const double z1 = a.flag("center") ? -h / 2 : 0, z2 = a.flag("center") ? h / 2 : h;
         const uint32_t n = uint32_t(fragments);
         std::vector<Vec3> points;

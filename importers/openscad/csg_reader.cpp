@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 
+#include "core/limits.h"
 #include "importers/openscad/csg_builder.h"
 
 namespace csgray::openscad {
@@ -61,6 +62,7 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
         return Status::error({display_name, 0, 0, {}}, "input is " + std::to_string(text.size()) +
                                                            " bytes, more than the limit of " +
                                                            std::to_string(options.max_file_bytes));
+    if (Status lim = check_file_bytes(text.size(), {display_name, 0, 0, {}}); !lim.ok) return lim;
     std::vector<Status> local;
     Diagnostics diag{display_name, &local};
     Status s = build_tree(text, options.max_value_depth, diag, out, &options.evaluate_subtree,
@@ -87,6 +89,8 @@ Status read_csg_file(const std::string& path, Tree& out, std::vector<Status>* wa
     while (true) {
         size_t got = std::fread(buf, 1, sizeof buf, f.get());
         if (got == 0) break;
+        // Checked while reading, so a file growing under us cannot get past the limit either.
+        if (Status lim = check_file_bytes(data.size() + got, where); !lim.ok) return lim;
         if (data.size() + got > options.max_file_bytes)
             return Status::error(where, "file is larger than the limit of " + std::to_string(options.max_file_bytes) + " bytes");
         data.append(buf, got);

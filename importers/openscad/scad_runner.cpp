@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -165,11 +166,16 @@ void relay_messages(const std::string& std_err, const std::string& scad_path, st
 
 std::string tail(const std::string& s, size_t n = 2000) { return s.size() <= n ? s : "..." + s.substr(s.size() - n); }
 
-// Meshes of evaluated subtrees, keyed by the program and the subtree's text: the same hull() in
-// several models, or twice in one, runs openscad once per process.
+// Meshes of evaluated subtrees, keyed by the program, the subtree's text and the identity of
+// every file it reads: the same hull() in several models, or twice in one, runs openscad once
+// per process, and a changed import()ed file (the viewer reloads) is evaluated again.
+struct CachedMesh {
+    TriangleMesh mesh;
+    bool two_d = false;  // openscad made 2D geometry of it (the mesh is empty)
+};
 struct MeshCache {
     std::mutex mutex;
-    std::unordered_map<std::string, TriangleMesh> meshes;
+    std::unordered_map<std::string, CachedMesh> meshes;
     ScadCacheStats stats;
 };
 MeshCache& cache() {
@@ -203,18 +209,138 @@ std::string cache_key(std::string_view source) {
     return key;
 }
 
-// One unsupported subtree: written out as a .csg next to the exported one (so relative
-// import() paths, which openscad writes relative to the .csg, still resolve) and exported as STL.
+// The subtree's text with every `file = "..."` argument (import(), surface()) made absolute, and
+// those files in `files`. The export writes these paths as the program gave them, relative to
+// the main .scad's folder (also for calls inside libraries: openscad rewrites them so), but the
+// subtree is evaluated from a .csg in the scratch folder, where they would not resolve.
+std::string absolute_file_arguments(std::string_view source, const fs::path& scad_dir, std::vector<std::string>& files) {
+    std::string out;
+    out.reserve(source.size());
+    size_t copied = 0;
+    auto ident = [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '$'; };
+    for (size_t at = source.find("file"); at != std::string_view::npos; at = source.find("file", at + 4)) {
+        if ((at > 0 && ident(source[at - 1])) || (at + 4 < source.size() && ident(source[at + 4]))) continue;
+        size_t p = at + 4;
+        while (p < source.size() && (source[p] == ' ' || source[p] == '\t')) ++p;
+        if (p >= source.size() || source[p] != '=') continue;
+        ++p;
+        while (p < source.size() && (source[p] == ' ' || source[p] == '\t')) ++p;
+        if (p >= source.size() || source[p] != '"') continue;
+        const size_t open = p;
+        std::string name;
+        for (++p; p < source.size() && source[p] != '"'; ++p) {
+            if (source[p] == '\\' && p + 1 < source.size()) ++p;
+            name += source[p];
+        }
+        if (p >= source.size()) break;  // unterminated: leave the text to openscad's own error
+        fs::path path(name);
+        const std::string full = path.is_absolute() ? name : (scad_dir / path).lexically_normal().string();
+        files.push_back(full);
+        out.append(source.substr(copied, open - copied));
+        out += '"';
+        for (char c : full) {
+            if (c == '"' || c == '\\') out += '\\';
+            out += c;
+        }
+        out += '"';
+        copied = p + 1;
+        at = p;
+    }
+    out.append(source.substr(copied));
+    return out;
+}
+
+// What the cache must notice of a file the subtree reads: its size, modification time and a
+// hash of its bytes (openscad's own `timestamp` argument has whole seconds only, so a file
+// rewritten within the same second, or with its time restored, would look unchanged).
+std::string file_identity(const std::string& path) {
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (ec) return "missing";
+    const auto mtime = fs::last_write_time(path, ec).time_since_epoch().count();
+    const std::string bytes = read_text(path);
+    return std::to_string(size) + ":" + std::to_string(mtime) + ":" +
+           std::to_string(std::hash<std::string_view>{}(bytes));
+}
+
+// Lines of the .scad file (1-based) where `name(` is called, outside comments and strings.
+std::vector<int> scad_lines_calling(const std::string& scad_path, const std::string& name) {
+    std::vector<int> lines;
+    const std::string text = read_text(scad_path);
+    int line = 1;
+    auto ident = [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '$'; };
+    for (size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        if (c == '\n') {
+            ++line;
+        } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+            while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+        } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+            for (i += 2; i + 1 < text.size() && !(text[i] == '*' && text[i + 1] == '/'); ++i)
+                if (text[i] == '\n') ++line;
+            ++i;
+        } else if (c == '"') {
+            for (++i; i < text.size() && text[i] != '"'; ++i) {
+                if (text[i] == '\\') ++i;
+                else if (text[i] == '\n') ++line;
+            }
+        } else if (text.compare(i, name.size(), name) == 0 && (i == 0 || !ident(text[i - 1]))) {
+            size_t j = i + name.size();
+            while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+            if (j < text.size() && text[j] == '(' && (lines.empty() || lines.back() != line)) lines.push_back(line);
+            i += name.size() - 1;
+        }
+    }
+    return lines;
+}
+
+// A 2D subtree beside 3D ones: OpenSCAD 2021.01 warns ("Mixing 2D and 3D objects is not
+// supported") and treats it as empty geometry; so does csgray, and counts it in `two_d`.
+struct TwoD {
+    size_t count = 0;
+    SourceLocation first;
+    std::string first_name;
+};
+
+// One unsupported subtree: written out as a .csg in the scratch folder, with the files it reads
+// named by absolute paths, and exported as STL.
 Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, const std::string& scad_path,
                         int timeout_seconds, std::vector<Status>* warnings, int& counter, std::string_view source,
-                        const SourceLocation& where, TriangleMesh& mesh) {
-    const std::string key = program + '\n' + cache_key(source);
+                        const SourceLocation& where, TriangleMesh& mesh, TwoD& two_d) {
+    std::vector<std::string> files;
+    const std::string text = absolute_file_arguments(source, fs::absolute(scad_path).parent_path(), files);
+    std::string key = program + '\n' + cache_key(text);
+    for (const std::string& f : files) key += "\nreads " + f + " " + file_identity(f);
+    const std::string name = "'" + std::string(source.substr(0, source.find('('))) + "'";
+    auto note_2d = [&] {
+        // The export has no .scad lines; the call is found in the .scad text where it is
+        // unambiguous, else the warning says which lines it may be.
+        SourceLocation at = where;
+        std::string which;
+        const std::vector<int> lines = scad_lines_calling(scad_path, name.substr(1, name.size() - 2));
+        if (!lines.empty()) {
+            at = SourceLocation{scad_path, lines[0], 0, {}};
+            if (lines.size() > 1) {
+                which = " (one of the calls at lines";
+                for (size_t i = 0; i < lines.size() && i < 8; ++i) which += (i ? ", " : " ") + std::to_string(lines[i]);
+                which += lines.size() > 8 ? ", ...)" : ")";
+            }
+        } else {
+            which = " (called from an included file or library; located in the exported .csg)";
+        }
+        if (two_d.count++ == 0) two_d.first = at, two_d.first_name = name;
+        if (warnings)
+            warnings->push_back(Status::error(at, name + which + " makes 2D geometry beside 3D objects; ignored, as "
+                                                  "OpenSCAD 2021.01 does (\"Mixing 2D and 3D objects is not "
+                                                  "supported\")"));
+    };
     {
         std::lock_guard<std::mutex> lock(cache().mutex);
         auto it = cache().meshes.find(key);
         if (it != cache().meshes.end()) {
             ++cache().stats.reused;
-            mesh = it->second;
+            mesh = it->second.mesh;
+            if (it->second.two_d) note_2d();
             return Status::success();
         }
     }
@@ -222,7 +348,7 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
     const std::string sub_csg = scratch.file("sub" + n + ".csg"), sub_stl = scratch.file("sub" + n + ".stl");
     {
         std::ofstream f(sub_csg, std::ios::binary);
-        f << source << '\n';
+        f << text << '\n';
         if (!f) return Status::error(where, "cannot write a temporary file " + sub_csg);
     }
     RunResult r;
@@ -230,10 +356,14 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
     Status st = run_program({program, "--export-format", "binstl", "-o", sub_stl, sub_csg}, scratch,
                             timeout_seconds, scad_path, r);
     if (!st.ok) return Status::error(where, st.message);
-    const std::string name = "'" + std::string(source.substr(0, source.find('('))) + "'";
-    if (r.std_err.find("not a 3D object") != std::string::npos)
-        return Status::error(where, name + " makes 2D geometry; csgray renders 3D models only "
-                                           "(extrude it, e.g. with linear_extrude())");
+    if (r.std_err.find("not a 3D object") != std::string::npos) {
+        mesh = TriangleMesh{};
+        note_2d();
+        std::lock_guard<std::mutex> lock(cache().mutex);
+        ++cache().stats.evaluated;
+        cache().meshes.emplace(key, CachedMesh{mesh, true});
+        return Status::success();
+    }
     // Its messages have no .scad line (the text is the export), so they are located at the statement.
     Status err;
     std::vector<Status> sub_warnings;
@@ -251,7 +381,7 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
     }
     std::lock_guard<std::mutex> lock(cache().mutex);
     ++cache().stats.evaluated;
-    cache().meshes.emplace(key, mesh);
+    cache().meshes.emplace(key, CachedMesh{mesh, false});
     return Status::success();
 }
 
@@ -302,11 +432,16 @@ Status read_scad_file(const std::string& path, Tree& out, std::vector<Status>* w
     CsgReadOptions csg_options;
     csg_options.fidelity = options.fidelity;
     int counter = 0;
+    TwoD two_d;
     csg_options.evaluate_subtree = [&](std::string_view source, const SourceLocation& where, TriangleMesh& mesh) {
         return evaluate_subtree(program, scratch, path, options.timeout_seconds, warnings, counter, source, where,
-                                mesh);
+                                mesh, two_d);
     };
-    return parse_csg(data, path + " (exported .csg)", out, warnings, csg_options);
+    st = parse_csg(data, path + " (exported .csg)", out, warnings, csg_options);
+    if (st.ok && out.empty() && two_d.count > 0)
+        return Status::error(two_d.first, "every object of the model makes 2D geometry (the first: " + two_d.first_name +
+                                              "); csgray renders 3D models only (extrude it, e.g. with linear_extrude())");
+    return st;
 }
 
 }  // namespace csgray::openscad

@@ -24,6 +24,14 @@ struct ScadOptions {
 // and line they name (warnings are appended to `warnings` when given; the first ERROR is the
 // returned Status). A missing openscad gives a message saying how to install it.
 //
+// A 2D object beside 3D ones is ignored with a warning, as OpenSCAD 2021.01 does (it renders
+// such a model and warns "Mixing 2D and 3D objects is not supported"); the warning names the
+// .scad line of the call when the .scad text has exactly one call of that 2D module (else the
+// candidate lines). A model whose objects are all 2D is an error saying so.
+//
+// Subtrees evaluated by openscad are cached in the process by their text and by the size,
+// modification time and content hash of every file they read (import(), surface()).
+//
 // Provenance: the .csg export carries no .scad line numbers (modules and loops are already
 // expanded), so primitives cannot be traced back to a .scad line. Their `where` names the .scad
 // with the suffix " (exported .csg)" and keeps the line:column in the exported .csg text.

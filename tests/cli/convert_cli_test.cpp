@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "exporters/openscad/csg_writer.h"
+#include "importers/native/scene_json.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -76,6 +78,11 @@ TEST(ConvertCli, NeverOverwritesTheInput) {
     EXPECT_NE(test::run_command("cd " + dir.path() + " && " + csgray("convert --force m.csg ./m.csg"), &out), 0);
     fs::create_symlink(dir.file("m.csg"), dir.file("link.csg"));
     EXPECT_NE(test::run_command(csgray("convert --force " + dir.file("m.csg") + " " + dir.file("link.csg")), &out), 0);
+    // A hard link is the same inode under a name of its own, and --to cannot sneak past either.
+    fs::create_hard_link(dir.file("m.csg"), dir.file("hard.csg"));
+    EXPECT_NE(test::run_command(csgray("convert --force " + dir.file("m.csg") + " " + dir.file("hard.csg")), &out), 0);
+    EXPECT_NE(out.find("input"), std::string::npos) << out;
+    EXPECT_NE(test::run_command(csgray("convert --force --to fcstd " + dir.file("m.csg") + " " + dir.file("hard.csg")), &out), 0);
     EXPECT_EQ(read_text(dir.file("m.csg")), kModel);
 }
 
@@ -92,8 +99,87 @@ TEST(ConvertCli, LeavesNoPartialOutputOnFailure) {
     }
     EXPECT_EQ(files_in(dir.path()), 3u) << "no temporary files left behind";
     std::string out;
-    EXPECT_NE(test::run_command(csgray("convert " + dir.file("bad.json") + " " + dir.file("out.stl")), &out), 0);
+    EXPECT_NE(test::run_command(csgray("convert " + dir.file("bad.json") + " " + dir.file("out.xyz")), &out), 0);
     EXPECT_NE(out.find("unsupported output format"), std::string::npos) << out;
+}
+
+// Random trees (fixed seeds, every kind; a torus crosses .csg as rotate_extrude of a circle)
+// through both native formats and back: the .csg text is the same, byte for byte after the header,
+// as the .csg read and written directly.
+TEST(ConvertCli, RandomTreesThroughNativeFormatsComeBackExact) {
+    test::TempDir dir;
+    int tested = 0, with_torus = 0;
+    for (uint64_t seed = 1; tested < 4 && seed < 40; ++seed) {
+        Tree tree = test::random_tree(seed, {3, 12, 0.3, 1.0});
+        ++tested;
+        for (const Primitive& p : tree.primitives)
+            if (p.kind == PrimitiveKind::Torus) {
+                ++with_torus;
+                break;
+            }
+        std::string text;
+        ASSERT_TRUE(exporters::write_csg_text(tree, text).ok);
+        write_text(dir.file("a.csg"), text);
+        std::string out;
+        for (const char* step : {"a.csg b.csgb", "b.csgb c.json", "c.json d.csg", "a.csg e.csg"})
+            ASSERT_EQ(test::run_command("cd " + dir.path() + " && " + csgray(std::string("convert --force ") + step), &out), 0) << step << ": " << out;
+        auto body = [](std::string s) { return s.substr(s.find('\n') + 1); };
+        EXPECT_EQ(body(read_text(dir.file("d.csg"))), body(read_text(dir.file("e.csg")))) << "seed " << seed;
+    }
+    EXPECT_EQ(tested, 4);
+    EXPECT_GT(with_torus, 0) << "the seeds should exercise the torus";
+}
+
+TEST(ConvertCli, ToForcesTheFormatAndRejectsUnknownOnes) {
+    test::TempDir dir;
+    write_text(dir.file("m.csg"), kModel);
+    std::string out;
+    ASSERT_EQ(test::run_command(csgray("convert --to json " + dir.file("m.csg") + " " + dir.file("m.txt")), &out), 0) << out;
+    EXPECT_NE(read_text(dir.file("m.txt")).find("csgray-scene"), std::string::npos);
+    ASSERT_EQ(test::run_command(csgray("convert --to FCStd " + dir.file("m.csg") + " " + dir.file("m.zip")), &out), 0) << out;
+    EXPECT_EQ(read_text(dir.file("m.zip")).substr(0, 2), "PK");
+    EXPECT_NE(test::run_command(csgray("convert --to nope " + dir.file("m.csg") + " " + dir.file("m.nope")), &out), 0);
+    EXPECT_NE(out.find("--to"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir.file("m.nope")));
+}
+
+TEST(ConvertCli, FcstdOutputIsProtectedLikeEveryOther) {
+    test::TempDir dir;
+    write_text(dir.file("m.csg"), kModel);
+    write_text(dir.file("old.FCStd"), "keep me");
+    std::string out;
+    EXPECT_NE(test::run_command(csgray("convert " + dir.file("m.csg") + " " + dir.file("old.FCStd")), &out), 0);
+    EXPECT_NE(out.find("--force"), std::string::npos) << out;
+    EXPECT_EQ(read_text(dir.file("old.FCStd")), "keep me");
+    ASSERT_EQ(test::run_command(csgray("convert --force " + dir.file("m.csg") + " " + dir.file("old.FCStd")), &out), 0) << out;
+    EXPECT_EQ(read_text(dir.file("old.FCStd")).substr(0, 2), "PK");
+    // A folder that does not exist: an error naming the output, and nothing written anywhere.
+    EXPECT_NE(test::run_command(csgray("convert " + dir.file("m.csg") + " " + dir.file("no/such/m.FCStd")), &out), 0);
+    EXPECT_NE(out.find("no/such/m.FCStd"), std::string::npos) << out;
+    EXPECT_EQ(files_in(dir.path()), 2u);
+}
+
+TEST(ConvertCli, LossyStepsWarnAndNameWhatWasApproximated) {
+    test::TempDir dir;
+    write_text(dir.file("m.csg"), kModel);
+    std::string out;
+    ASSERT_EQ(test::run_command(csgray("convert " + dir.file("m.csg") + " " + dir.file("m.stl")), &out), 0) << out;
+    EXPECT_NE(out.find("warning"), std::string::npos) << out;
+    EXPECT_NE(out.find("approximated"), std::string::npos) << out;
+    EXPECT_GT(fs::file_size(dir.file("m.stl")), 84u);
+    // A torus (native JSON can hold one) is faceted by OpenSCAD: the .scad output says so.
+    Tree tree;
+    Primitive torus;
+    torus.kind = PrimitiveKind::Torus;
+    torus.torus_minor = 0.3;
+    tree.root = tree.add_leaf(torus);
+    ASSERT_TRUE(native::write_json_file(dir.file("t.json"), tree).ok);
+    ASSERT_EQ(test::run_command(csgray("convert " + dir.file("t.json") + " " + dir.file("t.scad")), &out), 0) << out;
+    EXPECT_NE(out.find("torus"), std::string::npos) << out;
+    EXPECT_NE(read_text(dir.file("t.scad")).find("rotate_extrude"), std::string::npos);
+    // Exact conversions stay quiet.
+    ASSERT_EQ(test::run_command(csgray("convert " + dir.file("m.csg") + " " + dir.file("m.json")), &out), 0) << out;
+    EXPECT_EQ(out.find("warning"), std::string::npos) << out;
 }
 
 TEST(ConvertCli, GeneratedCheeseRendersFromCsg) {
@@ -126,7 +212,7 @@ TEST(SceneCli, RejectsUnknownScenesAndVariants) {
     std::string out;
     EXPECT_NE(test::run_command(csgray("scene town -o " + dir.file("x.csg")), &out), 0);
     EXPECT_NE(test::run_command(csgray("scene city --variant d -o " + dir.file("x.csg")), &out), 0);
-    EXPECT_NE(test::run_command(csgray("scene city -o " + dir.file("x.stl")), &out), 0);
+    EXPECT_NE(test::run_command(csgray("scene city -o " + dir.file("x.xyz")), &out), 0);
     EXPECT_NE(out.find("unsupported output format"), std::string::npos) << out;
     EXPECT_EQ(files_in(dir.path()), 0u);
 }

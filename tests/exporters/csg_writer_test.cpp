@@ -75,6 +75,7 @@ TEST(CsgWriter, ReaderGetsTheSameDoublesAndColoursBack) {
                 for (int k = 0; k < 4; ++k) EXPECT_EQ(a[i]->transform.m[r][k], b[i]->transform.m[r][k]) << "seed " << seed;
             EXPECT_EQ(a[i]->cone_r0, b[i]->cone_r0);
             EXPECT_EQ(a[i]->cone_r1, b[i]->cone_r1);
+            EXPECT_EQ(a[i]->torus_minor, b[i]->torus_minor);  // rotate_extrude read back as the torus
         }
         // Shapes come back as the same solids: same bounds, same flat scene size.
         const FlatScene fa = flatten(tree), fb = flatten(back);
@@ -157,6 +158,29 @@ TEST(CsgWriter, OpenScadAcceptsTheOutput) {
                     EXPECT_NEAR(a[i]->transform.m[r][k], b[i]->transform.m[r][k], 1e-5 * (1 + std::fabs(a[i]->transform.m[r][k])));
         }
     }
+}
+
+TEST(CsgWriter, ToriGoOutAsRotateExtrudeThatOpenScadAccepts) {
+    Tree tree;
+    Primitive torus;
+    torus.kind = PrimitiveKind::Torus;
+    torus.torus_minor = 0.375;
+    torus.transform = Affine::translation({1, 2, 3}) * Affine::scaling({2, 2, 2});
+    torus.where.object = "Torus (Ring)";
+    tree.root = tree.add_leaf(torus);
+    const std::string text = text_of(tree);
+    EXPECT_NE(text.find("rotate_extrude("), std::string::npos) << text;
+    EXPECT_NE(text.find("circle($fn = 24, $fa = 12, $fs = 2, r = 0.375)"), std::string::npos) << text;
+    EXPECT_NE(text.find("// Torus (Ring)"), std::string::npos) << "FreeCAD names survive as comments: " << text;
+    if (test::run_command("openscad --version") != 0) GTEST_SKIP() << "openscad is not installed";
+    test::TempDir dir;
+    std::ofstream(dir.file("in.scad")) << text;
+    // Through an STL, so OpenSCAD really builds the solid, not only parses it.
+    std::string out;
+    ASSERT_EQ(test::run_command("openscad -o " + dir.file("out.stl") + " " + dir.file("in.scad"), &out), 0) << out;
+    std::ifstream stl(dir.file("out.stl"));
+    std::string all((std::istreambuf_iterator<char>(stl)), std::istreambuf_iterator<char>());
+    EXPECT_NE(all.find("facet"), std::string::npos);
 }
 
 }  // namespace

@@ -66,44 +66,76 @@ TEST(PovWriter, WritesTheCameraAndOnePrimitivePerLeaf) {
     EXPECT_EQ(matrices, t.primitives.size());
 }
 
-TEST(PovWriter, PovRayRendersTheImageCsgrayRenders) {
-    if (test::run_command("povray --version") != 0) GTEST_SKIP() << "povray is not installed";
+// csgray's CPU renderer and POV-Ray, from the written scene, draw the same picture.
+void expect_povray_renders_like_csgray(const Tree& tree, const std::string& label) {
     test::TempDir dir;
     const int w = 96, h = 72;
-    for (uint64_t seed : {2, 5, 9}) {
-        const Tree tree = sample_scene(seed);
-        const FlatScene scene = flatten(tree);
-        const Camera cam = fit_camera(scene.bounds, w, h);
-        std::unique_ptr<Renderer> renderer;
-        ASSERT_TRUE(cli::make_renderer("cpu", scene, {}, renderer).ok);
-        TraceStats stats;
-        const Frame frame = render_frame(*renderer, scene, cam, w, h, stats);
+    const FlatScene scene = flatten(tree);
+    const Camera cam = fit_camera(scene.bounds, w, h);
+    std::unique_ptr<Renderer> renderer;
+    ASSERT_TRUE(cli::make_renderer("cpu", scene, {}, renderer).ok);
+    TraceStats stats;
+    const Frame frame = render_frame(*renderer, scene, cam, w, h, stats);
 
-        exporters::PovOptions o;
-        o.camera = cam, o.width = w, o.height = h;
-        ASSERT_TRUE(exporters::write_pov_file(dir.file("s.pov"), tree, o).ok);
-        std::string out;
-        ASSERT_EQ(test::run_command("cd " + dir.path() + " && povray -D -GA +W" + std::to_string(w) + " +H" + std::to_string(h) +
-                                        " File_Gamma=1.0 -A +FP +Os.ppm s.pov",
-                                    &out),
-                  0)
-            << out;
-        int pw = 0, ph = 0;
-        std::vector<uint8_t> rgb;
-        ASSERT_TRUE(read_ppm(dir.file("s.ppm"), pw, ph, rgb)) << out;
-        ASSERT_EQ(pw, w);
-        ASSERT_EQ(ph, h);
-        size_t close = 0, object = 0;
-        for (size_t i = 0; i < size_t(w) * h; ++i) {
-            const Rgb8 c = frame.color[i];
-            const int d = std::max({std::abs(c.r - rgb[3 * i]), std::abs(c.g - rgb[3 * i + 1]), std::abs(c.b - rgb[3 * i + 2])});
-            close += d <= 6;
-            object += frame.id[i] >= 0;
-        }
-        EXPECT_GT(object, size_t(w) * h / 20) << "seed " << seed << ": the fitted view should show the model";
-        // Silhouette and crease pixels may fall either way; everything else must agree.
-        EXPECT_GE(double(close) / (w * h), 0.97) << "seed " << seed << ": " << close << " of " << w * h << " pixels agree";
+    exporters::PovOptions o;
+    o.camera = cam, o.width = w, o.height = h;
+    ASSERT_TRUE(exporters::write_pov_file(dir.file("s.pov"), tree, o).ok);
+    std::string out;
+    ASSERT_EQ(test::run_command("cd " + dir.path() + " && povray -D -GA +W" + std::to_string(w) + " +H" + std::to_string(h) +
+                                    " File_Gamma=1.0 -A +FP +Os.ppm s.pov",
+                                &out),
+              0)
+        << out;
+    int pw = 0, ph = 0;
+    std::vector<uint8_t> rgb;
+    ASSERT_TRUE(read_ppm(dir.file("s.ppm"), pw, ph, rgb)) << out;
+    ASSERT_EQ(pw, w);
+    ASSERT_EQ(ph, h);
+    size_t close = 0, object = 0;
+    for (size_t i = 0; i < size_t(w) * h; ++i) {
+        const Rgb8 c = frame.color[i];
+        const int d = std::max({std::abs(c.r - rgb[3 * i]), std::abs(c.g - rgb[3 * i + 1]), std::abs(c.b - rgb[3 * i + 2])});
+        close += d <= 6;
+        object += frame.id[i] >= 0;
     }
+    std::printf("%s: %zu of %d pixels agree with POV-Ray, %zu show the model\n", label.c_str(), close, w * h, object);
+    EXPECT_GT(object, size_t(w) * h / 20) << label << ": the fitted view should show the model";
+    // Silhouette and crease pixels may fall either way; everything else must agree.
+    EXPECT_GE(double(close) / (w * h), 0.97) << label << ": " << close << " of " << w * h << " pixels agree";
+}
+
+TEST(PovWriter, PovRayRendersTheImageCsgrayRenders) {
+    if (test::run_command("povray --version") != 0) GTEST_SKIP() << "povray is not installed";
+    for (uint64_t seed : {2, 5, 9}) expect_povray_renders_like_csgray(sample_scene(seed), "seed " + std::to_string(seed));
+}
+
+// POV-Ray's torus circles its y axis, csgray's the local z axis: a wrong turn or tube radius
+// shows at once. A thin ring, a fat one cut by a box, and a horn torus, non-uniformly scaled.
+TEST(PovWriter, PovRayRendersToriLikeCsgray) {
+    if (test::run_command("povray --version") != 0) GTEST_SKIP() << "povray is not installed";
+    Tree tree;
+    auto torus = [&](double minor, const Affine& a, uint32_t index) {
+        Primitive p;
+        p.kind = PrimitiveKind::Torus;
+        p.torus_minor = minor;
+        p.transform = a;
+        p.input_index = index;
+        p.has_color = true;
+        p.color = {0.2f + 0.3f * float(index), 0.8f - 0.2f * float(index), 0.5f, 1};
+        return tree.add_leaf(p);
+    };
+    Affine tilt;
+    tilt.m = {{{1, 0, 0, 0}, {0, 0.8, -0.6, 0}, {0, 0.6, 0.8, 0}}};
+    uint32_t thin = torus(0.08, Affine::translation({0, 0, 1.3}) * tilt * Affine::scaling({1.5, 1, 1}), 0);
+    uint32_t fat = torus(0.45, Affine::scaling({1.2, 1.2, 0.8}), 1);
+    Primitive cut;
+    cut.kind = PrimitiveKind::Box;
+    cut.transform = Affine::translation({0.3, -2, -1}) * Affine::scaling({2, 4, 2});
+    cut.input_index = 2;
+    uint32_t box = tree.add_leaf(cut);
+    uint32_t horn = torus(1.0, Affine::translation({-2.6, 0, 0}) * tilt * Affine::scaling({0.7, 0.7, 0.7}), 3);
+    tree.root = tree.add_operation(NodeKind::Union, {thin, tree.add_operation(NodeKind::Difference, {fat, box}), horn});
+    expect_povray_renders_like_csgray(tree, "tori");
 }
 
 }  // namespace

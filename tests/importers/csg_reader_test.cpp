@@ -677,7 +677,11 @@ TEST(CsgReader, UnsupportedNodesNameThemselves) {
     EXPECT_EQ(error_of("union() {\n  linear_extrude(height = 1, center = false) {\n    square(size = [1, 1]);\n  }\n}"),
               "in.csg:2:3: 'linear_extrude' is not supported yet");
     EXPECT_EQ(error_of("cube();\nsquare(size = [1, 1], center = false);"), "in.csg:2:1: 'square' is not supported yet");
-    for (const char* name : {"minkowski", "rotate_extrude", "import", "surface", "projection", "offset", "text",
+    // rotate_extrude() alone is not a torus (torus_pattern.h), so it is refused with its own message.
+    EXPECT_EQ(error_of("group() { rotate_extrude(); }"),
+              "in.csg:1:11: 'rotate_extrude' is supported only as a torus (one circle, off the axis by at least its "
+              "radius, swept a full turn) unless openscad evaluates it");
+    for (const char* name : {"minkowski", "import", "surface", "projection", "offset", "text",
                              "circle", "polygon", "resize", "translate", "frobnicate"}) {
         EXPECT_EQ(error_of(std::string("group() { ") + name + "(); }"),
                   std::string("in.csg:1:11: '") + name + "' is not supported yet");

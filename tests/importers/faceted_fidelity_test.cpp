@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -167,7 +168,8 @@ std::vector<Ray> grid_rays(const Box& bounds, Vec3 dir, int width) {
 // tolerance is 2e-6 of it).
 // Only pixels inside one facet count: the pixel and its 8 neighbours hit the same primitive
 // with the same normal; at silhouettes and facet edges a float-rounded corner may move the hit.
-void expect_faceted_depths_match(const std::string& example, int width, bool curved) {
+// At least `min_compared` facet-interior pixels per direction (default: a 50th of the grid).
+void expect_faceted_depths_match(const std::string& example, int width, bool curved, int min_compared = -1) {
     SCOPED_TRACE(example);
     test::TempDir dir;
     Tree faceted, smooth;
@@ -213,7 +215,7 @@ void expect_faceted_depths_match(const std::string& example, int width, bool cur
                     "smooth %d\n",
                     example.c_str(), compared, width * width, mismatched, worst, smooth_mismatched);
         EXPECT_EQ(mismatched, 0) << "of " << compared;
-        EXPECT_GT(compared, width * width / 50);
+        EXPECT_GT(compared, min_compared >= 0 ? min_compared : width * width / 50);
         // The comparison can tell: the exact spheres and cones are off openscad's facets.
         if (curved) {
             EXPECT_GT(smooth_mismatched, compared / 10);
@@ -238,6 +240,66 @@ TEST(FacetedFidelity, Example001And003TraceToOpenscadsMesh) {
         expect_faceted_depths_match(path, 200, std::string(name).find("001") != std::string::npos);
     }
 }
+
+// Every 3D example OpenSCAD ships, faceted against openscad's own STL of the whole model, on a
+// 96 x 96 grid per direction (the facet-interior pixels of 2 x 9,216 rays are compared): small,
+// because the cost is not the tracing but openscad's CGAL export of the whole model, from 0.2 s
+// to over 5 minutes (example006) on the shared 2-core machine. CI takes the nine examples whose
+// export took at most about 5 s there (about 25 s together, under a load average of 14);
+// CSGRAY_SLOW_TESTS=1 adds the others. Not here: the 2D-only examples and echo.scad (no
+// geometry), which the example walk in scad_runner_test covers, and Functions/functions.scad,
+// two-unit cubes and spheres strewn over 400 units: even a 480 x 480 grid finds 0-3 pixels
+// inside one facet there. CSG.scad, example001 and example003 are checked at 200 x 200 above.
+const char* const kQuickFacetedExamples[] = {
+    "Advanced/assert.scad",     "Advanced/offset.scad",     "Basics/LetterBlock.scad", "Basics/linear_extrude.scad",
+    "Basics/projection.scad",   "Basics/text_on_cube.scad", "Old/example002.scad",
+    "Old/example011.scad",      "Old/example014.scad",
+};
+const char* const kSlowFacetedExamples[] = {
+    "Advanced/GEB.scad",          "Advanced/animation.scad",   "Advanced/children.scad",
+    "Advanced/children_indexed.scad", "Advanced/surface_image.scad", "Basics/CSG-modules.scad",
+    "Basics/logo.scad",           "Basics/logo_and_text.scad", "Basics/rotate_extrude.scad",
+    "Old/example004.scad",        "Old/example005.scad",       "Old/example006.scad",
+    "Old/example007.scad",        "Old/example008.scad",       "Old/example009.scad",
+    "Old/example010.scad",        "Old/example012.scad",       "Old/example013.scad",
+    "Old/example016.scad",        "Old/example017.scad",       "Old/example018.scad",
+    "Old/example019.scad",        "Old/example020.scad",       "Old/example021.scad",
+    "Old/example022.scad",        "Old/example023.scad",       "Old/example024.scad",
+    "Parametric/candleStand.scad", "Parametric/sign.scad",
+};
+
+struct FacetedExample {
+    std::string name;
+    bool slow;
+};
+
+std::vector<FacetedExample> faceted_examples() {
+    std::vector<FacetedExample> out;
+    for (const char* n : kQuickFacetedExamples) out.push_back({n, false});
+    for (const char* n : kSlowFacetedExamples) out.push_back({n, true});
+    return out;
+}
+
+class FacetedExampleTest : public testing::TestWithParam<FacetedExample> {};
+
+TEST_P(FacetedExampleTest, TracesToOpenscadsMesh) {
+    REQUIRE_OPENSCAD();
+    const FacetedExample& e = GetParam();
+    if (e.slow && !std::getenv("CSGRAY_SLOW_TESTS"))
+        GTEST_SKIP() << "openscad's export of " << e.name << " takes minutes; set CSGRAY_SLOW_TESTS=1";
+    const std::string path = std::string(kExamples) + e.name;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing";
+    // Small models and fine facets leave few pixels inside one facet; a few dozen still tell.
+    expect_faceted_depths_match(path, 96, false, 16);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedExamples, FacetedExampleTest, testing::ValuesIn(faceted_examples()),
+                         [](const testing::TestParamInfo<FacetedExample>& info) {
+                             std::string n = info.param.name;
+                             for (char& c : n)
+                                 if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return n;
+                         });
 
 // The CLI: render/info/bench take --fidelity; the faceted render of a bundled export agrees
 // with the oracle on every pixel and differs from the smooth one.

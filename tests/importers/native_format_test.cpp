@@ -38,7 +38,8 @@ bool same_bits(const Vec3& a, const Vec3& b) { return same_bits(a.x, b.x) && sam
     for (size_t i = 0; i < a.primitives.size(); ++i) {
         const Primitive &p = a.primitives[i], &q = b.primitives[i];
         bool same = p.kind == q.kind && p.shape == q.shape && p.input_index == q.input_index && p.has_color == q.has_color &&
-                    same_bits(p.cone_r0, q.cone_r0) && same_bits(p.cone_r1, q.cone_r1) && same_bits(p.color.r, q.color.r) &&
+                    same_bits(p.cone_r0, q.cone_r0) && same_bits(p.cone_r1, q.cone_r1) && same_bits(p.torus_minor, q.torus_minor) &&
+                    same_bits(p.color.r, q.color.r) &&
                     same_bits(p.color.g, q.color.g) && same_bits(p.color.b, q.color.b) && same_bits(p.color.a, q.color.a) &&
                     p.where.file == q.where.file && p.where.line == q.where.line && p.where.column == q.where.column &&
                     p.where.object == q.where.object;
@@ -218,8 +219,8 @@ TEST(NativeFormat, RejectsWrongMagicAndVersion) {
     expect_rejected(bad, "magic");
     expect_rejected("cube(1);\n", "magic");
     bad = bytes;
-    put_u32(bad, native::kOffVersion, 2);
-    expect_rejected(bad, "unsupported .csgb version 2");
+    put_u32(bad, native::kOffVersion, native::kCsgbVersion + 1);
+    expect_rejected(bad, "unsupported .csgb version " + std::to_string(native::kCsgbVersion + 1));
     bad = bytes;
     put_u32(bad, native::kOffFlags, 1);
     expect_rejected(bad, "flags");

@@ -12,12 +12,15 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "core/flatten.h"
 #include "core/tree.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
 #include "importers/openscad/stl_reader.h"
 #include "oracle/oracle.h"
+#include "gpu_renderer/gpu_test_support.h"
 #include "test_helpers.h"
 
 using namespace csgray;
@@ -264,6 +267,123 @@ TEST(ScadRunner, TwoDimensionalModelsGiveAClearMessage) {
     st = parse_csg("hull() { cube(1); }", "h.csg", c);
     ASSERT_FALSE(st.ok);
     EXPECT_NE(st.message.find("'hull' is not supported yet"), std::string::npos);
+}
+
+TEST(ScadRunner, TwoDimensionalBesideThreeDIsIgnoredWithAWarning) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // OpenSCAD 2021.01 renders this cube and warns "Mixing 2D and 3D objects is not supported".
+    write(dir.file("m.scad"), "cube(1);\ntranslate([3, 0, 0])\n  square(2); // beside\n");
+    Tree t;
+    std::vector<Status> warnings;
+    Status st = read_scad_file(dir.file("m.scad"), t, &warnings);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(flatten(t).primitives.size(), 1u);
+    auto it = std::find_if(warnings.begin(), warnings.end(),
+                           [](const Status& w) { return w.message.find("2D") != std::string::npos; });
+    ASSERT_NE(it, warnings.end());
+    EXPECT_EQ(it->where.file, dir.file("m.scad")) << it->to_string();
+    EXPECT_EQ(it->where.line, 3) << it->to_string();
+    EXPECT_NE(it->message.find("'square'"), std::string::npos) << it->to_string();
+    // Inside a 3D operation the 2D child is empty geometry, as in openscad: here the
+    // intersection with it is empty, and the model gets no "all 2D" error.
+    write(dir.file("i.scad"), "union() { cube(2); intersection() { cube(3); circle(1); } }\n");
+    warnings.clear();
+    st = read_scad_file(dir.file("i.scad"), t, &warnings);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(flatten(t).primitives.size(), 1u);
+    ASSERT_FALSE(warnings.empty());
+    EXPECT_EQ(warnings.back().where.line, 1);
+    // Two calls of the same 2D module: the warning names the candidate lines.
+    write(dir.file("two.scad"), "cube(1);\nsquare(1);\ntranslate([5, 0, 0]) square(1);\n");
+    warnings.clear();
+    ASSERT_TRUE(read_scad_file(dir.file("two.scad"), t, &warnings).ok);
+    ASSERT_FALSE(warnings.empty());
+    EXPECT_NE(warnings.back().message.find("lines 2, 3"), std::string::npos) << warnings.back().to_string();
+}
+
+TEST(ScadRunner, OnlyTwoDimensionalObjectsIsAnErrorAtTheFirst) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    write(dir.file("flat.scad"), "// a drawing\nsquare(2);\ntranslate([4, 0]) circle(1);\n");
+    Tree t;
+    Status st = read_scad_file(dir.file("flat.scad"), t);
+    ASSERT_FALSE(st.ok);
+    EXPECT_NE(st.message.find("makes 2D geometry"), std::string::npos) << st.to_string();
+    EXPECT_EQ(st.where.line, 2) << st.to_string();
+}
+
+// An ASCII STL tetrahedron with its apex at x = `apex` (one digit, so the file's size never changes).
+std::string tetrahedron_stl(int apex) {
+    const std::string a = std::to_string(apex);
+    auto facet = [](const std::string& p, const std::string& q, const std::string& r) {
+        return "facet normal 0 0 0\nouter loop\nvertex " + p + "\nvertex " + q + "\nvertex " + r + "\nendloop\nendfacet\n";
+    };
+    const std::string o = "0 0 0", x = a + " 0 0", y = "0 1 0", z = "0 0 1";
+    return "solid t\n" + facet(o, y, x) + facet(o, x, z) + facet(o, z, y) + facet(x, y, z) + "endsolid t\n";
+}
+
+TEST(ScadRunner, AChangedImportedFileIsEvaluatedAgain) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    write(dir.file("part.stl"), tetrahedron_stl(1));
+    write(dir.file("imp.scad"), "import(\"part.stl\");\n");
+    auto apex_x = [&] {
+        Tree t;
+        Status st = read_scad_file(dir.file("imp.scad"), t);
+        EXPECT_TRUE(st.ok) << st.to_string();
+        FlatScene s = flatten(t);
+        return s.empty() ? -1.0 : s.bounds.max.x;
+    };
+    EXPECT_NEAR(apex_x(), 1.0, 1e-3);
+    const ScadCacheStats loaded = scad_cache_stats();
+    EXPECT_NEAR(apex_x(), 1.0, 1e-3);  // unchanged: served from the cache
+    EXPECT_EQ(scad_cache_stats().evaluated, loaded.evaluated);
+    // Same size, and the modification time put back: openscad's own `timestamp` argument (whole
+    // seconds of the time) cannot tell, only the content can.
+    const auto when = fs::last_write_time(dir.file("part.stl"));
+    write(dir.file("part.stl"), tetrahedron_stl(3));
+    fs::last_write_time(dir.file("part.stl"), when);
+    EXPECT_NEAR(apex_x(), 3.0, 1e-3);
+    EXPECT_EQ(scad_cache_stats().evaluated, loaded.evaluated + 1);
+}
+
+// info and view take --openscad and -D like render (one shared option helper).
+TEST(ScadCli, InfoAndViewPassDefinitionsAndTheProgram) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    write(dir.file("row.scad"), "n = 1;\nfor (i = [0 : n - 1]) translate([2 * i, 0, 0]) cube(1);\n");
+    std::string out;
+    ASSERT_EQ(test::run_command(test::csgray_binary() + " info " + dir.file("row.scad") + " -D n=4", &out), 0) << out;
+    const size_t row = out.find("\ninput ");
+    ASSERT_NE(row, std::string::npos) << out;
+    EXPECT_EQ(std::atoi(out.c_str() + row + 7), 4) << out;  // the primitives column
+    EXPECT_NE(test::run_command(test::csgray_binary() + " info " + dir.file("row.scad") +
+                                    " --openscad /nonexistent/openscad",
+                                &out),
+              0);
+    EXPECT_NE(out.find("/nonexistent/openscad"), std::string::npos) << out;
+    EXPECT_NE(out.find("apt-get install openscad"), std::string::npos) << out;
+    // view: the viewer reports what it loaded; it needs a GL context and an X server.
+    if (!test::gpu_probe().ok || test::run_command("command -v xvfb-run") != 0)
+        GTEST_SKIP() << "view needs xvfb-run and a GL context";
+    std::string view_out;
+    int rc = 0;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        rc = test::run_command("xvfb-run -n " + std::to_string(6100 + (getpid() * 7 + attempt * 131) % 2000) +
+                                   " -s '-screen 0 640x480x24' " + test::csgray_binary() + " view " +
+                                   dir.file("row.scad") + " -D n=3 --size 64x48 --frames 1",
+                               &view_out);
+        if (view_out.find("Xvfb failed to start") == std::string::npos) break;
+    }
+    EXPECT_EQ(rc, 0) << view_out;
+    EXPECT_NE(view_out.find("3 primitives"), std::string::npos) << view_out;
+    rc = test::run_command("xvfb-run -n " + std::to_string(6100 + (getpid() * 7 + 977) % 2000) +
+                               " -s '-screen 0 640x480x24' " + test::csgray_binary() + " view " + dir.file("row.scad") +
+                               " --openscad /nonexistent/openscad --size 64x48 --frames 1",
+                           &view_out);
+    EXPECT_NE(rc, 0);
+    EXPECT_NE(view_out.find("/nonexistent/openscad"), std::string::npos) << view_out;
 }
 
 // Every example OpenSCAD ships renders through the CLI, except the ones whose model is 2D.

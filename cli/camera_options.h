@@ -1,0 +1,37 @@
+// OpenSCAD 2021.01's command-line camera (`--camera`, `--imgsize`, `--viewall`, `--autocenter`,
+// `--projection`), so that `csgray render|view|compare` given the same flags as
+// `openscad -o x.png` frame the model the same way. The semantics follow OpenSCAD's Camera.cc,
+// GLView.cc and openscad.cc at tag openscad-2021.01; docs/compare.md lists them and the two
+// places csgray differs (no orthographic projection; bounds of the tree, not of the CGAL mesh).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "core/camera.h"
+#include "core/math.h"
+#include "core/status.h"
+
+namespace csgray::cli {
+
+struct OpenScadCameraArgs {
+    std::string camera;      // "tx,ty,tz,rx,ry,rz,dist" (gimbal) or "ex,ey,ez,cx,cy,cz" (vector)
+    std::string imgsize;     // "W,H"
+    bool viewall = false;    // fit the distance to the bounds
+    bool autocenter = false; // with viewall: look at the bounds' center
+    std::string projection;  // "p"/"perspective"; "o"/"ortho"/"orthogonal" is refused
+
+    // Whether any OpenSCAD camera flag was given: then the OpenSCAD camera replaces csgray's own
+    // fitted view entirely (its default is OpenSCAD's too: 55/0/25, viewall, autocenter).
+    bool any() const { return !camera.empty() || !imgsize.empty() || viewall || autocenter || !projection.empty(); }
+};
+
+void add_openscad_camera_options(CLI::App& cmd, OpenScadCameraArgs& args);
+
+// --imgsize=W,H into width and height; leaves them alone when the flag is absent.
+Status openscad_image_size(const OpenScadCameraArgs& args, int& width, int& height);
+
+// The camera openscad 2021.01 renders a PNG with, for a model whose bounds are `bounds`
+// (empty: OpenSCAD's fallback of distance 140 at the origin), at width x height pixels.
+Status openscad_camera(const OpenScadCameraArgs& args, const Box& bounds, int width, int height, Camera& out);
+
+}  // namespace csgray::cli

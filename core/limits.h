@@ -1,0 +1,51 @@
+// Resource limits for untrusted input: every importer checks sizes and counts against these
+// BEFORE allocating for them, so a hostile or broken file (a 30-byte `sphere($fn=1e9)`, a .csgb
+// header claiming 2^40 nodes, a zip bomb) fails with a message naming the limit and the flag
+// that raises it, instead of exhausting memory. The defaults admit every real model we know of
+// (the paper's million-primitive scenes, million-deep trees).
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "core/status.h"
+
+namespace csgray {
+
+struct Limits {
+    uint64_t file_bytes = uint64_t(4) << 30;         // one input file (--max-file-bytes)
+    uint64_t nodes = uint64_t(1) << 25;              // tree nodes, leaves included (--max-nodes)
+    uint64_t depth = uint64_t(1) << 24;              // nesting of operations (--max-depth)
+    uint64_t zip_entry_bytes = uint64_t(512) << 20;  // one uncompressed zip entry (--max-zip-entry-bytes)
+    uint64_t zip_total_bytes = uint64_t(2) << 30;    // all entries read from one zip (--max-zip-total-bytes)
+    uint64_t mesh_triangles = uint64_t(1) << 25;     // faces of one mesh or tessellation (--max-triangles)
+};
+
+// The limits in force. Process-wide because they are a policy of the whole run (set once by the
+// CLI from its flags, before any file is read), not a property of one reader call; importers
+// deep inside a format read them without every options struct carrying a copy.
+const Limits& limits();
+void set_limits(const Limits& limits);
+
+// Sets limits for a scope (tests) and restores the previous ones.
+class ScopedLimits {
+public:
+    explicit ScopedLimits(const Limits& l) : saved_(limits()) { set_limits(l); }
+    ~ScopedLimits() { set_limits(saved_); }
+    ScopedLimits(const ScopedLimits&) = delete;
+    ScopedLimits& operator=(const ScopedLimits&) = delete;
+
+private:
+    Limits saved_;
+};
+
+// Each check returns success when `value` is within the current limit, else an error located at
+// `where` such as "model.csg:3:1: 2000000 nodes exceed the limit of 1000000 (raise it with
+// --max-nodes)".
+Status check_file_bytes(uint64_t bytes, const SourceLocation& where);
+Status check_nodes(uint64_t nodes, const SourceLocation& where);
+Status check_depth(uint64_t depth, const SourceLocation& where);
+Status check_zip_entry_bytes(uint64_t bytes, const SourceLocation& where);
+Status check_zip_total_bytes(uint64_t bytes, const SourceLocation& where);
+Status check_mesh_triangles(uint64_t triangles, const SourceLocation& where);
+
+}  // namespace csgray

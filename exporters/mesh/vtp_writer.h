@@ -1,0 +1,15 @@
+// VTK's XML PolyData (.vtp), through VTK 9's own writer, so ParaView opens the mesh. Its own
+// small library: only this translation unit includes VTK.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "core/tree.h"
+
+namespace csgray::exporters {
+
+Status write_vtp_file(const std::string& path, const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf);
+
+}  // namespace csgray::exporters

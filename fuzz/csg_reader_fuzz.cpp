@@ -1,0 +1,30 @@
+// libFuzzer target: OpenSCAD .csg text -> Tree -> flat scene. The flattening runs too because a
+// tree the reader accepts (odd transforms, empty operands, huge $fn) must also be safe to lay out.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "core/flatten.h"
+#include "core/limits.h"
+#include "importers/openscad/csg_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    // Small tessellations keep each input fast; the limit's own check is what is fuzzed.
+    static const bool lowered = [] {
+        csgray::Limits l;
+        l.mesh_triangles = 512;
+        csgray::set_limits(l);
+        return true;
+    }();
+    (void)lowered;
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    for (auto fidelity : {csgray::openscad::Fidelity::Smooth, csgray::openscad::Fidelity::Faceted}) {
+        csgray::openscad::CsgReadOptions options;
+        options.fidelity = fidelity;
+        csgray::Tree tree;
+        std::vector<csgray::Status> warnings;
+        if (csgray::openscad::parse_csg(text, "fuzz.csg", tree, &warnings, options).ok) (void)csgray::flatten(tree);
+    }
+    return 0;
+}

@@ -1,0 +1,229 @@
+// The one translation unit that includes CGAL: Surface_mesh over the exact-constructions kernel
+// (Epeck) and Polygon_mesh_processing's corefinement booleans. Intermediate results stay exact,
+// so a chain of operations never rounds between steps; only to_triangles() rounds.
+#include "ground_truth/exact_mesh.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/convex_hull_3.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <iterator>
+#include <limits>
+#include <unordered_map>
+
+namespace csgray::ground_truth {
+
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using FaceIndex = Mesh::Face_index;
+using VertexIndex = Mesh::Vertex_index;
+using LeafMap = Mesh::Property_map<FaceIndex, int32_t>;
+
+constexpr const char* kLeafProperty = "f:csgray_leaf";
+
+LeafMap leaf_map(const Mesh& mesh) { return mesh.property_map<FaceIndex, int32_t>(kLeafProperty).first; }
+
+// The nearest double of a lazy exact number: its interval when that is already one or two ulps
+// wide (almost always), else the exact value. Forcing exact() on every corner of a large result
+// costs more than all the booleans together.
+double nearest_double(const Kernel::FT& x) {
+    const auto& i = x.approx();
+    if (i.sup() - i.inf() <= 4 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(i.inf()), std::fabs(i.sup())))
+        return CGAL::to_double(i);
+    return CGAL::to_double(CGAL::exact(x));
+}
+
+// Corefinement splits faces and copies faces between meshes; this visitor (CGAL's documented
+// hook for per-face attributes) gives every new face the leaf id of the face it came from.
+struct LeafVisitor : PMP::Corefinement::Default_visitor<Mesh> {
+    std::shared_ptr<int32_t> splitting = std::make_shared<int32_t>(-1);  // shared: CGAL copies visitors
+    void before_subface_creations(FaceIndex f, Mesh& mesh) { *splitting = leaf_map(mesh)[f]; }
+    void after_subface_created(FaceIndex f, Mesh& mesh) { leaf_map(mesh)[f] = *splitting; }
+    void after_face_copy(FaceIndex from, const Mesh& source, FaceIndex to, Mesh& target) {
+        leaf_map(target)[to] = leaf_map(source)[from];
+    }
+};
+
+}  // namespace
+
+struct ExactMesh::Impl {
+    Mesh mesh;
+    Impl() { mesh.add_property_map<FaceIndex, int32_t>(kLeafProperty, -1); }
+};
+
+// No Impl until there are faces: an evaluation stack of a million pending frames stays small.
+ExactMesh::ExactMesh() = default;
+ExactMesh::~ExactMesh() = default;
+ExactMesh::ExactMesh(ExactMesh&&) noexcept = default;
+ExactMesh& ExactMesh::operator=(ExactMesh&&) noexcept = default;
+
+bool ExactMesh::empty() const { return !impl_ || impl_->mesh.number_of_faces() == 0; }
+size_t ExactMesh::face_count() const { return impl_ ? impl_->mesh.number_of_faces() : 0; }
+
+Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const SourceLocation& where,
+                                 bool check_self_intersections, ExactMesh& out) {
+    out = ExactMesh();
+    out.impl_ = std::make_unique<Impl>();
+    Mesh& mesh = out.impl_->mesh;
+    try {
+        std::vector<VertexIndex> vertex;
+        vertex.reserve(in.vertices.size());
+        for (const Vec3& v : in.vertices) {
+            if (!is_finite(v)) return Status::error(where, "the tessellated leaf has a non-finite vertex");
+            vertex.push_back(mesh.add_vertex(Kernel::Point_3(v.x, v.y, v.z)));
+        }
+        LeafMap leaf = leaf_map(mesh);
+        for (const auto& t : in.triangles) {
+            if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // a sliver of a pole; no area
+            // add_face refuses faces that would make the surface non-manifold.
+            FaceIndex f = mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]);
+            if (f == Mesh::null_face())
+                return Status::error(where, "the leaf's triangles do not form a manifold surface (an edge is used twice the same way)");
+            leaf[f] = leaf_id;
+        }
+        if (mesh.number_of_faces() == 0) return Status::success();
+        if (!CGAL::is_closed(mesh)) return Status::error(where, "the leaf's surface is not closed (it has border edges)");
+        // Corefinement is undefined on self-intersecting input, so refuse it here with the leaf named.
+        if (check_self_intersections && PMP::does_self_intersect(mesh))
+            return Status::error(where, "the leaf's surface intersects itself");
+        auto volume = PMP::volume(mesh);
+        if (volume == 0) return Status::error(where, "the leaf's surface encloses no volume");
+        if (volume < 0) PMP::reverse_face_orientations(mesh);
+    } catch (const std::exception& e) {
+        return Status::error(where, std::string("CGAL failed on the leaf: ") + e.what());
+    }
+    return Status::success();
+}
+
+Status ExactMesh::from_convex_points(const std::vector<Vec3>& points, int32_t leaf_id, const SourceLocation& where,
+                                    ExactMesh& out) {
+    out = ExactMesh();
+    out.impl_ = std::make_unique<Impl>();
+    Mesh& mesh = out.impl_->mesh;
+    try {
+        std::vector<Kernel::Point_3> exact;
+        exact.reserve(points.size());
+        for (const Vec3& v : points) {
+            if (!is_finite(v)) return Status::error(where, "the polyhedron has a non-finite vertex");
+            exact.emplace_back(v.x, v.y, v.z);
+        }
+        // CGAL's exact hull of the corners: the faces a convex polyhedron's planes leave implicit,
+        // triangulated and manifold by construction, however thin its facets.
+        if (exact.size() >= 4) CGAL::convex_hull_3(exact.begin(), exact.end(), mesh);
+        if (mesh.number_of_faces() < 4 || PMP::volume(mesh) <= 0) return out = ExactMesh(), Status::success();
+        // convex_hull_3 clears the mesh, properties included: add the leaf property again.
+        LeafMap leaf = mesh.add_property_map<FaceIndex, int32_t>(kLeafProperty, -1).first;
+        for (FaceIndex f : mesh.faces()) leaf[f] = leaf_id;
+    } catch (const std::exception& e) {
+        return Status::error(where, std::string("CGAL failed on the polyhedron: ") + e.what());
+    }
+    return Status::success();
+}
+
+Status ExactMesh::combine(NodeKind op, ExactMesh&& other) {
+    // Empty operands: the identities, and CGAL need not see them.
+    if (op == NodeKind::Union) {
+        if (other.empty()) return Status::success();
+        if (empty()) return std::swap(impl_, other.impl_), Status::success();
+    } else if (op == NodeKind::Intersection) {
+        if (empty()) return Status::success();
+        if (other.empty()) return *this = ExactMesh(), Status::success();
+    } else if (op == NodeKind::Difference) {
+        if (empty() || other.empty()) return Status::success();
+    }
+    Mesh& a = impl_->mesh;
+    Mesh& b = other.impl_->mesh;
+    try {
+        LeafVisitor visitor;
+        auto np1 = CGAL::parameters::visitor(visitor);
+        bool ok = false;
+        // In place (output = a): a's untouched faces keep their leaf property.
+        switch (op) {
+            case NodeKind::Union: ok = PMP::corefine_and_compute_union(a, b, a, np1); break;
+            case NodeKind::Intersection: ok = PMP::corefine_and_compute_intersection(a, b, a, np1); break;
+            case NodeKind::Difference: ok = PMP::corefine_and_compute_difference(a, b, a, np1); break;
+            case NodeKind::Leaf: return Status::error({}, "internal: combine() on a leaf");
+        }
+        // CGAL declines when the result would not be a 2-manifold (e.g. solids touching along an edge).
+        if (!ok)
+            return Status::error({}, std::string("the ") + to_string(op) +
+                                         " has no manifold result (operands touch along an edge or at a vertex)");
+        a.collect_garbage();
+    } catch (const std::exception& e) {
+        return Status::error({}, std::string("CGAL corefinement failed: ") + e.what());
+    }
+    other = ExactMesh();
+    return Status::success();
+}
+
+void ExactMesh::to_triangles(TriangleMesh& out, std::vector<int32_t>& face_leaf) const {
+    out = TriangleMesh{};
+    face_leaf.clear();
+    if (empty()) return;
+    const Mesh& mesh = impl_->mesh;
+    std::unordered_map<uint32_t, uint32_t> index;
+    index.reserve(mesh.number_of_vertices());
+    for (VertexIndex v : mesh.vertices()) {
+        const Kernel::Point_3& p = mesh.point(v);
+        index[uint32_t(v)] = uint32_t(out.vertices.size());
+        out.vertices.push_back({nearest_double(p.x()), nearest_double(p.y()), nearest_double(p.z())});
+    }
+    LeafMap leaf = leaf_map(mesh);
+    for (FaceIndex f : mesh.faces()) {
+        std::array<uint32_t, 3> tri{};
+        int k = 0;
+        for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+            if (k < 3) tri[size_t(k++)] = index[uint32_t(v)];
+        out.triangles.push_back(tri);
+        face_leaf.push_back(leaf[f]);
+    }
+}
+
+double ExactMesh::volume() const {
+    if (empty()) return 0;
+    // Summed in the exact kernel; the interval answers unless it is too wide to round.
+    const Kernel::FT v = PMP::volume(impl_->mesh);
+    const auto& i = v.approx();
+    if (i.sup() - i.inf() <= 1e-12 * std::max(std::fabs(i.inf()), std::fabs(i.sup()))) return CGAL::to_double(i);
+    return CGAL::to_double(CGAL::exact(v));
+}
+
+Status check_rounded_mesh(const TriangleMesh& m, size_t& intersecting_pairs) {
+    intersecting_pairs = 0;
+    if (m.triangles.empty()) return Status::success();
+    // The rounded doubles are what every consumer gets, so they are what is checked: Epick's
+    // predicates are exact on double input and far faster than Epeck's lazy intersection points,
+    // whose exact evaluation (forced by coplanar neighbours) took seconds per thousand faces.
+    using Inexact = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using DoubleMesh = CGAL::Surface_mesh<Inexact::Point_3>;
+    try {
+        DoubleMesh mesh;
+        std::vector<DoubleMesh::Vertex_index> vertex;
+        vertex.reserve(m.vertices.size());
+        for (const Vec3& v : m.vertices) vertex.push_back(mesh.add_vertex(Inexact::Point_3(v.x, v.y, v.z)));
+        for (const auto& t : m.triangles)
+            if (mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]) == DoubleMesh::null_face())
+                return Status::error({}, "the result is not a manifold surface");
+        if (!CGAL::is_closed(mesh)) return Status::error({}, "the result is not closed (it has border edges)");
+        std::vector<std::pair<DoubleMesh::Face_index, DoubleMesh::Face_index>> pairs;
+        PMP::self_intersections(mesh, std::back_inserter(pairs));
+        intersecting_pairs = pairs.size();
+    } catch (const std::exception& e) {
+        return Status::error({}, std::string("CGAL failed checking the result: ") + e.what());
+    }
+    return Status::success();
+}
+
+}  // namespace csgray::ground_truth

@@ -1,0 +1,50 @@
+// A solid held in CGAL's exact kernel between boolean operations, behind a pimpl so that only
+// exact_mesh.cpp includes CGAL (each CGAL translation unit costs a minute and 2-3 GB to compile).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/status.h"
+#include "core/tree.h"
+
+namespace csgray::ground_truth {
+
+class ExactMesh {
+public:
+    ExactMesh();
+    ~ExactMesh();
+    ExactMesh(ExactMesh&&) noexcept;
+    ExactMesh& operator=(ExactMesh&&) noexcept;
+
+    // A closed, outward-oriented, self-intersection-free triangle mesh whose every face came from
+    // the leaf `leaf_id`; anything else is an error located at `where`. An inward mesh is turned.
+    // The self-intersection test (costly) can be skipped for tessellations made by construction.
+    static Status from_triangles(const TriangleMesh& mesh, int32_t leaf_id, const SourceLocation& where,
+                                 bool check_self_intersections, ExactMesh& out);
+
+    // The convex hull of a convex polyhedron's corners (world space); a flat or empty set of
+    // corners gives an empty solid.
+    static Status from_convex_points(const std::vector<Vec3>& points, int32_t leaf_id, const SourceLocation& where,
+                                     ExactMesh& out);
+
+    bool empty() const;
+    size_t face_count() const;
+    // this = this (op) other, by corefinement; face leaf ids are carried into the result.
+    Status combine(NodeKind op, ExactMesh&& other);
+    // Vertices rounded to double; per triangle the leaf id it came from.
+    void to_triangles(TriangleMesh& mesh, std::vector<int32_t>& face_leaf) const;
+    double volume() const;  // exact, then rounded
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The rounded result is a closed 2-manifold (else an error); `intersecting_pairs` counts face
+// pairs that intersect once rounded to doubles (exact predicates on the doubles). CGAL's
+// corefinement keeps valid operands valid and every leaf is checked or simple by construction,
+// but rounding the corners of thin slivers can fold them by an ulp.
+Status check_rounded_mesh(const TriangleMesh& mesh, size_t& intersecting_pairs);
+
+}  // namespace csgray::ground_truth

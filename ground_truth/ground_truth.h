@@ -1,0 +1,49 @@
+// A csgray::Tree evaluated into one closed triangle mesh by CGAL's exact corefinement booleans:
+// the reference the ray tracers are compared against (docs/ground_truth.md). This header does
+// not include CGAL, so the CLI and the tests that use it compile quickly.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "core/tree.h"
+#include "ground_truth/tessellate.h"
+
+namespace csgray::ground_truth {
+
+struct EvaluateOptions {
+    Tessellation mode = Tessellation::Smooth;
+    // Smooth: the chord error; 0 means chord_fraction times the model's bounding-box diagonal.
+    double chord_error = 0;
+    double chord_fraction = 1e-3;
+    double fn = 0, fa = 12, fs = 2;  // Faceted: OpenSCAD's $fn, $fa, $fs for curved leaves
+    bool use_cache = true;
+    std::string cache_dir;  // empty: default_cache_dir()
+    bool progress = false;  // a line on stderr about every second while booleans run
+};
+
+struct EvaluatedMesh {
+    TriangleMesh mesh;               // closed, outward, world space; exactly free of self-intersections
+                                     // before rounding to doubles (see warnings)
+    std::vector<int32_t> face_leaf;  // per triangle: Primitive::input_index of the leaf it lies on
+    double volume = 0;               // computed in the exact kernel, rounded once
+    double chord_error = 0;          // the tessellation tolerance actually used (world units)
+    std::vector<Status> warnings;    // e.g. faces that touch after rounding; not cached
+    bool from_cache = false;
+    std::string cache_file;  // where the result was read or written; empty without a cache
+};
+
+// Evaluates bottom-up without recursion (n-ary operations folded left to right, as OpenSCAD
+// does). Errors name the leaf involved: a leaf mesh that is not a closed manifold, or an
+// operation CGAL cannot give a manifold result for.
+Status evaluate(const Tree& tree, const EvaluateOptions& options, EvaluatedMesh& out);
+
+// $CSGRAY_CACHE_DIR, else $XDG_CACHE_HOME/csgray, else ~/.cache/csgray.
+std::string default_cache_dir();
+
+// Hex digest of everything that decides the evaluated mesh: the reachable tree's structure,
+// leaves, shapes and input indices (not colours or locations) and the tessellation settings.
+std::string evaluation_key(const Tree& tree, const EvaluateOptions& options, double chord_error);
+
+}  // namespace csgray::ground_truth

@@ -1,0 +1,210 @@
+// The FreeCAD importer against FreeCAD itself: fixture documents written by the real freecadcmd
+// (tests/freecad/make_fixtures.py, committed with their reference.json) are imported and judged
+// by the oracle: the volume against FreeCAD's Shape.Volume of what it shows, and points FreeCAD
+// classified (clear of the surface) against the oracle's membership, which checks placements
+// and containers where a volume cannot. Renders of every fixture must agree between the cpu
+// tracer and the oracle per pixel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/load_model.h"
+#include "core/camera.h"
+#include "core/flatten.h"
+#include "core/frame_io.h"
+#include "importers/freecad/fcstd_reader.h"
+#include "oracle/oracle.h"
+#include "oracle/volume.h"
+#include "test_helpers.h"
+
+namespace csgray {
+namespace {
+
+nlohmann::json load_reference(const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+std::string fixture(const std::string& name) { return test::source_path("tests/freecad/fixtures/" + name + ".FCStd"); }
+
+std::vector<std::string> fixture_names() {
+    std::vector<std::string> names;
+    nlohmann::json refs = load_reference(test::source_path("tests/freecad/fixtures/reference.json"));
+    for (const auto& [name, ref] : refs.items()) names.push_back(name);
+    return names;
+}
+
+// The import of `path` matches FreeCAD's reference entry.
+void expect_matches_freecad(const std::string& path, const nlohmann::json& ref) {
+    Tree tree;
+    std::vector<Status> warnings;
+    Status st = freecad::read_fcstd_file(path, tree, &warnings);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    FlatScene scene = flatten(tree);
+    double expected = ref["volume"].get<double>();
+    double volume = oracle_volume(scene);
+    EXPECT_NEAR(volume, expected, 0.01 * expected) << path;
+    size_t wrong = 0;
+    std::string which;
+    for (const auto& s : ref["samples"]) {
+        Vec3 p{s[0].get<double>(), s[1].get<double>(), s[2].get<double>()};
+        bool inside = s[3].get<bool>();
+        if (oracle_inside(scene, p) != inside) {
+            ++wrong;
+            which += " (" + std::to_string(p.x) + "," + std::to_string(p.y) + "," + std::to_string(p.z) +
+                     (inside ? " in)" : " out)");
+        }
+    }
+    EXPECT_EQ(wrong, 0u) << path << ": FreeCAD disagrees at" << which;
+}
+
+class FreecadFixture : public testing::TestWithParam<std::string> {};
+
+TEST_P(FreecadFixture, VolumeAndMembershipMatchFreeCAD) {
+    auto refs = load_reference(test::source_path("tests/freecad/fixtures/reference.json"));
+    expect_matches_freecad(fixture(GetParam()), refs[GetParam()]);
+}
+
+// The cpu tracer (on the optimized tree) against the oracle (as imported), through the CLI, so
+// the .FCStd dispatch is covered too. Small frames: the oracle tests every triangle of the
+// tessellated shapes for every ray. Mesh leaves from BRep share edges exactly, so every pixel
+// must agree; only coincident faces may own either id.
+TEST_P(FreecadFixture, CpuAndOracleRendersAgreePerPixel) {
+    if (GetParam() == "breps_binary") GTEST_SKIP() << "the shapes of 'breps', only stored in binary form";
+    test::TempDir dir;
+    std::string model = fixture(GetParam());
+    for (const char* r : {"cpu", "oracle"}) {
+        std::string out;
+        std::string name(r);
+        int rc = test::run_command(test::csgray_binary() + " render " + model + " --size 64x48 --renderer " + name +
+                                       (name == "oracle" ? " --no-optimize" : "") + " --depth " + dir.file(name + "_d.pfm") +
+                                       " --ids " + dir.file(name + "_i.pfm") + " -o " + dir.file(name + ".png"),
+                                   &out);
+        ASSERT_EQ(rc, 0) << r << ": " << out;
+    }
+    PfmImage cd, od, ci, oi;
+    ASSERT_TRUE(read_pfm(dir.file("cpu_d.pfm"), cd).ok);
+    ASSERT_TRUE(read_pfm(dir.file("oracle_d.pfm"), od).ok);
+    ASSERT_TRUE(read_pfm(dir.file("cpu_i.pfm"), ci).ok);
+    ASSERT_TRUE(read_pfm(dir.file("oracle_i.pfm"), oi).ok);
+    cli::LoadedModel loaded;
+    ASSERT_TRUE(cli::load_model(model, loaded, {false}).ok);
+    Camera cam = fit_camera(loaded.scene.bounds, cd.width, cd.height);
+    size_t hits = 0, depth_mismatch = 0, id_mismatch = 0;
+    for (size_t i = 0; i < cd.data.size(); ++i) {
+        bool ch = std::isfinite(cd.data[i]), oh = std::isfinite(od.data[i]);
+        hits += oh;
+        if (ch != oh || (ch && std::fabs(cd.data[i] - od.data[i]) > 1e-5f * std::fabs(od.data[i]))) ++depth_mismatch;
+        if (ci.data[i] == oi.data[i]) continue;
+        Ray ray = cam.primary_ray(int(i % cd.width), int(i / cd.width), cd.width, cd.height);
+        bool shared_face = false;
+        for (const Crossing& c : oracle_crossings(loaded.scene, ray))
+            shared_face |= loaded.scene.primitives[c.primitive].info.y == uint32_t(ci.data[i]) &&
+                           std::fabs(c.t - od.data[i]) <= 1e-5 * od.data[i];
+        id_mismatch += !shared_face;
+    }
+    EXPECT_GT(hits, cd.data.size() / 50);
+    EXPECT_EQ(depth_mismatch, 0u) << "of " << cd.data.size() << " pixels";
+    EXPECT_EQ(id_mismatch, 0u) << "of " << cd.data.size() << " pixels";
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, FreecadFixture, testing::ValuesIn(fixture_names()));
+
+std::set<std::string> leaf_objects(const Tree& tree) {
+    std::set<std::string> names;
+    for (const Primitive& p : tree.primitives) names.insert(p.where.object);
+    return names;
+}
+
+// Re-runs the fixture script with the installed FreeCAD and checks that today's FreeCAD writes
+// documents that still import to its own volumes and memberships, and that the committed
+// reference still holds. Slow (about 8 s: freecadcmd starts, builds and recomputes every
+// fixture); skipped where freecadcmd is not installed.
+TEST(FreecadFixtures, RegeneratedByFreeCADStillMatch) {
+    if (test::run_command("command -v freecadcmd >/dev/null 2>&1") != 0) GTEST_SKIP() << "freecadcmd not installed";
+    test::TempDir dir;
+    std::string home = dir.file("home"), out = dir.file("out");
+    ASSERT_EQ(test::run_command("mkdir -p " + home + " " + out), 0);
+    std::string log;
+    int rc = test::run_command("HOME=" + home + " CSGRAY_FIXTURE_DIR=" + out + " timeout 120 freecadcmd " +
+                                   test::source_path("tests/freecad/make_fixtures.py"),
+                               &log);
+    ASSERT_EQ(rc, 0) << log;
+    auto fresh = load_reference(out + "/reference.json");
+    auto committed = load_reference(test::source_path("tests/freecad/fixtures/reference.json"));
+    ASSERT_EQ(fresh.size(), committed.size()) << "rerun make_fixtures.py and commit its output";
+    for (const auto& [name, ref] : fresh.items()) {
+        ASSERT_TRUE(committed.contains(name)) << name << ": rerun make_fixtures.py and commit its output";
+        double a = ref["volume"].get<double>(), b = committed[name]["volume"].get<double>();
+        EXPECT_NEAR(a, b, 1e-6 * b) << name << ": FreeCAD's volume changed; rerun make_fixtures.py";
+        expect_matches_freecad(out + "/" + name + ".FCStd", ref);
+    }
+}
+
+TEST(FreecadImport, ShowsWhatFreeCADShows) {
+    Tree tree;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture("visibility"), tree).ok);
+    // Hidden: a hidden box, the inside of a hidden App::Part; a visible Cut consumes its inputs,
+    // a hidden one does not.
+    EXPECT_EQ(leaf_objects(tree), (std::set<std::string>{"Shown", "HiddenCutBase", "HiddenCutTool", "VisibleCutBase",
+                                                          "VisibleCutTool"}));
+}
+
+TEST(FreecadImport, LeavesNameTheirObjectAndLabel) {
+    Tree tree;
+    std::string path = fixture("primitives");
+    ASSERT_TRUE(freecad::read_fcstd_file(path, tree).ok);
+    auto names = leaf_objects(tree);
+    EXPECT_TRUE(names.count("Box (Brick)"));
+    EXPECT_TRUE(names.count("Torus"));
+    for (const Primitive& p : tree.primitives) EXPECT_EQ(p.where.file, path);
+    // Every primitive of the Part workbench is exact, none a mesh.
+    for (const Primitive& p : tree.primitives) EXPECT_NE(p.kind, PrimitiveKind::Mesh) << p.where.object;
+    bool torus = false;
+    for (const Primitive& p : tree.primitives) torus |= p.kind == PrimitiveKind::Torus;
+    EXPECT_TRUE(torus);
+}
+
+TEST(FreecadImport, PartDesignBodiesAndOtherShapesBecomeMeshes) {
+    Tree tree;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture("containers"), tree).ok);
+    std::set<std::string> meshes;
+    for (const Primitive& p : tree.primitives)
+        if (p.kind == PrimitiveKind::Mesh) meshes.insert(p.where.object);
+    EXPECT_EQ(meshes, (std::set<std::string>{"Body", "TopBody"}));
+}
+
+TEST(FreecadImport, StaleStoredShapeWarnsAndParametersWin) {
+    Tree tree;
+    std::vector<Status> warnings;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture("stale"), tree, &warnings).ok);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].where.object, "StaleBox");
+    EXPECT_NE(warnings[0].message.find("disagrees with the parameters"), std::string::npos) << warnings[0].message;
+    EXPECT_NEAR(oracle_volume(flatten(tree)), 20.0, 0.2);  // Length 5, not the stored 2
+}
+
+TEST(FreecadImport, UnmappedParametersFallBackToTheStoredShapeWithAWarning) {
+    Tree tree;
+    std::vector<Status> warnings;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture("sectors"), tree, &warnings).ok);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].where.object, "TorusProfile");
+    EXPECT_NE(warnings[0].message.find("partial tube profile"), std::string::npos) << warnings[0].message;
+}
+
+TEST(FreecadImport, CleanFixturesImportWithoutWarnings) {
+    for (const char* name : {"primitives", "booleans", "containers", "breps", "breps_binary", "visibility"}) {
+        Tree tree;
+        std::vector<Status> warnings;
+        ASSERT_TRUE(freecad::read_fcstd_file(fixture(name), tree, &warnings).ok);
+        EXPECT_TRUE(warnings.empty()) << name << ": " << warnings[0].to_string();
+    }
+}
+
+}  // namespace
+}  // namespace csgray

@@ -1,0 +1,88 @@
+// Every input the fuzzers (fuzz/) found a crash, hang or sanitizer report with, replayed through
+// the same entry points as the fuzz targets: each must now give a Status, success or error, and
+// nothing else. The inputs live in tests/robustness/fuzz_cases/<target>/, one file each, named
+// for what went wrong (fuzz/README.md lists them with their fixes).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/flatten.h"
+#include "fuzz/fcstd_input.h"
+#include "importers/freecad/fcstd_reader.h"
+#include "importers/native/csgb.h"
+#include "importers/native/scene_json.h"
+#include "importers/openscad/csg_reader.h"
+#include "test_helpers.h"
+
+namespace csgray {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::pair<std::string, std::string>> cases(const std::string& target) {
+    std::vector<std::pair<std::string, std::string>> out;
+    const fs::path dir = test::source_path("tests/robustness/fuzz_cases/" + target);
+    if (!fs::exists(dir)) return out;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        std::ifstream in(e.path(), std::ios::binary);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        out.emplace_back(e.path().filename().string(), ss.str());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+TEST(FuzzRegressions, CsgInputsGiveAStatus) {
+    for (const auto& [name, text] : cases("csg")) {
+        SCOPED_TRACE(name);
+        for (auto fidelity : {openscad::Fidelity::Smooth, openscad::Fidelity::Faceted}) {
+            openscad::CsgReadOptions options;
+            options.fidelity = fidelity;
+            Tree tree;
+            std::vector<Status> warnings;
+            Status st = openscad::parse_csg(text, name, tree, &warnings, options);
+            if (st.ok) (void)flatten(tree);
+            else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+        }
+    }
+}
+
+TEST(FuzzRegressions, CsgbInputsGiveAStatus) {
+    for (const auto& [name, bytes] : cases("csgb")) {
+        SCOPED_TRACE(name);
+        Tree tree;
+        Status st = native::decode_csgb(bytes, name, tree);
+        if (st.ok) (void)flatten(tree);
+        else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+    }
+}
+
+TEST(FuzzRegressions, JsonInputsGiveAStatus) {
+    for (const auto& [name, text] : cases("json")) {
+        SCOPED_TRACE(name);
+        Tree tree;
+        Status st = native::decode_json(text, name, tree);
+        if (st.ok) (void)flatten(tree);
+        else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+    }
+}
+
+TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
+    test::TempDir dir;
+    for (const auto& [name, bytes] : cases("fcstd")) {
+        SCOPED_TRACE(name);
+        const std::string path = dir.file(name + ".FCStd");
+        ASSERT_TRUE(fuzz::write_fcstd_input(bytes, path));
+        Tree tree;
+        std::vector<Status> warnings;
+        Status st = freecad::read_fcstd_file(path, tree, &warnings);
+        if (st.ok) (void)flatten(tree);
+        else EXPECT_NE(st.to_string().find(path), std::string::npos) << st.to_string();
+    }
+}
+
+}  // namespace
+}  // namespace csgray
