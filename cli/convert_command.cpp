@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/fidelity_option.h"
 #include "cli/load_model.h"
 #include "cli/save_model.h"
+#include "cli/scad_options.h"
 #include "cli/vector_option.h"
 
 namespace csgray::cli {
@@ -15,6 +17,9 @@ namespace {
 struct ConvertArgs {
     std::string input, output, size = "800x600", format;
     bool force = false;
+    openscad::Fidelity fidelity = openscad::Fidelity::Smooth;  // .csg and .scad input
+    std::string openscad;              // .scad input only
+    std::vector<std::string> defines;  // .scad input only: -D name=value
 };
 
 int fail(const Status& st) {
@@ -39,7 +44,10 @@ int run_convert(const ConvertArgs& a) {
 
     Tree tree;
     std::vector<Status> warnings;
-    if (Status st = load_tree(a.input, tree, &warnings); !st.ok) return fail(st);
+    openscad::ScadOptions scad;
+    scad.openscad = a.openscad;
+    scad.defines = a.defines;
+    if (Status st = load_tree(a.input, tree, &warnings, scad, a.fidelity); !st.ok) return fail(st);
     for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     save.source_name = a.input;
     warnings.clear();
@@ -57,6 +65,8 @@ void add_convert_command(CLI::App& app) {
     cmd->add_option("output", args->output, "Output file (.csg, .scad, .FCStd, .csgb, .json, .pov)")->required();
     cmd->add_option("--to", args->format, "Output format regardless of OUT's extension (csg, scad, fcstd, csgb, json, pov)");
     cmd->add_flag("--force", args->force, "Replace an existing output file (never the input)");
+    add_fidelity_option(*cmd, args->fidelity);
+    add_scad_options(*cmd, args->openscad, args->defines);
     cmd->add_option("--size", args->size, "Image size WxH the .pov camera is fitted for")->capture_default_str();
     cmd->callback([args] { throw CLI::RuntimeError(run_convert(*args)); });
 }

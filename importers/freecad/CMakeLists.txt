@@ -7,6 +7,7 @@ find_package(pugixml REQUIRED)
 find_package(OpenCASCADE REQUIRED)
 
 add_library(csgray_freecad STATIC
+  brep_isolation.cpp
   brep_mesh.cpp
   fcstd_archive.cpp
   fcstd_document.cpp

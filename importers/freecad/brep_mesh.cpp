@@ -70,8 +70,8 @@ size_t count_open_edges(const TriangleMesh& m) {
 
 }  // namespace
 
-Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
-                    TriangleMesh& mesh, BrepInfo& info, bool binary) {
+Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
+                               TriangleMesh& mesh, BrepInfo& info, bool binary) {
     mesh = {};
     info = {};
     try {

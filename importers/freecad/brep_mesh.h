@@ -23,8 +23,17 @@ struct BrepMeshOptions {
 
 // Reads an OCCT BRep: text (FreeCAD's default .brp) or, with `binary`, OCCT's binary form
 // (FreeCAD's .bin, when its "save shapes as binary" option is on). On success `mesh` holds every solid's faces (empty when the shape has no
-// solid: a sketch, a face, a wire).
+// solid: a sketch, a face, a wire). Runs in this process: OCCT does not validate its input, and
+// a malformed BRep can crash it (fuzz/README.md), so files from strangers go through brep_to_mesh.
+Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
+                               TriangleMesh& mesh, BrepInfo& info, bool binary = false);
+
+// brep_to_mesh_in_process in a forked child, so that OCCT crashing or hanging on a malformed
+// shape becomes an error naming the object (brep_isolation.cpp), never the end of this process.
 Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
                     TriangleMesh& mesh, BrepInfo& info, bool binary = false);
+
+// How long one shape may take in the child before it is killed as a hang.
+inline constexpr int kBrepTimeoutSeconds = 120;
 
 }  // namespace csgray::freecad

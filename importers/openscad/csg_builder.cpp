@@ -143,6 +143,8 @@ private:
 
     Status finish_external(size_t end);
     Status finish_torus_candidate(size_t end);
+    // The leaf `p` becomes a child of the innermost open operation, in its colour.
+    void add_leaf_child(Primitive p, SourceLocation where, uint32_t input_index);
 
     void skip_subtree(const Statement& s, bool primitive) {
         skip_depth_ = 1;
@@ -320,15 +322,23 @@ Status Builder::primitive(const Statement& s, uint32_t input_index) {
             p.shape = uint32_t(tree_.meshes.size());
             tree_.meshes.push_back(std::move(solid.polyhedron.mesh));
         }
-        p.color = parent.color;
-        p.has_color = parent.has_color;
-        p.where = diag_.at(s);
-        p.input_index = input_index;
-        result.empty = false;
-        result.node = tree_.add_leaf(std::move(p));
+        add_leaf_child(std::move(p), diag_.at(s), input_index);
+        return Status::success();
     }
     parent.children.push_back(result);
     return Status::success();
+}
+
+void Builder::add_leaf_child(Primitive p, SourceLocation where, uint32_t input_index) {
+    Frame& parent = frames_.back();
+    p.color = parent.color;
+    p.has_color = parent.has_color;
+    p.where = std::move(where);
+    p.input_index = input_index;
+    Child result;
+    result.empty = false;
+    result.node = tree_.add_leaf(std::move(p));
+    parent.children.push_back(result);
 }
 
 // The unsupported subtree just closed becomes one Mesh leaf placed by its parent's transform
@@ -340,22 +350,16 @@ Status Builder::finish_external(size_t end) {
     TriangleMesh mesh;
     Status st = (*evaluate_)(text_.substr(s.begin, end - s.begin), where, mesh);
     if (!st.ok) return st;
-    Frame& parent = frames_.back();
-    Child result;
-    if (!mesh.triangles.empty()) {
-        Primitive p;
-        p.kind = PrimitiveKind::Mesh;
-        p.transform = transforms_[parent.transform];
-        p.shape = uint32_t(tree_.meshes.size());
-        tree_.meshes.push_back(std::move(mesh));
-        p.color = parent.color;
-        p.has_color = parent.has_color;
-        p.where = where;
-        p.input_index = external_input_index_;
-        result.empty = false;
-        result.node = tree_.add_leaf(std::move(p));
+    if (mesh.triangles.empty()) {
+        frames_.back().children.push_back(Child{});
+        return Status::success();
     }
-    parent.children.push_back(result);
+    Primitive p;
+    p.kind = PrimitiveKind::Mesh;
+    p.transform = transforms_[frames_.back().transform];
+    p.shape = uint32_t(tree_.meshes.size());
+    tree_.meshes.push_back(std::move(mesh));
+    add_leaf_child(std::move(p), where, external_input_index_);
     return Status::success();
 }
 
@@ -377,19 +381,12 @@ Status Builder::finish_torus_candidate(size_t end) {
     p.kind = PrimitiveKind::Torus;
     p.transform = transforms_[parent.transform] * torus->local;
     p.torus_minor = torus->minor;
-    Child result;
     if (!is_invertible(p.transform)) {
         diag_.warn(diag_.at(s), "the transform of the torus is singular or not finite; it is empty");
-        parent.children.push_back(result);
+        parent.children.push_back(Child{});
         return Status::success();
     }
-    p.color = parent.color;
-    p.has_color = parent.has_color;
-    p.where = diag_.at(s);
-    p.input_index = torus_input_index_;
-    result.empty = false;
-    result.node = tree_.add_leaf(std::move(p));
-    parent.children.push_back(result);
+    add_leaf_child(std::move(p), diag_.at(s), torus_input_index_);
     return Status::success();
 }
 

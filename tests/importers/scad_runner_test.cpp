@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -384,6 +385,30 @@ TEST(ScadCli, InfoAndViewPassDefinitionsAndTheProgram) {
                            &view_out);
     EXPECT_NE(rc, 0);
     EXPECT_NE(view_out.find("/nonexistent/openscad"), std::string::npos) << view_out;
+}
+
+// convert takes them too: -D reaches openscad, so the converted .csg holds the defined count.
+TEST(ScadCli, ConvertPassesDefinitionsAndTheProgram) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    write(dir.file("row.scad"), "n = 1;\nfor (i = [0 : n - 1]) translate([2 * i, 0, 0]) cube(1);\n");
+    std::string out;
+    ASSERT_EQ(test::run_command(test::csgray_binary() + " convert " + dir.file("row.scad") + " " + dir.file("row.csg") +
+                                    " -D n=5",
+                                &out),
+              0)
+        << out;
+    std::ifstream in(dir.file("row.csg"));
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    size_t cubes = 0;
+    for (size_t at = text.find("cube("); at != std::string::npos; at = text.find("cube(", at + 1)) ++cubes;
+    EXPECT_EQ(cubes, 5u) << text;
+    EXPECT_NE(test::run_command(test::csgray_binary() + " convert " + dir.file("row.scad") + " " + dir.file("b.csg") +
+                                    " --openscad /nonexistent/openscad",
+                                &out),
+              0);
+    EXPECT_NE(out.find("/nonexistent/openscad"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir.file("b.csg"))) << "a failed convert leaves no output";
 }
 
 // Every example OpenSCAD ships renders through the CLI, except the ones whose model is 2D.

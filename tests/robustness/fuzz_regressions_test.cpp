@@ -70,6 +70,8 @@ TEST(FuzzRegressions, JsonInputsGiveAStatus) {
     }
 }
 
+// occt-offset-curve-segv.txt makes OCCT dereference null inside BRepTools::Read (under ASan it
+// is a SEGV): brep_to_mesh reads shapes in a worker process, so it must still give a Status.
 TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
     test::TempDir dir;
     for (const auto& [name, bytes] : cases("fcstd")) {
