@@ -32,6 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!csgray::fuzz::write_fcstd_input(bytes, scratch_path())) return 0;
     csgray::Tree tree;
     std::vector<csgray::Status> warnings;
-    if (csgray::freecad::read_fcstd_file(scratch_path(), tree, &warnings).ok) (void)csgray::flatten(tree);
+    csgray::freecad::FcstdReadOptions options;
+    // A damaged BRep can keep OCCT busy for long; the reader kills its worker after this, well
+    // inside libFuzzer's -timeout (fuzz/run.sh), so a slow shape is an error, not a "hang".
+    options.mesh.timeout_seconds = 2;
+    if (csgray::freecad::read_fcstd_file(scratch_path(), tree, &warnings, options).ok) (void)csgray::flatten(tree);
     return 0;
 }

@@ -121,7 +121,7 @@ Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const 
     close(fds[1]);
     std::string bytes;
     bool timed_out = false;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kBrepTimeoutSeconds);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(options.timeout_seconds);
     char buf[1 << 16];
     for (;;) {
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
@@ -145,7 +145,7 @@ Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const 
     }
     if (timed_out)
         return Status::error(where, "OpenCASCADE did not finish reading the stored shape in " +
-                                        std::to_string(kBrepTimeoutSeconds) + " s; the shape is left out");
+                                        std::to_string(options.timeout_seconds) + " s; the shape is left out");
     if (WIFSIGNALED(status))
         return Status::error(where, "OpenCASCADE crashed reading the stored shape (signal " + std::to_string(WTERMSIG(status)) +
                                         "): the BRep is malformed");

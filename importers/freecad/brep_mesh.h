@@ -19,6 +19,9 @@ struct BrepMeshOptions {
     double relative_deflection = 5e-4;  // chord error, relative to the shape's box diagonal
     double angular_deflection = 0.08;   // radians between neighbouring facet normals
     bool tessellate = true;             // false: only read and measure
+    // How long one shape may take in the worker process before it is killed as a hang (OCCT
+    // can loop on a damaged shape; the fuzz target lowers it below libFuzzer's own timeout).
+    int timeout_seconds = 120;
 };
 
 // Reads an OCCT BRep: text (FreeCAD's default .brp) or, with `binary`, OCCT's binary form
@@ -33,7 +36,5 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
 Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
                     TriangleMesh& mesh, BrepInfo& info, bool binary = false);
 
-// How long one shape may take in the child before it is killed as a hang.
-inline constexpr int kBrepTimeoutSeconds = 120;
 
 }  // namespace csgray::freecad

@@ -70,8 +70,8 @@ TEST(FuzzRegressions, JsonInputsGiveAStatus) {
     }
 }
 
-// occt-offset-curve-segv.txt makes OCCT dereference null inside BRepTools::Read (under ASan it
-// is a SEGV): brep_to_mesh reads shapes in a worker process, so it must still give a Status.
+// occt-*-segv make OCCT dereference null inside BRepTools::Read, occt-slow-shape keeps it busy
+// for long: brep_to_mesh reads shapes in a worker process it can kill, so each gives a Status.
 TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
     test::TempDir dir;
     for (const auto& [name, bytes] : cases("fcstd")) {
@@ -80,7 +80,9 @@ TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
         ASSERT_TRUE(fuzz::write_fcstd_input(bytes, path));
         Tree tree;
         std::vector<Status> warnings;
-        Status st = freecad::read_fcstd_file(path, tree, &warnings);
+        freecad::FcstdReadOptions options;
+        options.mesh.timeout_seconds = 2;  // occt-slow-shape.bin keeps OCCT busy past any patience
+        Status st = freecad::read_fcstd_file(path, tree, &warnings, options);
         if (st.ok) (void)flatten(tree);
         else EXPECT_NE(st.to_string().find(path), std::string::npos) << st.to_string();
     }
