@@ -29,12 +29,9 @@ double inside_length(const FlatScene& scene, const std::vector<oracle::LocalFram
     Vec3 o{x, y, z0}, d{0, 0, 1};
     events.clear();
     for (size_t p = 0; p < n; ++p) {
-        lines[p] = {};
+        lines[p] = {};  // an empty interval: what a ray outside the primitive's box meets
         const PrimitiveBox& b = boxes[p];
-        if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) {
-            lines[p].interval = {};  // misses: empty interval
-            continue;
-        }
+        if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) continue;
         lines[p] = oracle::primitive_line(scene, uint32_t(p), frames[p].point(o), frames[p].vector(d));
         if (lines[p].is_interval) {
             if (!lines[p].interval.empty()) {

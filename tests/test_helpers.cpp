@@ -8,13 +8,73 @@
 #include <filesystem>
 #include <sstream>
 
-namespace csgray::test {
+#include "core/flatten.h"
+#include "core/kernel.h"
 
-namespace {
+namespace csgray::test {
 
 using Rng = std::mt19937_64;
 
 double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+Vec3 random_unit(Rng& rng) {
+    std::normal_distribution<double> n;
+    return normalize(Vec3{n(rng), n(rng), n(rng)});
+}
+
+Affine random_axis_rotation(Rng& rng) {
+    Vec3 a = random_unit(rng);
+    double t = uniform(rng, 0, 2 * M_PI), c = std::cos(t), s = std::sin(t), k = 1 - c;
+    Affine r;
+    r.m = {{{c + a.x * a.x * k, a.x * a.y * k - a.z * s, a.x * a.z * k + a.y * s, 0},
+            {a.y * a.x * k + a.z * s, c + a.y * a.y * k, a.y * a.z * k - a.x * s, 0},
+            {a.z * a.x * k - a.y * s, a.z * a.y * k + a.x * s, c + a.z * a.z * k, 0}}};
+    return r;
+}
+
+Primitive torus_primitive(double minor, const Affine& transform, uint32_t input_index) {
+    Primitive p;
+    p.kind = PrimitiveKind::Torus;
+    p.torus_minor = minor;
+    p.transform = transform;
+    p.input_index = input_index;
+    return p;
+}
+
+FlatScene one_torus_scene(double minor, const Affine& transform) {
+    Tree tree;
+    tree.root = tree.add_leaf(torus_primitive(minor, transform));
+    return flatten(tree);
+}
+
+std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>& rays, uint64_t* aborted) {
+    std::vector<RayHit> hits(rays.size());
+    if (scene.empty()) return hits;  // flattening may prove the whole tree empty
+    kernel::TraceContext ctx(scene);
+    for (size_t i = 0; i < rays.size(); ++i) {
+        kernel::CsgStats st{};
+        const Ray& r = rays[i];
+        kernel::CsgHit h = kernel::trace(ctx.view(), {r.origin.x, r.origin.y, r.origin.z},
+                                         {r.direction.x, r.direction.y, r.direction.z}, r.tmin, 0,
+                                         default_iteration_bound(scene), st);
+        if (aborted) *aborted += st.aborted;
+        if (h.leaf == CSG_NONE) continue;
+        hits[i].t = h.t;
+        hits[i].primitive = h.leaf;
+        hits[i].normal = normalize(Vec3{h.n.x, h.n.y, h.n.z});
+        hits[i].id = int32_t(scene.primitives[h.leaf].info.y);
+    }
+    return hits;
+}
+
+std::vector<RayHit> trace_with(Renderer& renderer, const std::vector<Ray>& rays) {
+    std::vector<RayHit> hits(rays.size());
+    TraceStats stats;
+    renderer.trace(rays, hits, stats);
+    return hits;
+}
+
+namespace {
 
 Affine random_rotation(Rng& rng) {
     // A uniformly random unit quaternion (Shoemake).

@@ -38,6 +38,23 @@ std::string to_csg_text(const Tree& tree);
 // holds; returns the smallest failing tree found.
 Tree shrink_tree(const Tree& tree, const std::function<bool(const Tree&)>& still_fails);
 
+// Uniform in [lo, hi).
+double uniform(std::mt19937_64& rng, double lo, double hi);
+// A uniformly random unit vector (normalized Gaussian triple).
+Vec3 random_unit(std::mt19937_64& rng);
+// A rotation by a uniform angle about a random_unit axis (Rodrigues), for the torus tests.
+Affine random_axis_rotation(std::mt19937_64& rng);
+
+// A torus primitive (PrimitiveKind::Torus) and the flat scene of that one leaf.
+Primitive torus_primitive(double minor, const Affine& transform = {}, uint32_t input_index = 0);
+FlatScene one_torus_scene(double minor, const Affine& transform = {});
+
+// First hits of the shared kernel on the whole scene, without Embree: the GPU tracer's path.
+// Counts the rays whose traversal aborted into *aborted when given.
+std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>& rays, uint64_t* aborted = nullptr);
+// First hits of a renderer on rays.
+std::vector<RayHit> trace_with(Renderer& renderer, const std::vector<Ray>& rays);
+
 // Same hit/miss, t within rel_tol * max(1, |t|), and normals pointing the same way.
 bool same_first_hit(const RayHit& a, const RayHit& b, double rel_tol = 1e-6);
 std::string describe(const Ray& r, const RayHit& a, const RayHit& b);

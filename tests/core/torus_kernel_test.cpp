@@ -18,35 +18,13 @@ namespace {
 
 using Rng = std::mt19937_64;
 
-double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-
-Vec3 random_unit(Rng& rng) {
-    std::normal_distribution<double> n;
-    return normalize(Vec3{n(rng), n(rng), n(rng)});
-}
-
-Affine random_rotation(Rng& rng) {
-    Vec3 axis = random_unit(rng);
-    double a = uniform(rng, 0, 2 * M_PI), c = std::cos(a), s = std::sin(a), k = 1 - c;
-    Affine r;
-    r.m = {{{c + axis.x * axis.x * k, axis.x * axis.y * k - axis.z * s, axis.x * axis.z * k + axis.y * s, 0},
-            {axis.y * axis.x * k + axis.z * s, c + axis.y * axis.y * k, axis.y * axis.z * k - axis.x * s, 0},
-            {axis.z * axis.x * k - axis.y * s, axis.z * axis.y * k + axis.x * s, c + axis.z * axis.z * k, 0}}};
-    return r;
-}
+using test::random_unit;
+using test::uniform;
 
 struct OneTorus {
     FlatScene scene;
     Affine to_world;
-    OneTorus(double minor, const Affine& transform) : to_world(transform) {
-        Tree tree;
-        Primitive p;
-        p.kind = PrimitiveKind::Torus;
-        p.torus_minor = minor;
-        p.transform = transform;
-        tree.root = tree.add_leaf(p);
-        scene = flatten(tree);
-    }
+    OneTorus(double minor, const Affine& transform) : scene(test::one_torus_scene(minor, transform)), to_world(transform) {}
     double minor() const { return double(scene.primitives[0].params.x); }  // as stored: a float
     kernel::CsgHit shoot(Vec3 o, Vec3 d, double tmin) const {
         kernel::TraceContext ctx(scene);
@@ -166,8 +144,8 @@ TEST(TorusKernel, EveryCrossingMatchesTheOracleOnHardLines) {
             if (shape > 0) {
                 // Rotation * non-uniform scale * rotation: shears included.
                 Vec3 s{uniform(rng, 0.3, 3), uniform(rng, 0.3, 3), uniform(rng, 0.3, 3)};
-                transform = Affine::translation(random_unit(rng) * uniform(rng, 0, 3)) * random_rotation(rng) * Affine::scaling(s) *
-                            random_rotation(rng);
+                transform = Affine::translation(random_unit(rng) * uniform(rng, 0, 3)) * test::random_axis_rotation(rng) * Affine::scaling(s) *
+                            test::random_axis_rotation(rng);
             }
             OneTorus torus(m, transform);
             for (int i = 0; i < 300; ++i) {
@@ -213,7 +191,7 @@ TEST(TorusKernel, BoundsAreExactUnderAffineMaps) {
             p.kind = PrimitiveKind::Torus;
             p.torus_minor = m;
             Vec3 s{uniform(rng, 0.2, 4), uniform(rng, 0.2, 4), uniform(rng, 0.2, 4)};
-            p.transform = Affine::translation(random_unit(rng)) * random_rotation(rng) * Affine::scaling(s) * random_rotation(rng);
+            p.transform = Affine::translation(random_unit(rng)) * test::random_axis_rotation(rng) * Affine::scaling(s) * test::random_axis_rotation(rng);
             Box b = primitive_bounds(Tree{}, p);
             Box reached;
             for (int i = 0; i < 400; ++i)

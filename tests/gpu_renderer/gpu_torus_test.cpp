@@ -17,15 +17,6 @@
 namespace csgray {
 namespace {
 
-Primitive torus(double minor, const Affine& transform, uint32_t index) {
-    Primitive p;
-    p.kind = PrimitiveKind::Torus;
-    p.torus_minor = minor;
-    p.transform = transform;
-    p.input_index = index;
-    return p;
-}
-
 Affine turn(double degrees, int axis) {
     double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
     Affine r;
@@ -36,15 +27,15 @@ Affine turn(double degrees, int axis) {
 
 Tree torus_scene() {
     Tree t;
-    uint32_t thin = t.add_leaf(torus(0.01, Affine::translation({0, 0, 1.2}) * turn(30, 0) * Affine::scaling({1.4, 1.0, 1.0}), 0));
+    uint32_t thin = t.add_leaf(test::torus_primitive(0.01, Affine::translation({0, 0, 1.2}) * turn(30, 0) * Affine::scaling({1.4, 1.0, 1.0}), 0));
     Primitive cut;
     cut.kind = PrimitiveKind::Box;
     cut.transform = Affine::translation({0, -2, -1}) * Affine::scaling({2, 4, 2});
     cut.input_index = 1;
-    uint32_t ring = t.add_leaf(torus(0.3, turn(-20, 1) * Affine::scaling({1.2, 1.2, 0.7}), 2));
+    uint32_t ring = t.add_leaf(test::torus_primitive(0.3, turn(-20, 1) * Affine::scaling({1.2, 1.2, 0.7}), 2));
     uint32_t cutter = t.add_leaf(cut);
     uint32_t cut_ring = t.add_operation(NodeKind::Difference, {ring, cutter});
-    uint32_t horn = t.add_leaf(torus(1.0, Affine::translation({-2.2, 0.5, 0}) * turn(70, 1) * Affine::scaling({0.6, 0.6, 0.9}), 3));
+    uint32_t horn = t.add_leaf(test::torus_primitive(1.0, Affine::translation({-2.2, 0.5, 0}) * turn(70, 1) * Affine::scaling({0.6, 0.6, 0.9}), 3));
     t.root = t.add_operation(NodeKind::Union, {thin, cut_ring, horn});
     return t;
 }

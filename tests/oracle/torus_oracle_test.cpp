@@ -8,26 +8,17 @@
 #include "core/flatten.h"
 #include "core/tree.h"
 #include "oracle/oracle.h"
+#include "test_helpers.h"
 
 namespace csgray {
 namespace {
-
-FlatScene one_torus(double minor, const Affine& transform = {}) {
-    Tree tree;
-    Primitive p;
-    p.kind = PrimitiveKind::Torus;
-    p.torus_minor = minor;
-    p.transform = transform;
-    tree.root = tree.add_leaf(p);
-    return flatten(tree);
-}
 
 // The tube radius as the scene stores it (a float), so hand answers use the same number.
 double stored_minor(const FlatScene& s) { return double(s.primitives[0].params.x); }
 
 TEST(TorusOracle, LineThroughTheCentreCrossesAtTheFourRadii) {
     for (double minor : {0.01, 0.25, 0.999}) {
-        FlatScene s = one_torus(minor);
+        FlatScene s = test::one_torus_scene(minor);
         double m = stored_minor(s);
         std::vector<Crossing> xs = oracle_crossings(s, Ray{{-5, 0, 0}, {1, 0, 0}, 0});
         ASSERT_EQ(xs.size(), 4u) << "minor " << m;
@@ -49,7 +40,7 @@ TEST(TorusOracle, LineThroughTheCentreCrossesAtTheFourRadii) {
 }
 
 TEST(TorusOracle, HornTorusIsOnlyTouchedAtItsCentre) {
-    FlatScene s = one_torus(1.0);
+    FlatScene s = test::one_torus_scene(1.0);
     // Along the axis: the single touching point is no crossing into the solid.
     EXPECT_FALSE(oracle_trace(s, Ray{{0, 0, -3}, {0, 0, 1}, 0}).hit());
     // Through the centre sideways: in at x = -2, out at x = 2; the touch at 0 changes nothing.
@@ -63,7 +54,7 @@ TEST(TorusOracle, HornTorusIsOnlyTouchedAtItsCentre) {
 
 TEST(TorusOracle, AxisThroughTheHoleMissesAndInsideTheTubeExits) {
     for (double minor : {0.01, 0.5}) {
-        FlatScene s = one_torus(minor);
+        FlatScene s = test::one_torus_scene(minor);
         double m = stored_minor(s);
         EXPECT_FALSE(oracle_trace(s, Ray{{0, 0, -3}, {0, 0, 1}, 0}).hit());
         EXPECT_TRUE(oracle_crossings(s, Ray{{0, 0, -3}, {0, 0, 1}, 0}).empty());
@@ -76,7 +67,7 @@ TEST(TorusOracle, AxisThroughTheHoleMissesAndInsideTheTubeExits) {
 
 TEST(TorusOracle, GrazingTheTopOfTheTube) {
     for (double minor : {0.01, 0.25}) {
-        FlatScene s = one_torus(minor);
+        FlatScene s = test::one_torus_scene(minor);
         double m = stored_minor(s);
         double z = m * (1 - 1e-6), half = std::sqrt(m * m - z * z);
         RayHit h = oracle_trace(s, Ray{{-5, 0, z}, {1, 0, 0}, 0});
@@ -87,7 +78,7 @@ TEST(TorusOracle, GrazingTheTopOfTheTube) {
 }
 
 TEST(TorusOracle, NonUniformScaleKeepsWorldT) {
-    FlatScene s = one_torus(0.25, Affine::translation({0, 0, 1}) * Affine::scaling({2, 3, 0.5}));
+    FlatScene s = test::one_torus_scene(0.25, Affine::translation({0, 0, 1}) * Affine::scaling({2, 3, 0.5}));
     double m = stored_minor(s);
     // Along world x through the centre: the ring is stretched by 2 along x.
     RayHit h = oracle_trace(s, Ray{{-10, 0, 1}, {2, 0, 0}, 0});
@@ -102,7 +93,7 @@ TEST(TorusOracle, NonUniformScaleKeepsWorldT) {
 }
 
 TEST(TorusOracle, MembershipIsTheTube) {
-    FlatScene s = one_torus(0.25);
+    FlatScene s = test::one_torus_scene(0.25);
     double m = stored_minor(s);
     EXPECT_TRUE(oracle_inside(s, {1, 0, 0}));
     EXPECT_TRUE(oracle_inside(s, {0, -1 - 0.99 * m, 0}));

@@ -21,33 +21,8 @@ constexpr int kTrees = 2000;
 constexpr int kRaysPerTree = 500;
 constexpr double kRequiredAgreement = 0.9999;
 
-// The kernel on the whole tree, without Embree: the path the GPU tracer takes.
-std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>& rays, uint64_t* aborted) {
-    std::vector<RayHit> hits(rays.size());
-    if (scene.empty()) return hits;
-    kernel::TraceContext ctx(scene);
-    for (size_t i = 0; i < rays.size(); ++i) {
-        kernel::CsgStats st{};
-        const Ray& r = rays[i];
-        kernel::CsgHit h = kernel::trace(ctx.view(), {r.origin.x, r.origin.y, r.origin.z},
-                                         {r.direction.x, r.direction.y, r.direction.z}, r.tmin, 0,
-                                         default_iteration_bound(scene), st);
-        *aborted += st.aborted;
-        if (h.leaf == CSG_NONE) continue;
-        hits[i].t = h.t;
-        hits[i].primitive = h.leaf;
-        hits[i].normal = normalize(Vec3{h.n.x, h.n.y, h.n.z});
-        hits[i].id = int32_t(scene.primitives[h.leaf].info.y);
-    }
-    return hits;
-}
-
-std::vector<RayHit> trace_with(Renderer& r, const std::vector<Ray>& rays) {
-    std::vector<RayHit> hits(rays.size());
-    TraceStats stats;
-    r.trace(rays, hits, stats);
-    return hits;
-}
+using test::trace_kernel;  // the kernel on the whole tree, without Embree: the path the GPU tracer takes
+using test::trace_with;
 
 enum class Path { Embree, Kernel };
 

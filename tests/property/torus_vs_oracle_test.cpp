@@ -24,22 +24,10 @@ using Rng = std::mt19937_64;
 constexpr int kTrees = 600;
 constexpr double kRequiredAgreement = 0.9999;
 
-double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-
-Vec3 random_unit(Rng& rng) {
-    std::normal_distribution<double> n;
-    return normalize(Vec3{n(rng), n(rng), n(rng)});
-}
-
-Affine random_rotation(Rng& rng) {
-    Vec3 a = random_unit(rng);
-    double t = uniform(rng, 0, 2 * M_PI), c = std::cos(t), s = std::sin(t), k = 1 - c;
-    Affine r;
-    r.m = {{{c + a.x * a.x * k, a.x * a.y * k - a.z * s, a.x * a.z * k + a.y * s, 0},
-            {a.y * a.x * k + a.z * s, c + a.y * a.y * k, a.y * a.z * k - a.x * s, 0},
-            {a.z * a.x * k - a.y * s, a.z * a.y * k + a.x * s, c + a.z * a.z * k, 0}}};
-    return r;
-}
+using test::random_unit;
+using test::trace_kernel;
+using test::trace_with;
+using test::uniform;
 
 Tree torus_tree(uint64_t seed) {
     Rng rng(seed);
@@ -67,7 +55,7 @@ Tree torus_tree(uint64_t seed) {
         Vec3 scale{uniform(rng, 0.4, 1.8), uniform(rng, 0.4, 1.8), uniform(rng, 0.4, 1.8)};
         if (rng() % 8 == 0) scale.x = -scale.x;
         Vec3 offset{uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6)};
-        p.transform = Affine::translation(offset) * random_rotation(rng) * Affine::scaling(scale) * random_rotation(rng) * center;
+        p.transform = Affine::translation(offset) * test::random_axis_rotation(rng) * Affine::scaling(scale) * test::random_axis_rotation(rng) * center;
         p.where = {"torus tree", i + 1, 1, ""};
         pool.push_back(tree.add_leaf(p));
     }
@@ -113,31 +101,6 @@ void add_torus_rays(Rng& rng, const Primitive& p, std::vector<Ray>& rays) {
         }
         rays.push_back({a.point(o), a.vector(d), 0});
     }
-}
-
-std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>& rays) {
-    std::vector<RayHit> hits(rays.size());
-    if (scene.empty()) return hits;  // flattening may prove the whole tree empty
-    kernel::TraceContext ctx(scene);
-    for (size_t i = 0; i < rays.size(); ++i) {
-        kernel::CsgStats st{};
-        const Ray& r = rays[i];
-        kernel::CsgHit h = kernel::trace(ctx.view(), {r.origin.x, r.origin.y, r.origin.z}, {r.direction.x, r.direction.y, r.direction.z},
-                                         r.tmin, 0, default_iteration_bound(scene), st);
-        if (h.leaf == CSG_NONE) continue;
-        hits[i].t = h.t;
-        hits[i].primitive = h.leaf;
-        hits[i].normal = normalize(Vec3{h.n.x, h.n.y, h.n.z});
-        hits[i].id = int32_t(scene.primitives[h.leaf].info.y);
-    }
-    return hits;
-}
-
-std::vector<RayHit> trace_with(Renderer& r, const std::vector<Ray>& rays) {
-    std::vector<RayHit> hits(rays.size());
-    TraceStats stats;
-    r.trace(rays, hits, stats);
-    return hits;
 }
 
 TEST(TorusProperty, KernelAndEmbreeMatchOracleOnTorusTrees) {
