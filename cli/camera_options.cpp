@@ -1,8 +1,9 @@
 #include "cli/camera_options.h"
 
-#include <charconv>
 #include <cmath>
 #include <vector>
+
+#include "cli/vector_option.h"
 
 namespace csgray::cli {
 
@@ -14,23 +15,6 @@ constexpr double kDefaultFov = 22.5;        // Camera.cc DEFAULT_FOV, vertical (
 
 double radians(double degrees) { return degrees * kPi / 180.0; }
 double degrees(double radians) { return radians * 180.0 / kPi; }
-
-bool parse_numbers(const std::string& text, std::vector<double>& out) {
-    out.clear();
-    size_t start = 0;
-    while (true) {
-        size_t comma = text.find(',', start);
-        std::string_view part = std::string_view(text).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
-        while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
-        double v = 0;
-        auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
-        if (part.empty() || ec != std::errc() || p != part.data() + part.size() || !std::isfinite(v)) return false;
-        out.push_back(v);
-        if (comma == std::string::npos) return true;
-        start = comma + 1;
-    }
-}
 
 // v rotated by `deg` degrees about the x, y or z axis (right-handed, as glRotated).
 Vec3 rotate_x(Vec3 v, double deg) {

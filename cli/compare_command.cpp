@@ -4,13 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <set>
 
 #include <unistd.h>
 
 #include "cli/camera_options.h"
+#include "cli/fidelity_option.h"
 #include "cli/load_model.h"
 #include "cli/renderer_factory.h"
 #include "cli/save_model.h"
@@ -89,12 +89,6 @@ Status load(const CompareArgs& a, const std::string& path, Model& m, double& sec
 
 // Spheres, cones and tori the tracers draw exactly (smooth fidelity, FreeCAD's solids, native
 // files): a mesh of them is a tessellation, so meshes are judged with the chord-error tolerance.
-bool has_curved_primitives(const Tree& tree) {
-    for (const Primitive& p : tree.primitives)
-        if (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Torus) return true;
-    return false;
-}
-
 compare::RendererTraits traits_of(const std::string& name, const Tree& tree) {
     compare::RendererTraits t;
     t.name = name;
@@ -298,13 +292,9 @@ void add_compare_command(CLI::App& app) {
     cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
     add_openscad_camera_options(*cmd, args->camera);
     cmd->add_option("--report", args->report, "Folder for report.json, index.html and the images")->capture_default_str();
-    static const std::map<std::string, openscad::Fidelity> fidelities{{"smooth", openscad::Fidelity::Smooth},
-                                                                      {"faceted", openscad::Fidelity::Faceted}};
-    cmd->add_option("--fidelity", args->fidelity,
-                    "For .csg/.scad input: faceted (default here: OpenSCAD's own polygons, the solid every renderer "
-                    "including openscad traces) or smooth (exact spheres and cones; looser tolerances against meshes)")
-        ->transform(CLI::CheckedTransformer(fidelities, CLI::ignore_case))
-        ->default_str("faceted");
+    add_fidelity_option(*cmd, args->fidelity,
+                        "For .csg/.scad input: faceted (default here: OpenSCAD's own polygons, the solid every renderer "
+                        "including openscad traces) or smooth (exact spheres and cones; looser tolerances against meshes)");
     cmd->add_flag("--no-optimize", args->no_optimize, "cpu, gpu and mesh trace the tree as written (the oracle always does)");
     cmd->add_flag("--skip-unavailable", args->skip_unavailable,
                   "Leave out a renderer that cannot run here (no GL context, no openscad) instead of failing");

@@ -23,9 +23,10 @@ std::string lower(std::string s) {
     return s;
 }
 
-std::string joined(const std::vector<std::string>& names) {
+// "a, b, c", each name after `prefix` (".csg, .scad" for the extensions).
+std::string joined(const std::vector<std::string>& names, const std::string& prefix = {}) {
     std::string s;
-    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + prefix + n;
     return s;
 }
 
@@ -52,24 +53,15 @@ Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& 
     return Status::success();
 }
 
-bool is_mesh_format(const std::string& format) {
-    return format == "stl" || format == "off" || format == "obj" || format == "ply" || format == "vtp";
-}
-
 // Meshes: the tree evaluated by CGAL's exact booleans (ground_truth/), curved leaves inscribed
 // to the ground truth's default chord error, then written in the mesh format.
-Status save_mesh(const std::string& path, const std::string& format, const Tree& tree, std::vector<Status>* warnings) {
-    exporters::MeshFormat mesh_format;
-    if (!exporters::mesh_format_from_path("x." + format, mesh_format)) return Status::error({path}, "no mesh writer for " + format);
+Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, const Tree& tree, std::vector<Status>* warnings) {
     ground_truth::EvaluateOptions o;
     o.use_cache = false;  // a conversion leaves nothing behind but its output
     o.progress = true;
     ground_truth::EvaluatedMesh evaluated;
     if (Status st = ground_truth::evaluate(tree, o, evaluated); !st.ok) return st;
-    bool curved = false;
-    for (const Primitive& p : tree.primitives)
-        curved = curved || p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Torus;
-    if (curved && warnings) {
+    if (has_curved_primitives(tree) && warnings) {
         char tol[64];
         std::snprintf(tol, sizeof tol, "%.3g", evaluated.chord_error);
         warnings->push_back(Status::error({path}, "spheres, cones and tori approximated by inscribed triangles (chord error " +
@@ -80,6 +72,12 @@ Status save_mesh(const std::string& path, const std::string& format, const Tree&
 }
 
 }  // namespace
+
+bool has_curved_primitives(const Tree& tree) {
+    for (const Primitive& p : tree.primitives)
+        if (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Torus) return true;
+    return false;
+}
 
 std::string lower_extension(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
 
@@ -94,13 +92,8 @@ Status save_format(const std::string& path, const std::string& forced, std::stri
     for (const std::string& f : save_formats())
         if (f == format) return Status::success();
     if (!forced.empty()) return Status::error({path}, "unsupported output format '" + forced + "' given to --to (supported: " + joined(save_formats()) + ")");
-    return Status::error({path}, "unsupported output format '" + lower_extension(path) + "' (supported: ." +
-                                     [] {
-                                         std::string s;
-                                         for (const std::string& f : save_formats()) s += (s.empty() ? "" : ", .") + f;
-                                         return s;
-                                     }() +
-                                     "; or force one with --to)");
+    return Status::error({path}, "unsupported output format '" + lower_extension(path) + "' (supported: " +
+                                     joined(save_formats(), ".") + "; or force one with --to)");
 }
 
 Status check_save_format(const std::string& path, const std::string& forced) {
@@ -128,7 +121,8 @@ Status save_model(const std::string& path, const Tree& tree, const SaveOptions& 
         return exporters::write_pov_file(path, tree, o);
     }
     if (format == "fcstd") return save_fcstd(path, tree, options, warnings);
-    if (is_mesh_format(format)) return save_mesh(path, format, tree, warnings);
+    if (exporters::MeshFormat mesh; exporters::mesh_format_from_path("x." + format, mesh))
+        return save_mesh(path, mesh, tree, warnings);
     if (format == "csgb") return native::write_csgb_file(path, tree);
     return native::write_json_file(path, tree);
 }

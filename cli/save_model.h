@@ -15,6 +15,10 @@ struct SaveOptions {
     std::string format;             // a name from save_formats() to override the extension; empty: by extension
 };
 
+// Whether `tree` has spheres, cones or tori, which a mesh of it (a mesh format, openscad's STL)
+// only approximates by a tessellation.
+bool has_curved_primitives(const Tree& tree);
+
 // ".csg" for "x/Y.CSG"; empty without an extension.
 std::string lower_extension(const std::string& path);
 

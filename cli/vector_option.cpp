@@ -16,16 +16,23 @@ bool parse_double(std::string_view s, double& out) {
 
 }  // namespace
 
-std::optional<Vec3> parse_vec3(const std::string& text) {
-    Vec3 v;
+bool parse_numbers(const std::string& text, std::vector<double>& out) {
+    out.clear();
     std::string_view rest = text;
-    for (int i = 0; i < 3; ++i) {
+    while (true) {
         size_t comma = rest.find(',');
-        if ((i < 2) != (comma != std::string_view::npos)) return std::nullopt;
-        if (!parse_double(rest.substr(0, comma), v[i])) return std::nullopt;
-        rest = i < 2 ? rest.substr(comma + 1) : std::string_view{};
+        double v = 0;
+        if (!parse_double(rest.substr(0, comma), v)) return false;
+        out.push_back(v);
+        if (comma == std::string_view::npos) return true;
+        rest = rest.substr(comma + 1);
     }
-    return v;
+}
+
+std::optional<Vec3> parse_vec3(const std::string& text) {
+    std::vector<double> v;
+    if (!parse_numbers(text, v) || v.size() != 3) return std::nullopt;
+    return Vec3{v[0], v[1], v[2]};
 }
 
 bool parse_size(const std::string& text, int& width, int& height) {
