@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "exporters/convex_faces.h"
+#include "exporters/number_text.h"
 #include "importers/openscad/csg_nodes.h"
 #include "importers/openscad/csg_reader.h"
 
@@ -33,10 +33,11 @@ double max_stretch(const Affine& a, int columns) {
     return std::sqrt(lambda);
 }
 
+// Reads back as the same double, as the .csg writer writes numbers.
 std::string number(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    std::string s;
+    exporters::append_number(s, v);
+    return s;
 }
 
 // The .csg importer's faceted reading of one sphere()/cylinder() statement: OpenSCAD's own

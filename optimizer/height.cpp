@@ -87,8 +87,8 @@ RotationCounts minimize_height(PositiveTree& t, bool type2, std::vector<Box>& in
         child.right = t4;
         n1.left = t3;
         n1.right = n2;
-        update(n2);
-        update(n);
+        // h, inner and outer of N2 and n are stale now: the caller settles N2 next, then n,
+        // and each rotate_once() starts by updating its node.
         ++(same ? counts.type1 : counts.type2);
         return n2;
     };

@@ -34,6 +34,9 @@ bool is_binary_shape(const std::string& file) {
     return file.size() > 4 && file.compare(file.size() - 4, 4, ".bin") == 0;
 }
 
+// Roles that stand for a solid: what a boolean may take as input and what may show.
+bool is_solid(Role r) { return r == Role::Primitive || r == Role::Boolean || r == Role::Body || r == Role::Shape; }
+
 struct Node {
     Role role = Role::Ignored;
     NodeKind op = NodeKind::Union;     // Boolean
@@ -67,7 +70,6 @@ struct Reader {
     Status check_containers();
     bool shown(size_t i, const std::vector<std::vector<size_t>>& consumers) const;
     bool visible_in_containers(size_t i) const;
-    Affine container_frame(size_t i) const;
     Status build(size_t root, const Affine& frame, uint32_t& node);
     Status shape_leaf(size_t i, const Affine& frame, uint32_t& node);
     void check_stored_shape(size_t i, double parameter_volume);
@@ -245,8 +247,7 @@ Status Reader::check_containers() {
 bool Reader::visible_in_containers(size_t i) const { return nodes[i].visible && chain_visible[i]; }
 
 bool Reader::shown(size_t i, const std::vector<std::vector<size_t>>& consumers) const {
-    Role r = nodes[i].role;
-    if (r != Role::Primitive && r != Role::Boolean && r != Role::Body && r != Role::Shape) return false;
+    if (!is_solid(nodes[i].role)) return false;
     // A body shows its tip through its own shape; its features never show by themselves.
     if (nodes[i].parent != SIZE_MAX && nodes[nodes[i].parent].role == Role::Body) return false;
     if (!visible_in_containers(i)) return false;
@@ -254,8 +255,6 @@ bool Reader::shown(size_t i, const std::vector<std::vector<size_t>>& consumers) 
         if (visible_in_containers(c)) return false;
     return true;
 }
-
-Affine Reader::container_frame(size_t i) const { return chain_frame[i]; }
 
 void Reader::check_stored_shape(size_t i, double parameter_volume) {
     std::string file = shape_file(doc.objects[i]);
@@ -317,22 +316,20 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
 }
 
 // Post-order over the object graph with an explicit stack: shared inputs are expanded once
-// per use (the tree has no sharing), and an object met again on its own path is a cycle.
+// per use (the tree has no sharing). check_cycles() has already ruled out cyclic inputs.
 Status Reader::build(size_t root, const Affine& root_frame, uint32_t& result) {
     struct Frame {
         size_t object;
         Affine frame;  // where the object's Placement / stored shape lives
         size_t next = 0;
+        Affine inputs_frame;  // Boolean: frame * its own Placement, read at its first input
         std::vector<uint32_t> children;
         bool base_missing = false;
     };
     std::vector<Frame> stack;
-    std::vector<char> on_path(doc.objects.size(), 0);
     stack.push_back({root, root_frame});
-    on_path[root] = 1;
     result = kNoIndex;
     auto finish = [&](uint32_t node) {
-        on_path[stack.back().object] = 0;
         stack.pop_back();
         if (stack.empty()) {
             result = node;
@@ -374,23 +371,17 @@ Status Reader::build(size_t root, const Affine& root_frame, uint32_t& result) {
         } else if (n.role == Role::Boolean) {
             if (f.next < n.inputs.size()) {
                 size_t c = n.inputs[f.next++];
-                if (on_path[c]) {
-                    std::string chain;
-                    for (const Frame& s : stack) {
-                        if (!chain.empty() || s.object == c) chain += doc.objects[s.object].display() + " -> ";
-                    }
-                    return Status::error(where(i), "cyclic link: " + chain + doc.objects[c].display());
-                }
-                Role cr = nodes[c].role;
-                if (cr != Role::Primitive && cr != Role::Boolean && cr != Role::Shape && cr != Role::Body)
+                if (!is_solid(nodes[c].role))
                     return Status::error(where(i), "input '" + doc.objects[c].display() + "' (" + doc.objects[c].type +
                                                        ") is not a solid");
-                Affine placement;
-                Status st = read_placement(doc.objects[i], where(i), placement);
-                if (!st.ok) return st;
-                // A boolean's result is moved by its own Placement, on top of its inputs'.
-                Affine child_frame = f.frame * placement;
-                on_path[c] = 1;
+                if (f.next == 1) {
+                    Affine placement;
+                    Status st = read_placement(doc.objects[i], where(i), placement);
+                    if (!st.ok) return st;
+                    // A boolean's result is moved by its own Placement, on top of its inputs'.
+                    f.inputs_frame = f.frame * placement;
+                }
+                Affine child_frame = f.inputs_frame;  // f dangles once the stack grows
                 stack.push_back({c, child_frame});
                 continue;
             }
@@ -439,7 +430,7 @@ Status read_fcstd(Archive& archive, Tree& out, std::vector<Status>* warnings, co
         if (!r.shown(i, consumers)) continue;
         uint32_t node;
         size_t first_leaf = out.primitives.size();
-        st = r.build(i, r.container_frame(i), node);
+        st = r.build(i, r.chain_frame[i], node);
         if (!st.ok) return st;
         if (node != kNoIndex) roots.push_back(node);
         // FreeCAD draws a shown object in its own colour, whatever its inputs' colours were.

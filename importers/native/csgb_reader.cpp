@@ -276,9 +276,9 @@ Status decode_csgb(std::string_view bytes, const std::string& display_name, Tree
 }
 
 Status read_csgb_file(const std::string& path, Tree& out, const CsgbReadOptions& options) {
-    FileBytes bytes;
+    std::string bytes;
     if (Status st = read_file_bytes(path, options.max_file_bytes, bytes); !st.ok) return st;
-    return decode_csgb(bytes.view(), path, out);
+    return decode_csgb(bytes, path, out);
 }
 
 }  // namespace csgray::native

@@ -11,28 +11,28 @@
 
 namespace csgray::native {
 
-Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& out) {
+namespace {
+
+// Closes the descriptor on every way out.
+struct Descriptor {
+    int fd;
+    ~Descriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+}  // namespace
+
+Status read_file_bytes(const std::string& path, uint64_t max_bytes, std::string& out) {
     const SourceLocation where{path, 0, 0, {}};
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
+    const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (file.fd < 0) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
     struct stat st {};
-    if (::fstat(fd, &st) != 0) {
-        int err = errno;
-        ::close(fd);
-        return Status::error(where, std::string("cannot stat: ") + std::strerror(err));
-    }
-    if (!S_ISREG(st.st_mode)) {
-        ::close(fd);
-        return Status::error(where, "not a regular file");
-    }
-    if (Status lim = check_file_bytes(uint64_t(st.st_size), where); !lim.ok) {
-        ::close(fd);
-        return lim;
-    }
-    if (uint64_t(st.st_size) > max_bytes) {
-        ::close(fd);
+    if (::fstat(file.fd, &st) != 0) return Status::error(where, std::string("cannot stat: ") + std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) return Status::error(where, "not a regular file");
+    if (Status lim = check_file_bytes(uint64_t(st.st_size), where); !lim.ok) return lim;
+    if (uint64_t(st.st_size) > max_bytes)
         return Status::error(where, "file is " + std::to_string(st.st_size) + " bytes, more than the limit of " + std::to_string(max_bytes));
-    }
     // Exactly the size fstat gave, then one byte more to see whether the file grew: a file that
     // shrinks or grows while read (being rewritten) is reported as such; any other change is
     // caught by the decoders, which validate every byte.
@@ -40,22 +40,18 @@ Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& o
     size_t got = 0;
     while (got < bytes.size()) {
         // pread: plain reads from the descriptor, no mapping that truncation could invalidate.
-        ssize_t r = ::pread(fd, bytes.data() + got, bytes.size() - got, off_t(got));
+        ssize_t r = ::pread(file.fd, bytes.data() + got, bytes.size() - got, off_t(got));
         if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) {
-            int err = errno;
-            ::close(fd);
-            if (r == 0) return Status::error(where, "the file shrank while it was read (" + std::to_string(got) + " of " +
-                                                        std::to_string(bytes.size()) + " bytes); is it being written?");
-            return Status::error(where, std::string("cannot read: ") + std::strerror(err));
-        }
+        if (r == 0)
+            return Status::error(where, "the file shrank while it was read (" + std::to_string(got) + " of " +
+                                            std::to_string(bytes.size()) + " bytes); is it being written?");
+        if (r < 0) return Status::error(where, std::string("cannot read: ") + std::strerror(errno));
         got += size_t(r);
     }
     char extra = 0;
-    ssize_t more = ::pread(fd, &extra, 1, off_t(got));
-    ::close(fd);
-    if (more > 0) return Status::error(where, "the file grew while it was read (past " + std::to_string(got) + " bytes); is it being written?");
-    out.bytes_ = std::move(bytes);
+    if (::pread(file.fd, &extra, 1, off_t(got)) > 0)
+        return Status::error(where, "the file grew while it was read (past " + std::to_string(got) + " bytes); is it being written?");
+    out = std::move(bytes);
     return Status::success();
 }
 

@@ -6,27 +6,14 @@
 #pragma once
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 #include "core/status.h"
 
 namespace csgray::native {
 
-class FileBytes {
-public:
-    FileBytes() = default;
-    FileBytes(const FileBytes&) = delete;
-    FileBytes& operator=(const FileBytes&) = delete;
-    ~FileBytes() = default;
-
-    std::string_view view() const { return bytes_; }
-
-private:
-    friend Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& out);
-    std::string bytes_;
-};
-
-// A missing, unreadable or over-limit file gives a Status naming `path`.
-Status read_file_bytes(const std::string& path, uint64_t max_bytes, FileBytes& out);
+// The bytes of the regular file `path` into `out` (left as it was on failure). A missing,
+// unreadable or over-limit file, or one that changes size while read, gives a Status naming
+// `path`.
+Status read_file_bytes(const std::string& path, uint64_t max_bytes, std::string& out);
 
 }  // namespace csgray::native

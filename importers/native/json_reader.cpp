@@ -335,9 +335,9 @@ Status decode_json(std::string_view text, const std::string& display_name, Tree&
 }
 
 Status read_json_file(const std::string& path, Tree& out, const JsonReadOptions& options) {
-    FileBytes bytes;
+    std::string bytes;
     if (Status st = read_file_bytes(path, options.max_file_bytes, bytes); !st.ok) return st;
-    return decode_json(bytes.view(), path, out);
+    return decode_json(bytes, path, out);
 }
 
 }  // namespace csgray::native

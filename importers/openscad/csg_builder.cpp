@@ -130,16 +130,14 @@ private:
     std::string_view text_;
     const SubtreeEvaluator* evaluate_;  // null: unsupported subtrees are errors
     bool faceted_ = false;              // Fidelity::Faceted: spheres and cylinders as OpenSCAD's facets
-    // The unsupported statement being skipped, to be evaluated by evaluate_ at its close.
-    bool external_ = false;
-    Statement external_statement_;
-    uint32_t external_input_index_ = 0;
-    // A rotate_extrude being skipped that may be a torus (torus_pattern.h): its body is kept
-    // until its close decides.
-    bool torus_candidate_ = false;
-    Statement torus_statement_;
+    // The statement being skipped that its close still has to turn into geometry: an
+    // unsupported one, for evaluate_; or a rotate_extrude that may be a torus (torus_pattern.h),
+    // whose body is kept until its close decides.
+    enum class Pending { None, External, Torus };
+    Pending pending_ = Pending::None;
+    Statement pending_statement_;
+    uint32_t pending_input_index_ = 0;
     std::vector<NestedStatement> torus_body_;
-    uint32_t torus_input_index_ = 0;
 
     Status finish_external(size_t end);
     Status finish_torus_candidate(size_t end);
@@ -186,7 +184,7 @@ Status Builder::open(const Statement& s) {
     }
     if (mode_ != Mode::Model) return Status::success();
     if (skip_depth_ > 0) {
-        if (torus_candidate_ && torus_body_.size() <= kTorusPatternMaxStatements)
+        if (pending_ == Pending::Torus && torus_body_.size() <= kTorusPatternMaxStatements)
             torus_body_.push_back({skip_depth_, s});  // depth 1 = a direct child
         if (++skip_depth_ == 2 && skipping_primitive_ && !warned_children_) {
             // OpenSCAD's primitives never instantiate their children.
@@ -209,17 +207,17 @@ Status Builder::open(const Statement& s) {
         // Faceted, openscad's own facets are wanted, so only the smooth fidelity looks for tori.
         if (!evaluate_) ++next_input_index_;  // an id of its own either way
         skip_subtree(s, false);
-        torus_candidate_ = true;
-        torus_statement_ = s;
+        pending_ = Pending::Torus;
+        pending_statement_ = s;
+        pending_input_index_ = input_index;
         torus_body_.clear();
-        torus_input_index_ = input_index;
         return Status::success();
     }
     if (evaluate_ && !is_operation(s.name)) {
         skip_subtree(s, false);  // its body is OpenSCAD's to evaluate, not ours to read
-        external_ = true;
-        external_statement_ = s;
-        external_input_index_ = input_index;
+        pending_ = Pending::External;
+        pending_statement_ = s;
+        pending_input_index_ = input_index;
         return Status::success();
     }
     return operation(s);
@@ -229,11 +227,8 @@ Status Builder::close(size_t end) {
     --depth_;
     if (mode_ != Mode::Model) return Status::success();
     if (skip_depth_ > 0) {
-        if (--skip_depth_ == 0 && external_) {
-            Status st = finish_external(end);
-            if (!st.ok) return st;
-        } else if (skip_depth_ == 0 && torus_candidate_) {
-            Status st = finish_torus_candidate(end);
+        if (--skip_depth_ == 0 && pending_ != Pending::None) {
+            Status st = pending_ == Pending::External ? finish_external(end) : finish_torus_candidate(end);
             if (!st.ok) return st;
         }
     } else {
@@ -344,8 +339,8 @@ void Builder::add_leaf_child(Primitive p, SourceLocation where, uint32_t input_i
 // The unsupported subtree just closed becomes one Mesh leaf placed by its parent's transform
 // and coloured by its parent's colour (OpenSCAD's own colours inside are lost, as in render()).
 Status Builder::finish_external(size_t end) {
-    external_ = false;
-    const Statement& s = external_statement_;
+    pending_ = Pending::None;
+    const Statement& s = pending_statement_;
     const SourceLocation where = diag_.at(s);
     TriangleMesh mesh;
     Status st = (*evaluate_)(text_.substr(s.begin, end - s.begin), where, mesh);
@@ -359,21 +354,19 @@ Status Builder::finish_external(size_t end) {
     p.transform = transforms_[frames_.back().transform];
     p.shape = uint32_t(tree_.meshes.size());
     tree_.meshes.push_back(std::move(mesh));
-    add_leaf_child(std::move(p), where, external_input_index_);
+    add_leaf_child(std::move(p), where, pending_input_index_);
     return Status::success();
 }
 
 Status Builder::finish_torus_candidate(size_t end) {
-    torus_candidate_ = false;
-    const Statement& s = torus_statement_;
+    pending_ = Pending::None;
+    const Statement& s = pending_statement_;
     std::optional<TorusShape> torus = match_torus(s, torus_body_, diag_.file);
     if (!torus) {
         if (!evaluate_)
             return Status::error(diag_.at(s), "'rotate_extrude' is supported only as a torus (one circle, off the "
                                               "axis by at least its radius, swept a full turn) unless openscad "
                                               "evaluates it");
-        external_statement_ = s;
-        external_input_index_ = torus_input_index_;
         return finish_external(end);
     }
     Frame& parent = frames_.back();
@@ -386,7 +379,7 @@ Status Builder::finish_torus_candidate(size_t end) {
         parent.children.push_back(Child{});
         return Status::success();
     }
-    add_leaf_child(std::move(p), diag_.at(s), torus_input_index_);
+    add_leaf_child(std::move(p), diag_.at(s), pending_input_index_);
     return Status::success();
 }
 

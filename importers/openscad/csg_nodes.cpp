@@ -11,11 +11,8 @@
 
 namespace csgray::openscad {
 
-namespace {
-
-// OpenSCAD's lookup_radius: a numeric diameter wins over the radius.
-std::optional<double> radius(const Arguments& a, const Diagnostics& diag, const Statement& s,
-                             std::string_view r_name, std::string_view d_name) {
+std::optional<double> lookup_radius(const Arguments& a, const Diagnostics& diag, const Statement& s,
+                                    std::string_view r_name, std::string_view d_name) {
     std::optional<double> d = a.number(d_name), r = a.number(r_name);
     if (d) {
         if (r)
@@ -25,6 +22,8 @@ std::optional<double> radius(const Arguments& a, const Diagnostics& diag, const 
     }
     return r;
 }
+
+namespace {
 
 void warn_empty(const Statement& s, const Diagnostics& diag, const std::string& why) {
     diag.warn(diag.at(s), std::string(s.name) + " with " + why + " is empty, as in OpenSCAD");
@@ -147,7 +146,7 @@ Status read_cube(const Statement& s, const Diagnostics& diag, Solid& out) {
 
 Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted) {
     Arguments a(s, {"r"}, {"d"}, diag);
-    double r = radius(a, diag, s, "r", "d").value_or(1);
+    double r = lookup_radius(a, diag, s, "r", "d").value_or(1);
     out = Solid{};
     out.kind = PrimitiveKind::Sphere;
     if (!(r > 0) || !std::isfinite(r)) {
@@ -185,9 +184,9 @@ Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool
 Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted) {
     Arguments a(s, {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"}, diag);
     double h = a.number("h").value_or(1);
-    std::optional<double> r = radius(a, diag, s, "r", "d");
-    std::optional<double> r1 = radius(a, diag, s, "r1", "d1");
-    std::optional<double> r2 = radius(a, diag, s, "r2", "d2");
+    std::optional<double> r = lookup_radius(a, diag, s, "r", "d");
+    std::optional<double> r1 = lookup_radius(a, diag, s, "r1", "d1");
+    std::optional<double> r2 = lookup_radius(a, diag, s, "r2", "d2");
     if (r && (r1 || r2)) diag.warn(diag.at(s), "cylinder parameters are ambiguous: r1/r2 override r");
     double lo = 1, hi = 1;  // radius at z = 0 and at z = h
     if (r) lo = hi = *r;

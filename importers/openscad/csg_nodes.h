@@ -3,6 +3,7 @@
 // rules live in csg_reader.cpp.
 #pragma once
 #include <optional>
+#include <string_view>
 
 #include "core/tree.h"
 #include "importers/openscad/csg_arguments.h"
@@ -19,6 +20,11 @@ struct Solid {
     double cone_r0 = 1, cone_r1 = 1;
     PolyhedronShape polyhedron;  // ConvexPolyhedron and Mesh
 };
+
+// OpenSCAD's lookup_radius: a numeric diameter `d_name` wins over the radius `r_name` (with a
+// warning when both are given); nullopt when neither is a number.
+std::optional<double> lookup_radius(const Arguments& a, const Diagnostics& diag, const Statement& s,
+                                    std::string_view r_name, std::string_view d_name);
 
 Status read_cube(const Statement& s, const Diagnostics& diag, Solid& out);
 // `faceted`: instead of the exact sphere / cone, the ConvexPolyhedron OpenSCAD 2021.01 would

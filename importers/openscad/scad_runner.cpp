@@ -209,6 +209,9 @@ std::string cache_key(std::string_view source) {
     return key;
 }
 
+// A character of an OpenSCAD identifier ($fn and the like included).
+bool identifier_char(char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '$'; }
+
 // The subtree's text with every `file = "..."` argument (import(), surface()) made absolute, and
 // those files in `files`. The export writes these paths as the program gave them, relative to
 // the main .scad's folder (also for calls inside libraries: openscad rewrites them so), but the
@@ -217,9 +220,9 @@ std::string absolute_file_arguments(std::string_view source, const fs::path& sca
     std::string out;
     out.reserve(source.size());
     size_t copied = 0;
-    auto ident = [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '$'; };
     for (size_t at = source.find("file"); at != std::string_view::npos; at = source.find("file", at + 4)) {
-        if ((at > 0 && ident(source[at - 1])) || (at + 4 < source.size() && ident(source[at + 4]))) continue;
+        if ((at > 0 && identifier_char(source[at - 1])) || (at + 4 < source.size() && identifier_char(source[at + 4])))
+            continue;
         size_t p = at + 4;
         while (p < source.size() && (source[p] == ' ' || source[p] == '\t')) ++p;
         if (p >= source.size() || source[p] != '=') continue;
@@ -268,7 +271,6 @@ std::vector<int> scad_lines_calling(const std::string& scad_path, const std::str
     std::vector<int> lines;
     const std::string text = read_text(scad_path);
     int line = 1;
-    auto ident = [](char c) { return std::isalnum((unsigned char)c) || c == '_' || c == '$'; };
     for (size_t i = 0; i < text.size(); ++i) {
         char c = text[i];
         if (c == '\n') {
@@ -284,7 +286,7 @@ std::vector<int> scad_lines_calling(const std::string& scad_path, const std::str
                 if (text[i] == '\\') ++i;
                 else if (text[i] == '\n') ++line;
             }
-        } else if (text.compare(i, name.size(), name) == 0 && (i == 0 || !ident(text[i - 1]))) {
+        } else if (text.compare(i, name.size(), name) == 0 && (i == 0 || !identifier_char(text[i - 1]))) {
             size_t j = i + name.size();
             while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
             if (j < text.size() && text[j] == '(' && (lines.empty() || lines.back() != line)) lines.push_back(line);

@@ -7,12 +7,6 @@
 namespace csgray::openscad {
 namespace {
 
-// Silent diagnostics: a candidate that does not match goes to openscad, which reports on it.
-struct Quiet {
-    std::string file;
-    Diagnostics diag{file, nullptr};
-};
-
 bool is_full_turn(const Statement& extrude, const Diagnostics& diag) {
     // OpenSCAD 2021.01's rotate_extrude parameters; `file` means a DXF profile, not a circle.
     Arguments args(extrude, {}, {"file", "layer", "origin", "scale", "convexity", "angle"}, diag);
@@ -25,8 +19,7 @@ bool is_full_turn(const Statement& extrude, const Diagnostics& diag) {
 
 std::optional<double> circle_radius(const Statement& circle, const Diagnostics& diag) {
     Arguments args(circle, {"r"}, {"d"}, diag);
-    std::optional<double> r = args.number("r");
-    if (std::optional<double> d = args.number("d")) r = *d / 2;  // d wins, as in OpenSCAD
+    std::optional<double> r = lookup_radius(args, diag, circle, "r", "d");
     if (!r || !std::isfinite(*r) || *r <= 0) return std::nullopt;
     return r;
 }
@@ -47,28 +40,22 @@ std::optional<Vec3> profile_offset(const Statement& multmatrix, const Diagnostic
 
 std::optional<TorusShape> match_torus(const Statement& extrude, const std::vector<NestedStatement>& body,
                                       const std::string& file) {
-    Quiet quiet{file};
-    const Diagnostics& diag = quiet.diag;
+    // Silent: a candidate that does not match goes to openscad, which reports on it.
+    const Diagnostics diag{file, nullptr};
     if (!is_full_turn(extrude, diag)) return std::nullopt;
-    Vec3 offset{0, 0, 0};
-    const Statement* circle = nullptr;
-    if (body.size() == 1 && body[0].depth == 1 && body[0].statement.name == "circle") {
-        circle = &body[0].statement;  // centred on the axis: no hole, so never a torus below
-    } else if (body.size() == 2 && body[0].depth == 1 && body[0].statement.name == "multmatrix" &&
-               body[1].depth == 2 && body[1].statement.name == "circle") {
-        std::optional<Vec3> t = profile_offset(body[0].statement, diag);
-        if (!t) return std::nullopt;
-        offset = *t;
-        circle = &body[1].statement;
-    } else {
+    // A circle directly below (centred on the axis: no hole) is never a torus, so the only
+    // shape is multmatrix (a translation in the profile plane) over one circle.
+    if (body.size() != 2 || body[0].depth != 1 || body[0].statement.name != "multmatrix" || body[1].depth != 2 ||
+        body[1].statement.name != "circle")
         return std::nullopt;
-    }
-    std::optional<double> r = circle_radius(*circle, diag);
-    const double major = offset.x;
-    if (!r || !std::isfinite(major) || !std::isfinite(offset.y) || major <= 0 || *r > major) return std::nullopt;
+    std::optional<Vec3> offset = profile_offset(body[0].statement, diag);
+    if (!offset) return std::nullopt;
+    std::optional<double> r = circle_radius(body[1].statement, diag);
+    const double major = offset->x;
+    if (!r || !std::isfinite(major) || !std::isfinite(offset->y) || major <= 0 || *r > major) return std::nullopt;
     TorusShape shape;
     shape.minor = *r / major;
-    shape.local = Affine::translation({0, 0, offset.y}) * Affine::scaling({major, major, major});
+    shape.local = Affine::translation({0, 0, offset->y}) * Affine::scaling({major, major, major});
     return shape;
 }
 

@@ -5,11 +5,11 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
@@ -43,6 +43,15 @@ const ground_truth::EvaluatedMesh& sample() {
         return out;
     }();
     return m;
+}
+
+// `path` as VTK's `Reader` reads it; the reader owns the output.
+template <class Reader>
+vtkSmartPointer<Reader> read_with(const std::string& path) {
+    auto reader = vtkSmartPointer<Reader>::New();
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    return reader;
 }
 
 // The polydata's points and triangles equal the mesh's (to `tol`).
@@ -95,11 +104,9 @@ TEST(MeshExport, StlBothFlavoursReadBackByVtkAndOurReader) {
     for (MeshFormat f : {MeshFormat::StlBinary, MeshFormat::StlAscii}) {
         std::string path = dir.file(f == MeshFormat::StlBinary ? "b.stl" : "a.stl");
         ASSERT_TRUE(exporters::write_mesh_file(path, m.mesh, f).ok);
-        vtkNew<vtkSTLReader> reader;  // VTK's reader: an independent parser of both flavours
-        reader->SetFileName(path.c_str());
-        reader->Update();
-        // Binary STL holds float32 coordinates, and VTK's reader keeps float points.
-        expect_same(reader->GetOutput(), m.mesh, 1e-6, true);
+        // VTK's reader: an independent parser of both flavours. Binary STL holds float32
+        // coordinates, and VTK's reader keeps float points.
+        expect_same(read_with<vtkSTLReader>(path)->GetOutput(), m.mesh, 1e-6, true);
         TriangleMesh back;
         ASSERT_TRUE(openscad::read_stl_file(path, back).ok);
         EXPECT_EQ(back.vertices.size(), m.mesh.vertices.size());
@@ -112,10 +119,7 @@ TEST(MeshExport, ObjAndPlyReadBackByVtk) {
     const auto& m = sample();
     test::TempDir dir;
     ASSERT_TRUE(exporters::write_mesh_file(dir.file("m.obj"), m.mesh, MeshFormat::Obj, &m.face_leaf).ok);
-    vtkNew<vtkOBJReader> obj;
-    obj->SetFileName(dir.file("m.obj").c_str());
-    obj->Update();
-    expect_same(obj->GetOutput(), m.mesh, 1e-6, true);  // VTK's OBJ reader keeps float points
+    expect_same(read_with<vtkOBJReader>(dir.file("m.obj"))->GetOutput(), m.mesh, 1e-6, true);  // VTK's OBJ reader keeps float points
     // The text itself holds every double exactly (shortest round-trip digits).
     std::ifstream text(dir.file("m.obj"));
     std::string tag;
@@ -134,19 +138,14 @@ TEST(MeshExport, ObjAndPlyReadBackByVtk) {
     EXPECT_EQ(vertex, m.mesh.vertices.size());
 
     ASSERT_TRUE(exporters::write_mesh_file(dir.file("m.ply"), m.mesh, MeshFormat::Ply, &m.face_leaf).ok);
-    vtkNew<vtkPLYReader> ply;
-    ply->SetFileName(dir.file("m.ply").c_str());
-    ply->Update();
-    expect_same(ply->GetOutput(), m.mesh, 1e-6, true);  // VTK's PLY reader keeps float points
+    expect_same(read_with<vtkPLYReader>(dir.file("m.ply"))->GetOutput(), m.mesh, 1e-6, true);  // VTK's PLY reader keeps float points
 }
 
 TEST(MeshExport, VtpKeepsDoublesAndLeafIds) {
     const auto& m = sample();
     test::TempDir dir;
     ASSERT_TRUE(exporters::write_mesh_file(dir.file("m.vtp"), m.mesh, MeshFormat::Vtp, &m.face_leaf).ok);
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(dir.file("m.vtp").c_str());
-    reader->Update();
+    auto reader = read_with<vtkXMLPolyDataReader>(dir.file("m.vtp"));
     vtkPolyData* pd = reader->GetOutput();
     expect_same(pd, m.mesh, 0, true);
     vtkDataArray* leaf = pd->GetCellData()->GetArray("leaf");

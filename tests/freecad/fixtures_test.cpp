@@ -12,13 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/load_model.h"
-#include "core/camera.h"
 #include "core/flatten.h"
-#include "core/frame_io.h"
 #include "importers/freecad/fcstd_reader.h"
 #include "oracle/oracle.h"
 #include "oracle/volume.h"
+#include "render_agreement.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -75,41 +73,11 @@ TEST_P(FreecadFixture, VolumeAndMembershipMatchFreeCAD) {
 // must agree; only coincident faces may own either id.
 TEST_P(FreecadFixture, CpuAndOracleRendersAgreePerPixel) {
     if (GetParam() == "breps_binary") GTEST_SKIP() << "the shapes of 'breps', only stored in binary form";
-    test::TempDir dir;
-    std::string model = fixture(GetParam());
-    for (const char* r : {"cpu", "oracle"}) {
-        std::string out;
-        std::string name(r);
-        int rc = test::run_command(test::csgray_binary() + " render " + model + " --size 64x48 --renderer " + name +
-                                       (name == "oracle" ? " --no-optimize" : "") + " --depth " + dir.file(name + "_d.pfm") +
-                                       " --ids " + dir.file(name + "_i.pfm") + " -o " + dir.file(name + ".png"),
-                                   &out);
-        ASSERT_EQ(rc, 0) << r << ": " << out;
-    }
-    PfmImage cd, od, ci, oi;
-    ASSERT_TRUE(read_pfm(dir.file("cpu_d.pfm"), cd).ok);
-    ASSERT_TRUE(read_pfm(dir.file("oracle_d.pfm"), od).ok);
-    ASSERT_TRUE(read_pfm(dir.file("cpu_i.pfm"), ci).ok);
-    ASSERT_TRUE(read_pfm(dir.file("oracle_i.pfm"), oi).ok);
-    cli::LoadedModel loaded;
-    ASSERT_TRUE(cli::load_model(model, loaded, {false}).ok);
-    Camera cam = fit_camera(loaded.scene.bounds, cd.width, cd.height);
-    size_t hits = 0, depth_mismatch = 0, id_mismatch = 0;
-    for (size_t i = 0; i < cd.data.size(); ++i) {
-        bool ch = std::isfinite(cd.data[i]), oh = std::isfinite(od.data[i]);
-        hits += oh;
-        if (ch != oh || (ch && std::fabs(cd.data[i] - od.data[i]) > 1e-5f * std::fabs(od.data[i]))) ++depth_mismatch;
-        if (ci.data[i] == oi.data[i]) continue;
-        Ray ray = cam.primary_ray(int(i % cd.width), int(i / cd.width), cd.width, cd.height);
-        bool shared_face = false;
-        for (const Crossing& c : oracle_crossings(loaded.scene, ray))
-            shared_face |= loaded.scene.primitives[c.primitive].info.y == uint32_t(ci.data[i]) &&
-                           std::fabs(c.t - od.data[i]) <= 1e-5 * od.data[i];
-        id_mismatch += !shared_face;
-    }
-    EXPECT_GT(hits, cd.data.size() / 50);
-    EXPECT_EQ(depth_mismatch, 0u) << "of " << cd.data.size() << " pixels";
-    EXPECT_EQ(id_mismatch, 0u) << "of " << cd.data.size() << " pixels";
+    test::RenderAgreement a;
+    ASSERT_NO_FATAL_FAILURE(test::compare_cpu_and_oracle(fixture(GetParam()), {"64x48", false, true}, a));
+    EXPECT_GT(a.hits, a.pixels / 50);
+    EXPECT_EQ(a.depth_mismatch, 0u) << "of " << a.pixels << " pixels";
+    EXPECT_EQ(a.id_mismatch, 0u) << "of " << a.pixels << " pixels";
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, FreecadFixture, testing::ValuesIn(fixture_names()));
@@ -178,23 +146,24 @@ TEST(FreecadImport, PartDesignBodiesAndOtherShapesBecomeMeshes) {
     EXPECT_EQ(meshes, (std::set<std::string>{"Body", "TopBody"}));
 }
 
+// Imports fixture `name` into `tree`: it must warn once, about `object`, with `text` in the message.
+void import_warning_once(const std::string& name, const std::string& object, const std::string& text, Tree& tree) {
+    std::vector<Status> warnings;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture(name), tree, &warnings).ok);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].where.object, object);
+    EXPECT_NE(warnings[0].message.find(text), std::string::npos) << warnings[0].message;
+}
+
 TEST(FreecadImport, StaleStoredShapeWarnsAndParametersWin) {
     Tree tree;
-    std::vector<Status> warnings;
-    ASSERT_TRUE(freecad::read_fcstd_file(fixture("stale"), tree, &warnings).ok);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_EQ(warnings[0].where.object, "StaleBox");
-    EXPECT_NE(warnings[0].message.find("disagrees with the parameters"), std::string::npos) << warnings[0].message;
+    ASSERT_NO_FATAL_FAILURE(import_warning_once("stale", "StaleBox", "disagrees with the parameters", tree));
     EXPECT_NEAR(oracle_volume(flatten(tree)), 20.0, 0.2);  // Length 5, not the stored 2
 }
 
 TEST(FreecadImport, UnmappedParametersFallBackToTheStoredShapeWithAWarning) {
     Tree tree;
-    std::vector<Status> warnings;
-    ASSERT_TRUE(freecad::read_fcstd_file(fixture("sectors"), tree, &warnings).ok);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_EQ(warnings[0].where.object, "TorusProfile");
-    EXPECT_NE(warnings[0].message.find("partial tube profile"), std::string::npos) << warnings[0].message;
+    import_warning_once("sectors", "TorusProfile", "partial tube profile", tree);
 }
 
 TEST(FreecadImport, CleanFixturesImportWithoutWarnings) {

@@ -59,10 +59,21 @@ bool evaluate_tree(const Tree& tree, double chord_fraction, Evaluated& out, std:
     return true;
 }
 
-TEST(MeshRenderer, AgreesWithOracleWithinTessellationTolerance) {
+// What a comparison of one tree's two frames counts: pixels judged, and the reference's hits.
+struct Compared {
+    int checked = 0, hits = 0;
+};
+
+// Frames of a CSG tracer (`Reference`) and of the mesh backend for the first 5 random trees of
+// seeds [first_seed, end_seed) that CGAL evaluates; `prepare` turns each random tree into the one
+// compared, `compare(seed, tree, ev, reference_frame, mesh_frame, counts)` judges the frames.
+template <class Reference, class Prepare, class Compare>
+void compare_on_random_trees(uint64_t first_seed, uint64_t end_seed, Prepare prepare, Compare compare) {
     int compared_trees = 0, total_checked = 0, total_hits = 0;
-    for (uint64_t seed = 1; compared_trees < 5 && seed < 40; ++seed) {
+    for (uint64_t seed = first_seed; compared_trees < 5 && seed < end_seed; ++seed) {
         Tree tree = test::random_tree(seed, small_trees());
+        prepare(tree);
+        if (::testing::Test::HasFatalFailure()) return;
         Evaluated ev;
         std::string why;
         // Random solids may touch along an edge (no manifold result): such trees are skipped,
@@ -73,83 +84,76 @@ TEST(MeshRenderer, AgreesWithOracleWithinTessellationTolerance) {
         }
         if (ev.scene.empty()) continue;
         ++compared_trees;
-        OracleRenderer oracle(ev.scene);
+        Reference reference(ev.scene);
         MeshRenderer mesh(ev.scene, ev.mesh.mesh, ev.mesh.face_leaf);
         TraceStats stats;
-        Frame a = render_frame(oracle, ev.scene, ev.camera, kSize, kSize, stats);
+        Frame a = render_frame(reference, ev.scene, ev.camera, kSize, kSize, stats);
         Frame b = render_frame(mesh, ev.scene, ev.camera, kSize, kSize, stats);
-        const double diag = ev.scene.bounds.diagonal(), e = ev.mesh.chord_error;
-        int checked = 0, bad = 0, mismatched = 0, hits = 0;
-        for (int y = 0; y < kSize; ++y)
-            for (int x = 0; x < kSize; ++x) {
-                size_t i = size_t(y * kSize + x);
-                bool ha = !std::isinf(a.depth[i]), hb = !std::isinf(b.depth[i]);
-                hits += ha;
-                if (near_silhouette(a, b, x, y, 0.05 * diag)) continue;
-                if (ha != hb) {
-                    ++mismatched;
-                    continue;
-                }
-                if (!ha) continue;
-                ++checked;
-                // Inscribed facets sit within e of the surface along its normal; along the ray
-                // that is e / |cos|, capped so grazing pixels are still judged.
-                Ray r = ev.camera.primary_ray(x, y, kSize, kSize);
-                double c = std::max(0.25, std::fabs(dot(a.normal[i], normalize(r.direction))));
-                if (std::fabs(a.depth[i] - b.depth[i]) > 2 * e / c + 1e-9 * diag) ++bad;
-            }
-        total_checked += checked, total_hits += hits;
-        // A few pixels where CSG surfaces meet at a crease may differ by more; no more than 1%.
-        EXPECT_LE(bad, checked / 100) << "seed " << seed << "\n" << test::to_csg_text(tree);
-        EXPECT_EQ(mismatched, 0) << "seed " << seed << "\n" << test::to_csg_text(tree);
+        Compared counts;
+        compare(seed, tree, ev, a, b, counts);
+        if (::testing::Test::HasFatalFailure()) return;
+        total_checked += counts.checked, total_hits += counts.hits;
     }
     EXPECT_GE(compared_trees, 5);
     // Silhouette margins (a pixel each side at 48x48) must not swallow the comparison.
     EXPECT_GT(total_checked, total_hits / 3);
 }
 
-TEST(MeshRenderer, FacetedTreeAgreesWithCpuTracerTo1e5) {
-    int compared_trees = 0, total_checked = 0, total_hits = 0;
-    for (uint64_t seed = 100; compared_trees < 5 && seed < 140; ++seed) {
-        Tree smooth = test::random_tree(seed, small_trees());
-        Tree tree;
-        ground_truth::TessellationOptions facets;
-        facets.fn = 10;  // coarse, so facets are visible at 48x48 and CGAL stays quick
-        ASSERT_TRUE(ground_truth::facet_tree(smooth, facets, tree).ok);
-        Evaluated ev;
-        std::string why;
-        if (!evaluate_tree(tree, 2e-3, ev, why)) {
-            ASSERT_NE(why.find("manifold"), std::string::npos) << why;
-            continue;
-        }
-        if (ev.scene.empty()) continue;
-        ++compared_trees;
-        EmbreeRenderer cpu(ev.scene);
-        MeshRenderer mesh(ev.scene, ev.mesh.mesh, ev.mesh.face_leaf);
-        TraceStats stats;
-        Frame a = render_frame(cpu, ev.scene, ev.camera, kSize, kSize, stats);
-        Frame b = render_frame(mesh, ev.scene, ev.camera, kSize, kSize, stats);
-        const double diag = ev.scene.bounds.diagonal();
-        int checked = 0, same_id = 0, hits = 0;
+TEST(MeshRenderer, AgreesWithOracleWithinTessellationTolerance) {
+    auto compare = [](uint64_t seed, const Tree& tree, const Evaluated& ev, const Frame& a, const Frame& b, Compared& counts) {
+        const double diag = ev.scene.bounds.diagonal(), e = ev.mesh.chord_error;
+        int bad = 0, mismatched = 0;
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x) {
                 size_t i = size_t(y * kSize + x);
-                hits += !std::isinf(a.depth[i]);
+                bool ha = !std::isinf(a.depth[i]), hb = !std::isinf(b.depth[i]);
+                counts.hits += ha;
+                if (near_silhouette(a, b, x, y, 0.05 * diag)) continue;
+                if (ha != hb) {
+                    ++mismatched;
+                    continue;
+                }
+                if (!ha) continue;
+                ++counts.checked;
+                // Inscribed facets sit within e of the surface along its normal; along the ray
+                // that is e / |cos|, capped so grazing pixels are still judged.
+                Ray r = ev.camera.primary_ray(x, y, kSize, kSize);
+                double c = std::max(0.25, std::fabs(dot(a.normal[i], normalize(r.direction))));
+                if (std::fabs(a.depth[i] - b.depth[i]) > 2 * e / c + 1e-9 * diag) ++bad;
+            }
+        // A few pixels where CSG surfaces meet at a crease may differ by more; no more than 1%.
+        EXPECT_LE(bad, counts.checked / 100) << "seed " << seed << "\n" << test::to_csg_text(tree);
+        EXPECT_EQ(mismatched, 0) << "seed " << seed << "\n" << test::to_csg_text(tree);
+    };
+    compare_on_random_trees<OracleRenderer>(1, 40, [](Tree&) {}, compare);
+}
+
+TEST(MeshRenderer, FacetedTreeAgreesWithCpuTracerTo1e5) {
+    auto facet = [](Tree& tree) {
+        const Tree smooth = std::move(tree);
+        ground_truth::TessellationOptions facets;
+        facets.fn = 10;  // coarse, so facets are visible at 48x48 and CGAL stays quick
+        ASSERT_TRUE(ground_truth::facet_tree(smooth, facets, tree).ok);
+    };
+    auto compare = [](uint64_t seed, const Tree& tree, const Evaluated& ev, const Frame& a, const Frame& b, Compared& counts) {
+        const double diag = ev.scene.bounds.diagonal();
+        int same_id = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                size_t i = size_t(y * kSize + x);
+                counts.hits += !std::isinf(a.depth[i]);
                 if (near_silhouette(a, b, x, y, 0.05 * diag)) continue;
                 ASSERT_EQ(std::isinf(a.depth[i]), std::isinf(b.depth[i])) << "seed " << seed << " pixel " << x << "," << y;
                 if (std::isinf(a.depth[i])) continue;
-                ++checked;
+                ++counts.checked;
                 EXPECT_LE(std::fabs(a.depth[i] - b.depth[i]), 1e-5 * a.depth[i])
                     << "seed " << seed << " pixel " << x << "," << y << "\n" << test::to_csg_text(tree);
                 same_id += a.id[i] == b.id[i];
             }
-        total_checked += checked, total_hits += hits;
         // Ids differ only where two leaves' faces coincide (both are right there).
-        EXPECT_GE(same_id, checked * 99 / 100) << "seed " << seed;
-    }
-    EXPECT_GE(compared_trees, 5);
-    // Silhouette margins (a pixel each side at 48x48) must not swallow the comparison.
-    EXPECT_GT(total_checked, total_hits / 3);
+        EXPECT_GE(same_id, counts.checked * 99 / 100) << "seed " << seed;
+    };
+    compare_on_random_trees<EmbreeRenderer>(100, 140, facet, compare);
 }
 
 // The subtracted sphere's inner wall reports the sphere's id and colour, the box's faces the box's.

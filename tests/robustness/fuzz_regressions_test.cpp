@@ -35,6 +35,12 @@ std::vector<std::pair<std::string, std::string>> cases(const std::string& target
     return out;
 }
 
+// What each case must give: a tree that flattens, or an error naming `name` (the input).
+void expect_a_status(const Status& st, const Tree& tree, const std::string& name) {
+    if (st.ok) (void)flatten(tree);
+    else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+}
+
 TEST(FuzzRegressions, CsgInputsGiveAStatus) {
     for (const auto& [name, text] : cases("csg")) {
         SCOPED_TRACE(name);
@@ -44,8 +50,7 @@ TEST(FuzzRegressions, CsgInputsGiveAStatus) {
             Tree tree;
             std::vector<Status> warnings;
             Status st = openscad::parse_csg(text, name, tree, &warnings, options);
-            if (st.ok) (void)flatten(tree);
-            else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+            expect_a_status(st, tree, name);
         }
     }
 }
@@ -55,8 +60,7 @@ TEST(FuzzRegressions, CsgbInputsGiveAStatus) {
         SCOPED_TRACE(name);
         Tree tree;
         Status st = native::decode_csgb(bytes, name, tree);
-        if (st.ok) (void)flatten(tree);
-        else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+        expect_a_status(st, tree, name);
     }
 }
 
@@ -65,8 +69,7 @@ TEST(FuzzRegressions, JsonInputsGiveAStatus) {
         SCOPED_TRACE(name);
         Tree tree;
         Status st = native::decode_json(text, name, tree);
-        if (st.ok) (void)flatten(tree);
-        else EXPECT_NE(st.to_string().find(name), std::string::npos) << st.to_string();
+        expect_a_status(st, tree, name);
     }
 }
 
@@ -83,8 +86,7 @@ TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
         freecad::FcstdReadOptions options;
         options.mesh.timeout_seconds = 2;  // occt-slow-shape.bin keeps OCCT busy past any patience
         Status st = freecad::read_fcstd_file(path, tree, &warnings, options);
-        if (st.ok) (void)flatten(tree);
-        else EXPECT_NE(st.to_string().find(path), std::string::npos) << st.to_string();
+        expect_a_status(st, tree, path);
     }
 }
 
