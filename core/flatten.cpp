@@ -4,6 +4,9 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "core/mesh_bvh.h"
 
 namespace csgray {
@@ -46,6 +49,9 @@ uint32_t combine(BinaryTree& bin, NodeKind kind, const std::vector<uint32_t>& ch
 BinaryTree binarize(const Tree& tree, const FlattenOptions& options) {
     BinaryTree bin;
     if (tree.empty()) return bin;
+    // A leaf per primitive and fewer operations than leaves: reserved once, as growing by
+    // doubling copies and faults in the array about twice over (a million-primitive scene).
+    bin.nodes.reserve(2 * tree.primitives.size());
     std::vector<uint32_t> result(tree.nodes.size(), kNoIndex);
     // Explicit post-order: (tree node, next child to visit).
     std::vector<std::pair<uint32_t, uint32_t>> stack{{tree.root, 0}};
@@ -105,9 +111,7 @@ struct MeshSlot {
     uint32_t bvh_root, first_triangle, count;
 };
 
-kernel::CsgPrimitive make_primitive(const Tree& tree, const Primitive& p, FlatScene& scene,
-                                    std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>>& plane_slots,
-                                    std::unordered_map<uint32_t, MeshSlot>& mesh_slots) {
+kernel::CsgPrimitive make_primitive(const Primitive& p) {
     kernel::CsgPrimitive out;
     Affine inv = inverse(p.transform);
     for (int i = 0; i < 3; ++i)
@@ -117,6 +121,13 @@ kernel::CsgPrimitive make_primitive(const Tree& tree, const Primitive& p, FlatSc
     out.params = p.kind == PrimitiveKind::Torus ? kernel::vec4{float(p.torus_minor), 0, 0, 0}
                                                 : kernel::vec4{float(p.cone_r0), float(p.cone_r1), 0, 0};
     out.info = {uint32_t(p.kind), p.input_index, 0, 0};
+    return out;
+}
+
+// Points a polyhedron or mesh primitive at its planes or triangles, appending them on first use.
+void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel::CsgPrimitive& out,
+                  std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>>& plane_slots,
+                  std::unordered_map<uint32_t, MeshSlot>& mesh_slots) {
     if (p.kind == PrimitiveKind::ConvexPolyhedron) {
         auto it = plane_slots.find(p.shape);
         if (it == plane_slots.end()) {
@@ -148,7 +159,6 @@ kernel::CsgPrimitive make_primitive(const Tree& tree, const Primitive& p, FlatSc
         }
         out.shape = {it->second.bvh_root, it->second.first_triangle, it->second.count, 0};
     }
-    return out;
 }
 
 }  // namespace
@@ -157,40 +167,77 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
     FlatScene scene;
     if (bin.root == kNoIndex) return scene;
     scene.bounds = bin.nodes[bin.root].box;
-    std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>> plane_slots;
-    std::unordered_map<uint32_t, MeshSlot> mesh_slots;
+    // Two passes so the expensive part runs in parallel: a cheap serial pre-order walk fixes
+    // every node's flat index, its right child's and its leaf slot; then each node is written
+    // independently (boxes rounded, matrices inverted, provenance copied). For a million
+    // primitives the serial single pass with growing arrays was the optimizer's second largest
+    // cost. The arrays come out exactly as the single pre-order pass made them.
+    struct Slot {
+        uint32_t bin_node = kNoIndex;
+        uint32_t right = kNoIndex;  // operations: flat index of the right child
+        uint32_t leaf = kNoIndex;   // leaves: index into scene.primitives
+    };
+    std::vector<Slot> slots;
+    slots.reserve(bin.nodes.size());
+    std::vector<uint32_t> flat_index(bin.objects.empty() ? 0 : bin.nodes.size(), kNoIndex);
     struct Item {
         uint32_t bin_node, parent, depth;
         bool is_right;
     };
     std::vector<Item> stack{{bin.root, kNoIndex, 0, false}};
-    std::vector<uint32_t> flat_index(bin.objects.empty() ? 0 : bin.nodes.size(), kNoIndex);
+    uint32_t leaves = 0;
     while (!stack.empty()) {
         Item it = stack.back();
         stack.pop_back();
         const BinaryNode& b = bin.nodes[it.bin_node];
-        uint32_t index = uint32_t(scene.nodes.size());
+        uint32_t index = uint32_t(slots.size());
         if (!flat_index.empty()) flat_index[it.bin_node] = index;
-        kernel::CsgNode n;
-        store_box(b.box, n.box_min, n.box_max);
-        if (it.parent != kNoIndex) {
-            if (it.is_right) scene.nodes[it.parent].info.z = index;
-            else scene.nodes[it.parent].info.y = index;
-        }
+        // The left child always directly follows its parent; only the right child's index varies.
+        if (it.is_right) slots[it.parent].right = index;
+        Slot slot{it.bin_node};
         if (b.kind == NodeKind::Leaf) {
-            n.info = {CSG_LEAF, uint32_t(scene.primitives.size()), 0, 0};
-            const Primitive& p = tree.primitives[b.primitive];
-            scene.primitives.push_back(make_primitive(tree, p, scene, plane_slots, mesh_slots));
-            scene.provenance.push_back(p.where);
+            slot.leaf = leaves++;
             scene.height = std::max(scene.height, it.depth);
         } else {
-            uint32_t op = b.kind == NodeKind::Union ? CSG_UNION : b.kind == NodeKind::Intersection ? CSG_INTERSECTION : CSG_DIFFERENCE;
-            n.info = {op, kNoIndex, kNoIndex, 0};
             // Right pushed first so the left subtree is laid out first (pre-order).
             stack.push_back({b.right, index, it.depth + 1, true});
             stack.push_back({b.left, index, it.depth + 1, false});
         }
-        scene.nodes.push_back(n);
+        slots.push_back(slot);
+    }
+    scene.nodes.resize(slots.size());
+    scene.primitives.resize(leaves);
+    scene.provenance.resize(leaves);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, slots.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+            const Slot& s = slots[i];
+            const BinaryNode& b = bin.nodes[s.bin_node];
+            kernel::CsgNode& n = scene.nodes[i];
+            store_box(b.box, n.box_min, n.box_max);
+            if (b.kind == NodeKind::Leaf) {
+                n.info = {CSG_LEAF, s.leaf, 0, 0};
+                const Primitive& p = tree.primitives[b.primitive];
+                scene.primitives[s.leaf] = make_primitive(p);
+                scene.provenance[s.leaf] = p.where;
+            } else {
+                uint32_t op = b.kind == NodeKind::Union          ? CSG_UNION
+                              : b.kind == NodeKind::Intersection ? CSG_INTERSECTION
+                                                                 : CSG_DIFFERENCE;
+                n.info = {op, uint32_t(i + 1), s.right, 0};
+            }
+        }
+    });
+    // Planes and meshes are shared between primitives and appended in pre-order of first use:
+    // serial, and only over the leaves that have them.
+    std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>> plane_slots;
+    std::unordered_map<uint32_t, MeshSlot> mesh_slots;
+    const bool shared_shapes = !tree.polyhedra.empty() || !tree.meshes.empty();
+    for (const Slot& s : slots) {
+        if (!shared_shapes) break;
+        if (s.leaf == kNoIndex) continue;
+        const Primitive& p = tree.primitives[bin.nodes[s.bin_node].primitive];
+        if (p.kind == PrimitiveKind::ConvexPolyhedron || p.kind == PrimitiveKind::Mesh)
+            attach_shape(tree, p, scene, scene.primitives[s.leaf], plane_slots, mesh_slots);
     }
     // Every operation on the deepest path holds one frame while its child is evaluated.
     scene.stack_bound = scene.height;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 namespace csgray::optimizer {
 
 namespace {
@@ -30,8 +33,7 @@ bool contained(const Box& inner_x, const Box& outer_y) {
 }  // namespace
 
 RotationCounts minimize_height(PositiveTree& t, bool type2, std::vector<Box>& inner) {
-    RotationCounts counts;
-    if (t.root == kNoIndex) return counts;
+    if (t.root == kNoIndex) return {};
     std::vector<uint32_t> h(t.nodes.size(), 0);
     // Type 2 needs, per node, a box containing its set (`inner`) and one containing its
     // complement (`outer`); everything when nothing better is known.
@@ -58,7 +60,7 @@ RotationCounts minimize_height(PositiveTree& t, bool type2, std::vector<Box>& in
     };
     // One rotation at n, if one lowers it; returns the node whose subtree changed (N2), or
     // kNoIndex when none applies.
-    auto rotate_once = [&](uint32_t n) -> uint32_t {
+    auto rotate_once = [&](uint32_t n, RotationCounts& counts) -> uint32_t {
         update(n);
         PositiveNode& n1 = t.nodes[n];
         if (n1.kind == NodeKind::Leaf) return kNoIndex;
@@ -96,15 +98,31 @@ RotationCounts minimize_height(PositiveTree& t, bool type2, std::vector<Box>& in
     // and T4 keep their subtrees), so N2 is settled again at once, then n; every other node's
     // subtree is unchanged and stays settled. Each rotation lowers its node and raises none
     // (h(N2') <= h(N2), as h(T1) < h(T3) and h(T4) <= h(T3)), so this ends.
-    std::vector<uint32_t> settle;
-    for (uint32_t n : post_order(t)) {
+    auto settle_node = [&](uint32_t n, std::vector<uint32_t>& settle, RotationCounts& counts) {
         settle.assign(1, n);
         while (!settle.empty()) {
-            uint32_t changed = rotate_once(settle.back());
+            uint32_t changed = rotate_once(settle.back(), counts);
             if (changed == kNoIndex) settle.pop_back();
             else settle.push_back(changed);
         }
-    }
+    };
+    // Settling a node reads and changes only its own subtree, so disjoint subtrees settle in
+    // parallel, the nodes above them afterwards: the same tree as one serial post-order pass.
+    // The pass is bound by cache misses on a million scattered nodes; the other core halves it.
+    SubtreeCut cut = cut_below(t, 8);
+    struct Local {
+        RotationCounts counts;
+        std::vector<uint32_t> settle;
+    };
+    tbb::enumerable_thread_specific<Local> locals;
+    tbb::parallel_for(size_t(0), cut.subtrees.size(), [&](size_t i) {
+        Local& local = locals.local();
+        for (uint32_t n : post_order(t, cut.subtrees[i])) settle_node(n, local.settle, local.counts);
+    });
+    Local top;
+    for (uint32_t n : cut.top_post_order) settle_node(n, top.settle, top.counts);
+    RotationCounts counts = top.counts;
+    for (const Local& l : locals) counts.type1 += l.counts.type1, counts.type2 += l.counts.type2;
     return counts;
 }
 

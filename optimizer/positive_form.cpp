@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
 namespace csgray::optimizer {
 
 PositiveTree to_positive(const BinaryTree& in) {
@@ -63,18 +65,20 @@ struct General {
     bool complement = false;
 };
 
-uint32_t add(BinaryTree& out, NodeKind kind, uint32_t l, uint32_t r) {
-    const Box& lb = out.nodes[l].box;
-    const Box& rb = out.nodes[r].box;
+using Nodes = std::vector<BinaryNode>;
+
+uint32_t add(Nodes& out, NodeKind kind, uint32_t l, uint32_t r) {
+    const Box& lb = out[l].box;
+    const Box& rb = out[r].box;
     if (kind == NodeKind::Difference && overlap(lb, rb).empty()) return l;  // the cutter removes nothing
     Box box = kind == NodeKind::Union ? merge(lb, rb) : kind == NodeKind::Intersection ? overlap(lb, rb) : lb;
     if (box.empty()) return kNoIndex;
-    out.nodes.push_back({kind, l, r, kNoIndex, box});
-    return uint32_t(out.nodes.size() - 1);
+    out.push_back({kind, l, r, kNoIndex, box});
+    return uint32_t(out.size() - 1);
 }
 
 // Combine two converted children under a positive-form operation.
-General combine(BinaryTree& out, NodeKind op, General a, General b) {
+General combine(Nodes& out, NodeKind op, General a, General b) {
     // Empty operands: ∅ ∪ x = x, ∅ ∩ x = ∅; a complemented ∅ is the universe U: U ∪ x = U, U ∩ x = x.
     auto is_empty = [](General g) { return g.node == kNoIndex && !g.complement; };
     auto is_universe = [](General g) { return g.node == kNoIndex && g.complement; };
@@ -104,6 +108,19 @@ General combine(BinaryTree& out, NodeKind op, General a, General b) {
     return {i, true};
 }
 
+// Converts the nodes of `order` (a post-order), appending to `out`; result[n] indexes `out`.
+void convert(const PositiveTree& in, const std::vector<uint32_t>& order, Nodes& out, std::vector<General>& result) {
+    for (uint32_t n : order) {
+        const PositiveNode& p = in.nodes[n];
+        if (p.kind == NodeKind::Leaf) {
+            out.push_back({NodeKind::Leaf, kNoIndex, kNoIndex, p.primitive, p.box});
+            result[n] = {uint32_t(out.size() - 1), p.negated};
+        } else {
+            result[n] = combine(out, p.kind, result[p.left], result[p.right]);
+        }
+    }
+}
+
 }  // namespace
 
 bool to_general(const PositiveTree& in, BinaryTree& out) {
@@ -115,15 +132,32 @@ bool to_general(const PositiveTree& in, BinaryTree& out) {
     // twice the memory.
     out.nodes.reserve(in.nodes.size());
     std::vector<General> result(in.nodes.size());
-    for (uint32_t n : post_order(in)) {
-        const PositiveNode& p = in.nodes[n];
-        if (p.kind == NodeKind::Leaf) {
-            out.nodes.push_back({NodeKind::Leaf, kNoIndex, kNoIndex, p.primitive, p.box});
-            result[n] = {uint32_t(out.nodes.size() - 1), p.negated};
-        } else {
-            result[n] = combine(out, p.kind, result[p.left], result[p.right]);
+    // Disjoint subtrees convert in parallel into parts of their own (a subtree's conversion
+    // reads only its own nodes), which are then moved into place with their indices shifted;
+    // the nodes above them follow serially. The serial pass was bound by cache misses.
+    SubtreeCut cut = cut_below(in, 8);
+    std::vector<std::vector<uint32_t>> orders(cut.subtrees.size());
+    std::vector<Nodes> parts(cut.subtrees.size());
+    tbb::parallel_for(size_t(0), cut.subtrees.size(), [&](size_t i) {
+        orders[i] = post_order(in, cut.subtrees[i]);
+        parts[i].reserve(orders[i].size());
+        convert(in, orders[i], parts[i], result);
+    });
+    std::vector<size_t> offset(parts.size() + 1, 0);
+    for (size_t i = 0; i < parts.size(); ++i) offset[i + 1] = offset[i] + parts[i].size();
+    out.nodes.resize(offset.back());
+    tbb::parallel_for(size_t(0), parts.size(), [&](size_t i) {
+        const uint32_t shift = uint32_t(offset[i]);
+        for (size_t k = 0; k < parts[i].size(); ++k) {
+            BinaryNode b = parts[i][k];
+            if (b.kind != NodeKind::Leaf) b.left += shift, b.right += shift;
+            out.nodes[offset[i] + k] = b;
         }
-    }
+        for (uint32_t n : orders[i])
+            if (result[n].node != kNoIndex) result[n].node += shift;
+        parts[i] = {};
+    });
+    convert(in, cut.top_post_order, out.nodes, result);
     General root = result[in.root];
     if (root.complement) return false;
     out.root = root.node;
@@ -137,10 +171,11 @@ bool to_general(const PositiveTree& in, BinaryTree& out) {
     return true;
 }
 
-std::vector<uint32_t> post_order(const PositiveTree& t) {
+std::vector<uint32_t> post_order(const PositiveTree& t, uint32_t root) {
     std::vector<uint32_t> order;
-    if (t.root == kNoIndex) return order;
-    std::vector<std::pair<uint32_t, bool>> stack{{t.root, false}};
+    if (root == kNoIndex) root = t.root;
+    if (root == kNoIndex) return order;
+    std::vector<std::pair<uint32_t, bool>> stack{{root, false}};
     while (!stack.empty()) {
         auto [n, expanded] = stack.back();
         const PositiveNode& p = t.nodes[n];
@@ -154,6 +189,33 @@ std::vector<uint32_t> post_order(const PositiveTree& t) {
         order.push_back(n);
     }
     return order;
+}
+
+SubtreeCut cut_below(const PositiveTree& t, uint32_t depth) {
+    SubtreeCut cut;
+    if (t.root == kNoIndex) return cut;
+    struct Item {
+        uint32_t node, depth;
+        bool expanded;
+    };
+    std::vector<Item> stack{{t.root, 0, false}};
+    while (!stack.empty()) {
+        Item& it = stack.back();
+        const PositiveNode& p = t.nodes[it.node];
+        if (it.depth == depth || p.kind == NodeKind::Leaf) {
+            cut.subtrees.push_back(it.node);
+            stack.pop_back();
+        } else if (!it.expanded) {
+            it.expanded = true;
+            uint32_t d = it.depth + 1;
+            stack.push_back({p.right, d, false});
+            stack.push_back({p.left, d, false});
+        } else {
+            cut.top_post_order.push_back(it.node);
+            stack.pop_back();
+        }
+    }
+    return cut;
 }
 
 }  // namespace csgray::optimizer

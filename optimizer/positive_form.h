@@ -35,7 +35,18 @@ PositiveTree to_positive(const BinaryTree& tree);
 // positive form of a bounded input never yields.
 bool to_general(const PositiveTree& tree, BinaryTree& out);
 
-// The reachable nodes, children before parents (left subtree, right subtree, node); iterative.
-std::vector<uint32_t> post_order(const PositiveTree& tree);
+// The nodes of the subtree under `root` (the whole tree by default), children before parents
+// (left subtree, right subtree, node); iterative.
+std::vector<uint32_t> post_order(const PositiveTree& tree, uint32_t root = kNoIndex);
+
+// The tree cut below `depth`: the roots of the disjoint subtrees holding every node deeper than
+// that, and the nodes above them in post-order. A pass whose work at a node reads and writes
+// only that node's subtree can run the subtrees in parallel and then the top, with the same
+// result as one post-order pass.
+struct SubtreeCut {
+    std::vector<uint32_t> subtrees;
+    std::vector<uint32_t> top_post_order;
+};
+SubtreeCut cut_below(const PositiveTree& tree, uint32_t depth);
 
 }  // namespace csgray::optimizer

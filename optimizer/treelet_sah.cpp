@@ -19,6 +19,8 @@ constexpr float kInfinityF = std::numeric_limits<float>::infinity();
 constexpr uint32_t kParallelGrain = 4096;
 // From this many operands on, a split bins one axis instead of three (see split()).
 constexpr uint32_t kSingleAxisCount = 4096;
+// Up to this many operands a split sorts them and evaluates every split plane (split_small()).
+constexpr uint32_t kSmallCount = 16;
 
 // A treelet operand: a subtree whose root is not the treelet's operation. Floats, 32 bytes:
 // splitting a million-operand treelet streams this array once per level, and that memory
@@ -79,6 +81,46 @@ void compute_proxies(const PositiveTree& t, std::vector<Box>& proxy, std::vector
     }
 }
 
+// Exact SAH split of a small range: sort by centroid along each axis and try every position.
+// A binned split costs a fixed few hundred nanoseconds (clearing and sweeping 3 x 16 bins)
+// however few operands it has, and a million-operand treelet makes about a million splits, most
+// of them small: with binning everywhere that fixed cost was most of the optimizer's SAH time.
+// Below kBins operands the exact sweep is also the better tree.
+uint32_t split_small(Operand* ops, uint32_t count) {
+    auto by_centroid = [](int axis) {
+        // Ties broken by node so the order, and the tree, never depends on the input's order.
+        return [axis](const Operand& a, const Operand& b) {
+            float ca = a.centroid(axis), cb = b.centroid(axis);
+            return ca < cb || (ca == cb && a.node < b.node);
+        };
+    };
+    std::array<double, kSmallCount> right_area{}, right_weight{};
+    double best_cost = kInfinity;
+    int best_axis = 0;
+    uint32_t best_left = count / 2;
+    for (int axis = 0; axis < 3; ++axis) {
+        std::sort(ops, ops + count, by_centroid(axis));
+        BinBox acc;
+        double w = 0;
+        for (uint32_t i = count - 1; i > 0; --i) {
+            acc.add(ops[i].lo, ops[i].hi);
+            w += ops[i].weight;
+            right_area[i] = acc.area();
+            right_weight[i] = w;
+        }
+        acc = BinBox{};
+        w = 0;
+        for (uint32_t i = 0; i + 1 < count; ++i) {
+            acc.add(ops[i].lo, ops[i].hi);
+            w += ops[i].weight;
+            double cost = acc.area() * w + right_area[i + 1] * right_weight[i + 1];
+            if (cost < best_cost) best_cost = cost, best_axis = axis, best_left = i + 1;
+        }
+    }
+    if (best_axis != 2) std::sort(ops, ops + count, by_centroid(best_axis));
+    return best_left;
+}
+
 // Binned SAH split of ops[0, count): reorders the range and returns the size of its left part.
 // The cost is the one single-hit CSG pays: a ray that misses a node's box skips the whole
 // subtree (the traversal tests every node's box), so a child costs its box's chance of being hit
@@ -86,6 +128,7 @@ void compute_proxies(const PositiveTree& t, std::vector<Box>& proxy, std::vector
 // because the Cameron bounds of a union are the merge of its children's, and for intersections
 // the merged proxy is the bound that reorders operands without changing the result.
 uint32_t split(Operand* ops, uint32_t count) {
+    if (count <= kSmallCount) return split_small(ops, count);
     float cmin[3] = {kInfinityF, kInfinityF, kInfinityF}, cmax[3] = {-kInfinityF, -kInfinityF, -kInfinityF};
     for (uint32_t i = 0; i < count; ++i)
         for (int a = 0; a < 3; ++a) {

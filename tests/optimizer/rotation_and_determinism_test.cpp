@@ -144,7 +144,9 @@ bool same_scene(const FlatScene& a, const FlatScene& b) {
 
 TEST(TreeletSah, SameTreeWhateverTheThreadCount) {
     // 12,000 small objects under one union: their operands join the root's union treelet, large
-    // enough to be split into parallel tasks, and their own treelets are parallel tasks too.
+    // enough to be split into parallel tasks, and their own treelets are parallel tasks too; the
+    // optimized tree is deeper than 8, so height minimisation, the general form and the layout
+    // run its subtrees in parallel as well.
     std::vector<std::vector<uint32_t>> primitives_of;
     Tree t = test::several_objects(12000, 5, primitives_of);
     // several_objects lays objects on a line; scatter them so that every axis matters.
