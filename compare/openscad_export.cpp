@@ -1,22 +1,15 @@
 #include "compare/openscad_export.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
+#include "core/child_process.h"
 #include "importers/openscad/stl_reader.h"
-
-extern char** environ;
 
 namespace csgray::compare {
 
@@ -58,42 +51,20 @@ Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& 
     for (const std::string& d : o.defines) argv.insert(argv.end(), {"-D", d});
     argv.push_back(input);
 
-    // posix_spawn with an argument vector: no shell, so file names need no quoting. Output goes
-    // to a file, not a pipe, so a chatty CGAL run never blocks.
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
-    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
-    std::vector<char*> args;
-    for (std::string& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    pid_t pid = 0;
-    auto start = std::chrono::steady_clock::now();
-    int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0)
-        return Status::error({input}, "cannot run '" + argv[0] + "' (" + std::strerror(rc) +
+    ChildProcess child;
+    child.argv = argv;
+    // One file for both streams, so openscad's messages keep their order.
+    child.stdout_path = child.stderr_path = err_path;
+    child.timeout_seconds = o.timeout_seconds;
+    ChildResult run = run_child(child);
+    if (run.outcome == ChildResult::Outcome::NotFound || run.outcome == ChildResult::Outcome::SpawnFailed)
+        return Status::error({input}, "cannot run '" + argv[0] + "' (" + run.error +
                                           "): the openscad renderer needs OpenSCAD (apt-get install openscad, or --openscad PATH)");
-    int status = 0;
-    const auto deadline = start + std::chrono::seconds(o.timeout_seconds);
-    while (true) {
-        pid_t w = waitpid(pid, &status, WNOHANG);
-        if (w == pid) break;
-        if (w < 0 && errno != EINTR) return Status::error({input}, std::string("waitpid: ") + std::strerror(errno));
-        if (std::chrono::steady_clock::now() >= deadline) {
-            kill(pid, SIGKILL);
-            while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-            }
-            return Status::error({input}, "openscad did not finish within " + std::to_string(o.timeout_seconds) + " s");
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (run.outcome == ChildResult::Outcome::TimedOut)
+        return Status::error({input}, "openscad did not finish within " + std::to_string(o.timeout_seconds) + " s");
+    seconds = run.seconds;
     std::string err = read_text(err_path);
-    int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (code == 127 && err.empty())
-        return Status::error({input}, "cannot run '" + argv[0] + "': install OpenSCAD or name it with --openscad PATH");
+    const int code = run.outcome == ChildResult::Outcome::Exited ? run.exit_code : -1;
     if (code != 0 || !fs::exists(stl))
         return Status::error({input}, "openscad could not export the model to STL (exit " + std::to_string(code) +
                                           "): " + openscad_complaint(err));

@@ -1,28 +1,21 @@
 #include "importers/openscad/scad_runner.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
-#include <thread>
 #include <unordered_map>
 
+#include "core/child_process.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/stl_reader.h"
-
-extern char** environ;
 
 namespace csgray::openscad {
 
@@ -64,56 +57,35 @@ std::string read_text(const std::string& path) {
 
 struct RunResult {
     bool started = false;
-    bool timed_out = false;
     int exit_code = -1;  // -1: killed by a signal
     std::string std_err;
 };
 
-// Runs `argv` with no shell, stdout and stderr into files of `scratch` (files, not pipes, so a
-// chatty child never blocks on a full pipe), killing it after `timeout_seconds`.
+// Runs `argv` (core/child_process.h), stdout and stderr into files of `scratch`, and turns every
+// way it can fail to start or finish into an error naming `for_file`.
 Status run_program(const std::vector<std::string>& argv, const ScratchDir& scratch, int timeout_seconds,
                    const std::string& for_file, RunResult& r) {
-    const std::string out_path = scratch.file("stdout.txt"), err_path = scratch.file("stderr.txt");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = 0;
-    int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-        if (rc == ENOENT || rc == EACCES || rc == ENOTDIR)
-            return Status::error({for_file}, "cannot run '" + argv[0] + "' (" + std::strerror(rc) + "): " + kInstallHint);
-        return Status::error({for_file}, "cannot run '" + argv[0] + "': " + std::strerror(rc));
+    ChildProcess child;
+    child.argv = argv;
+    child.stdout_path = scratch.file("stdout.txt");
+    child.stderr_path = scratch.file("stderr.txt");
+    child.timeout_seconds = timeout_seconds;
+    ChildResult run = run_child(child);
+    switch (run.outcome) {
+        case ChildResult::Outcome::NotFound:
+            return Status::error({for_file}, "cannot run '" + argv[0] + "' (" + run.error + "): " + kInstallHint);
+        case ChildResult::Outcome::SpawnFailed:
+            return Status::error({for_file}, "cannot run '" + argv[0] + "': " + run.error);
+        case ChildResult::Outcome::TimedOut:
+            return Status::error({for_file}, "openscad did not finish within " + std::to_string(timeout_seconds) +
+                                                 " s and was stopped");
+        case ChildResult::Outcome::Exited:
+        case ChildResult::Outcome::Killed:
+            break;
     }
     r.started = true;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_seconds);
-    int status = 0;
-    while (true) {
-        pid_t w = waitpid(pid, &status, WNOHANG);
-        if (w == pid) break;
-        if (w < 0 && errno != EINTR) return Status::error({for_file}, std::string("waitpid: ") + std::strerror(errno));
-        if (std::chrono::steady_clock::now() >= deadline) {
-            kill(pid, SIGKILL);
-            while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-            }
-            r.timed_out = true;
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.std_err = read_text(err_path);
-    if (r.timed_out)
-        return Status::error({for_file}, "openscad did not finish within " + std::to_string(timeout_seconds) +
-                                             " s and was stopped");
-    // posix_spawnp may report a failed exec only through the child's exit status 127.
-    if (r.exit_code == 127 && r.std_err.empty())
-        return Status::error({for_file}, "cannot run '" + argv[0] + "': " + kInstallHint);
+    r.exit_code = run.outcome == ChildResult::Outcome::Exited ? run.exit_code : -1;
+    r.std_err = read_text(child.stderr_path);
     return Status::success();
 }
 
