@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/flatten.h"
@@ -413,5 +414,14 @@ int run_command(const std::string& command, std::string* output) {
 
 std::string source_path(const std::string& relative) { return std::string(CSGRAY_SOURCE_DIR) + "/" + relative; }
 std::string csgray_binary() { return CSGRAY_BINARY; }
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 }  // namespace csgray::test

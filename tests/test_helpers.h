@@ -74,6 +74,10 @@ private:
 // Runs a shell command line, returns its exit status and captures stdout+stderr.
 int run_command(const std::string& command, std::string* output = nullptr);
 
+// A whole file as bytes ("" when it cannot be read), and bytes written as a whole file.
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& bytes);
+
 std::string source_path(const std::string& relative);  // a path in the repository
 std::string csgray_binary();
 

@@ -16,14 +16,8 @@
 namespace csgray {
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+using test::read_file;
+using test::write_file;
 
 bool have(const std::string& program) { return test::run_command("command -v " + program) == 0; }
 
@@ -41,9 +35,9 @@ int compare(const std::string& args, std::string* out) {
 
 TEST(CompareCli, AgainstFindsAHoleMovedByOnePercentOfTheSize) {
     test::TempDir dir;
-    write(dir.file("a.csg"), plate(20));
-    write(dir.file("same.csg"), plate(20));
-    write(dir.file("moved.csg"), plate(20.4));  // 1% of the plate's 40
+    write_file(dir.file("a.csg"), plate(20));
+    write_file(dir.file("same.csg"), plate(20));
+    write_file(dir.file("moved.csg"), plate(20.4));  // 1% of the plate's 40
     std::string out;
     EXPECT_EQ(compare(dir.file("a.csg") + " --against " + dir.file("same.csg") + " --report " + dir.file("same"), &out), 0)
         << out;
@@ -51,7 +45,7 @@ TEST(CompareCli, AgainstFindsAHoleMovedByOnePercentOfTheSize) {
     EXPECT_EQ(compare(dir.file("a.csg") + " --against " + dir.file("moved.csg") + " --report " + dir.file("moved"), &out), 1)
         << out;
     EXPECT_NE(out.find("DIFFER"), std::string::npos) << out;
-    nlohmann::json j = nlohmann::json::parse(slurp(dir.file("moved/report.json")));
+    nlohmann::json j = nlohmann::json::parse(read_file(dir.file("moved/report.json")));
     const auto& pair = j["pairs"][0];
     EXPECT_EQ(pair["a"], "cpu:A");
     EXPECT_EQ(pair["b"], "cpu:B");
@@ -69,7 +63,7 @@ TEST(CompareCli, CpuOracleAndOpenScadAgreeOnABundledExample) {
                          dir.file("r"),
                      &out);
     EXPECT_EQ(rc, 0) << out;
-    nlohmann::json j = nlohmann::json::parse(slurp(dir.file("r/report.json")));
+    nlohmann::json j = nlohmann::json::parse(read_file(dir.file("r/report.json")));
     ASSERT_EQ(j["pairs"].size(), 3u);
     for (const auto& p : j["pairs"]) {
         EXPECT_TRUE(p["within_tolerance"].get<bool>()) << p.dump(1);
@@ -80,12 +74,12 @@ TEST(CompareCli, CpuOracleAndOpenScadAgreeOnABundledExample) {
 
 TEST(CompareCli, BadArgumentsExitTwoAndWriteNoReport) {
     test::TempDir dir;
-    write(dir.file("a.csg"), plate(20));
+    write_file(dir.file("a.csg"), plate(20));
     std::string out;
     EXPECT_EQ(compare(dir.file("a.csg") + " --renderers cpu,nonesuch --report " + dir.file("r"), &out), 2) << out;
     EXPECT_NE(out.find("nonesuch"), std::string::npos) << out;
     EXPECT_EQ(compare(dir.file("a.csg") + " --renderers cpu --report " + dir.file("r"), &out), 2) << out;
-    write(dir.file("broken.csg"), "difference() {\n  cube(size = [1, 1, 1]);\n");
+    write_file(dir.file("broken.csg"), "difference() {\n  cube(size = [1, 1, 1]);\n");
     EXPECT_EQ(compare(dir.file("broken.csg") + " --report " + dir.file("r"), &out), 2) << out;
     EXPECT_NE(out.find("broken.csg:"), std::string::npos) << out;
     EXPECT_FALSE(std::filesystem::exists(dir.file("r")));
@@ -93,7 +87,7 @@ TEST(CompareCli, BadArgumentsExitTwoAndWriteNoReport) {
 
 TEST(CompareCli, UnavailableRendererIsSkippedOnlyWhenAskedAndCameraFlagsApply) {
     test::TempDir dir;
-    write(dir.file("a.csg"), plate(20));
+    write_file(dir.file("a.csg"), plate(20));
     const std::string base = dir.file("a.csg") + " --renderers cpu,oracle,openscad --openscad " + dir.file("no-such-openscad") +
                              " --camera=100,-100,80,20,20,5 --imgsize=64,48 --report ";
     std::string out;
@@ -101,7 +95,7 @@ TEST(CompareCli, UnavailableRendererIsSkippedOnlyWhenAskedAndCameraFlagsApply) {
     EXPECT_NE(out.find("no-such-openscad"), std::string::npos) << out;
     EXPECT_FALSE(std::filesystem::exists(dir.file("strict")));
     ASSERT_EQ(compare(base + dir.file("lenient") + " --skip-unavailable", &out), 0) << out;
-    nlohmann::json j = nlohmann::json::parse(slurp(dir.file("lenient/report.json")));
+    nlohmann::json j = nlohmann::json::parse(read_file(dir.file("lenient/report.json")));
     ASSERT_EQ(j["skipped"].size(), 1u);
     EXPECT_EQ(j["skipped"][0].get<std::string>().rfind("openscad: ", 0), 0u) << j["skipped"];
     EXPECT_EQ(j["pairs"].size(), 1u);
@@ -115,12 +109,12 @@ TEST(CompareCli, UnavailableRendererIsSkippedOnlyWhenAskedAndCameraFlagsApply) {
 TEST(CompareCli, ReportOpensInHeadlessChromiumWithEveryImage) {
     if (!have("chromium")) GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
     test::TempDir dir;
-    write(dir.file("a.csg"), plate(20));
-    write(dir.file("moved.csg"), plate(20.4));
+    write_file(dir.file("a.csg"), plate(20));
+    write_file(dir.file("moved.csg"), plate(20.4));
     std::string out;
     ASSERT_EQ(compare(dir.file("a.csg") + " --against " + dir.file("moved.csg") + " --size 120x90 --report " + dir.file("r"), &out), 1)
         << out;
-    std::string html = slurp(dir.file("r/index.html"));
+    std::string html = read_file(dir.file("r/index.html"));
     size_t imgs = 0;
     for (size_t at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) ++imgs;
     ASSERT_GT(imgs, 4u);

@@ -16,12 +16,7 @@
 namespace csgray {
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using test::read_file;
 
 compare::Report small_report() {
     compare::Report r;
@@ -62,7 +57,7 @@ TEST(CompareReport, NamesOnlyImagesItWroteAndTheyDecode) {
     test::TempDir dir;
     compare::Report r = small_report();
     ASSERT_TRUE(compare::write_report(dir.path(), r).ok);
-    nlohmann::json j = nlohmann::json::parse(slurp(dir.file("report.json")));
+    nlohmann::json j = nlohmann::json::parse(read_file(dir.file("report.json")));
     EXPECT_EQ(j["format"], "csgray-compare/1");
     EXPECT_EQ(j["pass"], false);
     EXPECT_EQ(j["pairs"][0]["depth_outliers"], 1);
@@ -71,7 +66,7 @@ TEST(CompareReport, NamesOnlyImagesItWroteAndTheyDecode) {
     for (const auto& run : j["renderers"]) images.push_back(run["image"]);
     for (const auto& [kind, name] : j["pairs"][0]["images"].items()) images.push_back(name);
     EXPECT_EQ(images.size(), 6u);  // two renders; hit, depth, normal, ids
-    std::string html = slurp(dir.file("index.html"));
+    std::string html = read_file(dir.file("index.html"));
     std::regex src("src=\"([^\"]+)\"");
     size_t in_html = 0;
     for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator(); ++it) {

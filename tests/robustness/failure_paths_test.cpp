@@ -58,6 +58,49 @@ TEST(FailurePath, FailingOpenscadIsRelayed) {
                          {dir.file("m.scad")});
 }
 
+// `convert --verify` runs freecadcmd (the one csgray command that does): missing, failing,
+// hanging, or reporting a broken document, and the output never appears.
+TEST(FailurePath, MissingFreecadcmdSaysHowToGetIt) {
+    test::TempDir dir;
+    write_file(dir.file("m.csg"), "cube(1);\n");
+    expect_clean_failure(dir, "convert " + dir.file("m.csg") + " " + dir.file("o.FCStd") + " --verify --freecadcmd /nonexistent/freecadcmd",
+                         {"m.csg"}, {dir.file("o.FCStd"), "cannot run '/nonexistent/freecadcmd'", "apt-get install freecad-python3", "--freecadcmd PATH"});
+    fs::create_directory(dir.file("empty-bin"));
+    expect_clean_failure(dir, "convert " + dir.file("m.csg") + " " + dir.file("o.FCStd") + " --verify", {"m.csg", "empty-bin"},
+                         {"cannot run 'freecadcmd'", "apt-get install freecad-python3"}, "PATH=" + dir.file("empty-bin"));
+}
+
+TEST(FailurePath, FailingFreecadcmdKeepsTheOutputFromAppearing) {
+    test::TempDir dir;
+    write_file(dir.file("m.csg"), "difference() { cube(2); sphere(1); }\n");
+    const std::string convert = "convert " + dir.file("m.csg") + " " + dir.file("o.FCStd") + " --verify --freecadcmd ";
+    // Exits with an error and writes no report.
+    expect_clean_failure(dir, convert + "/bin/false", {"m.csg"}, {dir.file("o.FCStd"), "/bin/false exited with status 1"});
+    // Stand-ins for FreeCAD that do report, as freecadcmd runs the check script: a document it
+    // cannot open, objects left in error, a shape that is not valid.
+    auto fake = [&](const std::string& name, const std::string& report) {
+        write_file(dir.file(name), "#!/bin/sh\nprintf '%s' '" + report + "' > \"$CSGRAY_RESULT\"\n");
+        fs::permissions(dir.file(name), fs::perms::owner_all);
+        return dir.file(name);
+    };
+    const std::set<std::string> inputs{"m.csg", "open.sh", "error.sh", "invalid.sh", "hang.sh"};
+    const std::string open = fake("open.sh", R"j({"exception": "OSError: File does not exist"})j");
+    const std::string error = fake("error.sh", R"j({"objects": 3, "errors": ["Cut (m.csg:1:1)"], "invalid": []})j");
+    const std::string invalid = fake("invalid.sh", R"j({"objects": 3, "errors": [], "invalid": ["Sphere (m.csg:1:27)"]})j");
+    write_file(dir.file("hang.sh"), "#!/bin/sh\nsleep 30\n");
+    fs::permissions(dir.file("hang.sh"), fs::perms::owner_all);
+    expect_clean_failure(dir, convert + open, inputs, {"FreeCAD could not open and recompute it", "File does not exist"});
+    expect_clean_failure(dir, convert + error, inputs, {"left 1 object(s) in error: Cut (m.csg:1:1)"});
+    expect_clean_failure(dir, convert + invalid, inputs, {"1 shape(s) null or not valid: Sphere (m.csg:1:27)"});
+    expect_clean_failure(dir, convert + dir.file("hang.sh") + " --verify-timeout 1", inputs, {"did not finish checking within 1 s"});
+    // With --force over an existing file: the old file stays as it was.
+    write_file(dir.file("o.FCStd"), "old");
+    std::set<std::string> with_old = inputs;
+    with_old.insert("o.FCStd");
+    expect_clean_failure(dir, convert + invalid + " --force", with_old, {"not valid"});
+    EXPECT_EQ(test::read_file(dir.file("o.FCStd")), "old");
+}
+
 TEST(FailurePath, AFileThatNeverEndsStopsAtTheSizeLimit) {
     test::TempDir dir;
     // /dev/zero: a file that keeps growing while read. The .csg reader streams, so the limit

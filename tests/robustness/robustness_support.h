@@ -12,10 +12,6 @@
 
 namespace csgray::test {
 
-inline void write_file(const std::string& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary) << bytes;
-}
-
 // Names in `dir` other than `inputs`: output files, or temporaries a failed write left behind.
 inline std::set<std::string> stray_files(const TempDir& dir, const std::set<std::string>& inputs) {
     std::set<std::string> stray;

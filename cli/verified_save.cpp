@@ -1,0 +1,74 @@
+#include "cli/verified_save.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "verify/freecad_check.h"
+#include "verify/openscad_check.h"
+
+namespace csgray::cli {
+
+namespace fs = std::filesystem;
+
+Status check_verifiable(const std::string& path, const std::string& forced_format) {
+    std::string format;
+    if (Status st = save_format(path, forced_format, format); !st.ok) return st;
+    if (format == "fcstd" || format == "csg" || format == "scad") return Status::success();
+    return Status::error({path}, "--verify checks .FCStd output with freecadcmd and .csg/.scad output with openscad; '" +
+                                     format + "' has no program here to check it");
+}
+
+Status save_verified(const std::string& path, const Tree& tree, const SaveOptions& options, const VerifyOptions& verify,
+                     std::vector<Status>* warnings, std::string& summary) {
+    if (Status st = check_verifiable(path, options.format); !st.ok) return st;
+    std::string format;
+    if (Status st = save_format(path, options.format, format); !st.ok) return st;
+    // Beside the output, so the final rename stays on one file system; hidden and unique to
+    // this process. The extension is the format's own, which both programs go by.
+    const fs::path target(path);
+    const std::string extension = format == "fcstd" ? "FCStd" : format;
+    const fs::path candidate = target.parent_path() / ("." + target.filename().string() + ".csgray-verify-" +
+                                                       std::to_string(getpid()) + "." + extension);
+    struct RemoveUnlessPublished {
+        fs::path file;
+        bool published = false;
+        ~RemoveUnlessPublished() {
+            std::error_code ec;
+            if (!published) fs::remove(file, ec);
+        }
+    } guard{candidate};
+    SaveOptions forced = options;
+    forced.format = format;
+    if (Status st = save_model(candidate.string(), tree, forced, warnings); !st.ok) {
+        if (st.where.file == candidate.string()) st.where.file = path;
+        return st;
+    }
+    char line[256];
+    if (format == "fcstd") {
+        verify::FreecadCheckOptions o;
+        o.freecadcmd = verify.freecadcmd;
+        o.timeout_seconds = verify.timeout_seconds;
+        verify::FreecadReport report;
+        if (Status st = verify::check_with_freecad(candidate.string(), path, o, report); !st.ok) return st;
+        std::snprintf(line, sizeof line, "FreeCAD recomputed %d objects, every shape valid; top-level volume %.6g",
+                      report.objects, report.volume);
+    } else {
+        verify::OpenscadCheckOptions o;
+        o.openscad = verify.openscad;
+        o.timeout_seconds = verify.timeout_seconds;
+        verify::OpenscadReport report;
+        if (Status st = verify::check_with_openscad(candidate.string(), path, o, report); !st.ok) return st;
+        if (warnings) warnings->insert(warnings->end(), report.warnings.begin(), report.warnings.end());
+        std::snprintf(line, sizeof line, "OpenSCAD read it back: %zu primitives", report.primitives);
+    }
+    std::error_code ec;
+    fs::rename(candidate, target, ec);
+    if (ec) return Status::error({path}, "cannot move the checked file into place: " + ec.message());
+    guard.published = true;
+    summary = line;
+    return Status::success();
+}
+
+}  // namespace csgray::cli
