@@ -21,13 +21,16 @@ foreach(t ${CSGRAY_FUZZ_TARGETS})
 endforeach()
 add_custom_target(fuzz_targets DEPENDS ${CSGRAY_FUZZ_TARGETS})
 
-# The reader-level tests (fuzz regressions, limits, the .csg and .FCStd readers' error tests,
-# flattening, the kernel) built with the fuzz targets' instrumentation: a quick ASan + UBSan check
-# from libraries this build has already compiled, which is what CI runs under the sanitizers. The CLI tests among them need the csgray binary, which this build
-# does not make: run with --gtest_filter=-LimitsCli.*. The full sanitized suite is tools/sanitize.sh.
+# The sanitized subset CI runs: the reader-level tests (fuzz regressions, limits, the .csg and
+# .FCStd readers' error tests, flattening, the kernel) plus the optimizer's equivalence and
+# determinism tests (its passes run in parallel over shared arrays), the oracle's and the
+# single-hit property tests against it, all built with the fuzz targets' ASan + UBSan
+# instrumentation from libraries this build compiles anyway. The CLI tests among them need the
+# csgray binary, which this build does not make: run with --gtest_filter=-LimitsCli.*. The full
+# sanitized suite is tools/sanitize.sh.
 find_package(GTest)
 if(GTest_FOUND AND TARGET fcstd_reader_fuzz)
-  add_executable(robustness_readers_tests
+  add_executable(sanitized_tests
     ${CMAKE_SOURCE_DIR}/tests/robustness/fuzz_regressions_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/robustness/limits_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/importers/csg_reader_test.cpp
@@ -35,10 +38,16 @@ if(GTest_FOUND AND TARGET fcstd_reader_fuzz)
     ${CMAKE_SOURCE_DIR}/tests/freecad/deep_documents_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/core/flatten_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/core/kernel_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/optimizer/optimizer_equivalence_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/optimizer/rotation_and_determinism_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/oracle/oracle_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/oracle/torus_oracle_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/property/single_hit_vs_oracle_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/property/torus_vs_oracle_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/test_helpers.cpp)
-  target_include_directories(robustness_readers_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/freecad)
-  target_compile_definitions(robustness_readers_tests PRIVATE CSGRAY_BINARY="csgray-not-built-here"
+  target_include_directories(sanitized_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/freecad)
+  target_compile_definitions(sanitized_tests PRIVATE CSGRAY_BINARY="csgray-not-built-here"
     CSGRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  target_link_libraries(robustness_readers_tests PRIVATE csgray_openscad csgray_native csgray_freecad
-    PkgConfig::FUZZ_LIBZIP GTest::gtest GTest::gtest_main)
+  target_link_libraries(sanitized_tests PRIVATE csgray_openscad csgray_native csgray_freecad csgray_optimizer
+    csgray_oracle csgray_cpu_reference PkgConfig::FUZZ_LIBZIP GTest::gtest GTest::gtest_main)
 endif()

@@ -3,8 +3,10 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -423,5 +425,12 @@ std::string read_file(const std::string& path) {
 }
 
 void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+int property_cases(int full) {
+    const char* env = std::getenv("CSGRAY_PROPERTY_SCALE");
+    double scale = env ? std::atof(env) : 1.0;
+    if (!(scale > 0 && scale <= 1)) scale = 1.0;
+    return std::max(1, int(full * scale));
+}
 
 }  // namespace csgray::test

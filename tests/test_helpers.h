@@ -74,6 +74,11 @@ private:
 // Runs a shell command line, returns its exit status and captures stdout+stderr.
 int run_command(const std::string& command, std::string* output = nullptr);
 
+// How many random cases a property test runs: `full`, times $CSGRAY_PROPERTY_SCALE when that is
+// in (0, 1] (at least 1). The sanitizer run in CI uses 0.1: a memory error shows on any tree, and
+// the full counts run in the main suite.
+int property_cases(int full);
+
 // A whole file as bytes ("" when it cannot be read), and bytes written as a whole file.
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);

@@ -15,7 +15,7 @@
 namespace csgray {
 namespace {
 
-constexpr int kTrees = 2000;
+const int kTrees = test::property_cases(2000);
 constexpr int kPointsPerTree = 10000;
 constexpr int kRaysPerTree = 200;
 

@@ -17,7 +17,7 @@
 namespace csgray {
 namespace {
 
-constexpr int kTrees = 2000;
+const int kTrees = test::property_cases(2000);
 constexpr int kRaysPerTree = 500;
 constexpr double kRequiredAgreement = 0.9999;
 
@@ -63,7 +63,7 @@ void run_property(Path path, const Variant& variant = {}) {
         std::string what;
     };
     std::vector<Failure> failures;
-    for (uint64_t seed = 1; seed <= kTrees; ++seed) {
+    for (uint64_t seed = 1; seed <= uint64_t(kTrees); ++seed) {
         test::RandomTreeOptions tree_options;
         tree_options.spread = variant.spread;
         Tree tree = test::random_tree(seed, tree_options);
