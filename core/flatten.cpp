@@ -6,6 +6,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "core/mesh_bvh.h"
 
@@ -178,33 +179,41 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
         uint32_t leaf = kNoIndex;   // leaves: index into scene.primitives
     };
     std::vector<Slot> slots;
-    slots.reserve(bin.nodes.size());
-    std::vector<uint32_t> flat_index(bin.objects.empty() ? 0 : bin.nodes.size(), kNoIndex);
-    struct Item {
-        uint32_t bin_node, parent, depth;
-        bool is_right;
-    };
-    std::vector<Item> stack{{bin.root, kNoIndex, 0, false}};
+    std::vector<uint32_t> flat_index;
     uint32_t leaves = 0;
-    while (!stack.empty()) {
-        Item it = stack.back();
-        stack.pop_back();
-        const BinaryNode& b = bin.nodes[it.bin_node];
-        uint32_t index = uint32_t(slots.size());
-        if (!flat_index.empty()) flat_index[it.bin_node] = index;
-        // The left child always directly follows its parent; only the right child's index varies.
-        if (it.is_right) slots[it.parent].right = index;
-        Slot slot{it.bin_node};
-        if (b.kind == NodeKind::Leaf) {
-            slot.leaf = leaves++;
-            scene.height = std::max(scene.height, it.depth);
-        } else {
-            // Right pushed first so the left subtree is laid out first (pre-order).
-            stack.push_back({b.right, index, it.depth + 1, true});
-            stack.push_back({b.left, index, it.depth + 1, false});
+    auto walk = [&] {
+        slots.reserve(bin.nodes.size());
+        flat_index.assign(bin.objects.empty() ? 0 : bin.nodes.size(), kNoIndex);
+        struct Item {
+            uint32_t bin_node, parent, depth;
+            bool is_right;
+        };
+        std::vector<Item> stack{{bin.root, kNoIndex, 0, false}};
+        while (!stack.empty()) {
+            Item it = stack.back();
+            stack.pop_back();
+            const BinaryNode& b = bin.nodes[it.bin_node];
+            uint32_t index = uint32_t(slots.size());
+            if (!flat_index.empty()) flat_index[it.bin_node] = index;
+            // The left child always directly follows its parent; only the right child's index varies.
+            if (it.is_right) slots[it.parent].right = index;
+            Slot slot{it.bin_node};
+            if (b.kind == NodeKind::Leaf) {
+                slot.leaf = leaves++;
+                scene.height = std::max(scene.height, it.depth);
+            } else {
+                // Right pushed first so the left subtree is laid out first (pre-order).
+                stack.push_back({b.right, index, it.depth + 1, true});
+                stack.push_back({b.left, index, it.depth + 1, false});
+            }
+            slots.push_back(slot);
         }
-        slots.push_back(slot);
-    }
+    };
+    // The output arrays are value-initialised (and their pages faulted in) while the walk runs:
+    // sized for every node and primitive there is, then cut to what the walk reached.
+    tbb::parallel_invoke(walk, [&] { scene.nodes.resize(bin.nodes.size()); },
+                         [&] { scene.primitives.resize(tree.primitives.size()); },
+                         [&] { scene.provenance.resize(tree.primitives.size()); });
     scene.nodes.resize(slots.size());
     scene.primitives.resize(leaves);
     scene.provenance.resize(leaves);

@@ -56,7 +56,10 @@ FlatScene optimize(const Tree& tree, OptimizeReport* report, const FlattenOption
     // than the work on them (a third of the time in a profile on the shared 2-core machine).
     // The input's node buffer becomes the general form's, the proxies' the rotations' bounds.
     BinaryTree general = binarize(tree, options);
+    // The "before" figures are the report's, not the optimizer's work: kept out of its time.
+    auto describe_start = std::chrono::steady_clock::now();
     if (report) describe(general, report->height_before, report->nodes_before, report->sah_before);
+    start += std::chrono::steady_clock::now() - describe_start;
     PositiveTree positive = to_positive(general);
     std::vector<Box> scratch;
     rebuild_treelets(positive, scratch);
