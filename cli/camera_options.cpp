@@ -9,7 +9,6 @@ namespace csgray::cli {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDefaultDistance = 140.0;  // Camera.cc DEFAULT_DISTANCE
 constexpr double kDefaultFov = 22.5;        // Camera.cc DEFAULT_FOV, vertical (gluPerspective)
 

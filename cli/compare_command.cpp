@@ -36,11 +36,16 @@ using Clock = std::chrono::steady_clock;
 constexpr int kDiffer = 1;
 constexpr int kTrouble = 2;
 
+// compare defaults to OpenSCAD's own tessellation, so that openscad's mesh is the same solid.
+LoadOptions faceted() {
+    LoadOptions o;
+    o.fidelity = openscad::Fidelity::Faceted;
+    return o;
+}
+
 struct CompareArgs {
     std::string input, against, renderers, size = "400x300", report = "compare-report";
-    openscad::Fidelity fidelity = openscad::Fidelity::Faceted;
-    std::string openscad;
-    std::vector<std::string> defines;
+    LoadOptions load = faceted();  // --openscad, -D, --fidelity; optimize from --no-optimize
     bool no_optimize = false, skip_unavailable = false;
     int threads = 0;
     OpenScadCameraArgs camera;
@@ -75,11 +80,8 @@ struct Model {
 Status load(const CompareArgs& a, const std::string& path, Model& m, double& seconds) {
     auto t0 = Clock::now();
     m.path = path;
-    LoadOptions o;
+    LoadOptions o = a.load;
     o.optimize = !a.no_optimize;
-    o.scad.openscad = a.openscad;
-    o.scad.defines = a.defines;
-    o.fidelity = a.fidelity;
     if (Status st = load_model(path, m.loaded, o); !st.ok) return st;
     for (const Status& w : m.loaded.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
     m.as_written = flatten(m.loaded.tree);
@@ -125,8 +127,8 @@ Status render_one(const CompareArgs& a, const std::string& renderer, const Model
         std::string in;
         if (Status st = openscad_input(m, scratch, in); !st.ok) return st;
         compare::OpenScadExportOptions eo;
-        eo.openscad = a.openscad;
-        eo.defines = a.defines;
+        eo.openscad = a.load.scad.openscad;
+        eo.defines = a.load.scad.defines;
         TriangleMesh mesh;
         double openscad_seconds = 0;
         if (Status st = compare::openscad_stl_mesh(in, eo, mesh, openscad_seconds); !st.ok) return st;
@@ -196,7 +198,7 @@ int run_compare(const CompareArgs& a) {
     compare::Report report;
     report.input = a.input;
     report.against = a.against;
-    report.fidelity = a.fidelity == openscad::Fidelity::Faceted ? "faceted" : "smooth";
+    report.fidelity = a.load.fidelity == openscad::Fidelity::Faceted ? "faceted" : "smooth";
     report.width = w;
     report.height = h;
     Model ma, mb;
@@ -292,7 +294,7 @@ void add_compare_command(CLI::App& app) {
     cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
     add_openscad_camera_options(*cmd, args->camera);
     cmd->add_option("--report", args->report, "Folder for report.json, index.html and the images")->capture_default_str();
-    add_fidelity_option(*cmd, args->fidelity,
+    add_fidelity_option(*cmd, args->load.fidelity,
                         "For .csg/.scad input: faceted (default here: OpenSCAD's own polygons, the solid every renderer "
                         "including openscad traces) or smooth (exact spheres and cones; looser tolerances against meshes)");
     cmd->add_flag("--no-optimize", args->no_optimize, "cpu, gpu and mesh trace the tree as written (the oracle always does)");
@@ -300,7 +302,7 @@ void add_compare_command(CLI::App& app) {
                   "Leave out a renderer that cannot run here (no GL context, no openscad) instead of failing");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
     // Also what the openscad renderer runs, with the same -D values.
-    add_scad_options(*cmd, args->openscad, args->defines);
+    add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
     cmd->callback([args] { throw CLI::RuntimeError(run_compare(*args)); });
 }
 

@@ -17,9 +17,7 @@ struct InfoArgs {
     std::string input;
     bool no_optimize = false;
     bool type1_only = false;
-    openscad::Fidelity fidelity = openscad::Fidelity::Smooth;
-    std::string openscad;              // .scad input only
-    std::vector<std::string> defines;  // .scad input only: -D name=value
+    LoadOptions load;  // --openscad, -D, --fidelity; the optimizer runs here, not in the loader
 };
 
 void print_row(const char* label, const FlatScene& s, double seconds) {
@@ -31,11 +29,8 @@ void print_row(const char* label, const FlatScene& s, double seconds) {
 
 int run_info(const InfoArgs& a) {
     LoadedModel model;
-    LoadOptions options;
+    LoadOptions options = a.load;
     options.optimize = false;
-    options.fidelity = a.fidelity;
-    options.scad.openscad = a.openscad;
-    options.scad.defines = a.defines;
     if (Status st = load_model(a.input, model, options); !st.ok) {
         std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
         return 1;
@@ -68,8 +63,8 @@ void add_info_command(CLI::App& app) {
     cmd->add_flag("--type1-only", args->type1_only,
                   "Lower the height with associative (type 1) rotations only, to compare with the default, which "
                   "adds type 2 (docs/optimizer.md)");
-    add_fidelity_option(*cmd, args->fidelity);
-    add_scad_options(*cmd, args->openscad, args->defines);
+    add_fidelity_option(*cmd, args->load.fidelity);
+    add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
     cmd->callback([args] { throw CLI::RuntimeError(run_info(*args)); });
 }
 

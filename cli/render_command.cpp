@@ -27,9 +27,7 @@ struct RenderArgs {
     bool no_optimize = false;
     int threads = 0;
     uint32_t max_iterations = 0;
-    std::string openscad;              // .scad input only
-    openscad::Fidelity fidelity = openscad::Fidelity::Smooth;  // .csg / .scad: --fidelity
-    std::vector<std::string> defines;  // .scad input only: -D name=value
+    LoadOptions load;  // --openscad, -D, --fidelity (bound directly); optimize from --no-optimize
     OpenScadCameraArgs openscad_camera;  // --camera, --imgsize, --viewall, ... as openscad takes them
 };
 
@@ -72,11 +70,8 @@ int run_render(const RenderArgs& a) {
         return fail(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
 
     LoadedModel model;
-    LoadOptions load_options;
+    LoadOptions load_options = a.load;
     load_options.optimize = !a.no_optimize;
-    load_options.scad.openscad = a.openscad;
-    load_options.scad.defines = a.defines;
-    load_options.fidelity = a.fidelity;
     if (Status st = load_model(a.input, model, load_options); !st.ok) return fail(st);
     for (const Status& warning : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     if (model.scene.empty()) std::fprintf(stderr, "csgray: warning: %s: the model is empty\n", a.input.c_str());
@@ -155,9 +150,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--max-iterations", args->max_iterations,
                     "Per-ray bound on traversal steps; a ray past it is counted and shown as a miss (0: automatic)")
         ->capture_default_str();
-    add_fidelity_option(*cmd, args->fidelity);
+    add_fidelity_option(*cmd, args->load.fidelity);
     add_openscad_camera_options(*cmd, args->openscad_camera);
-    add_scad_options(*cmd, args->openscad, args->defines);
+    add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
     cmd->callback([args] { throw CLI::RuntimeError(run_render(*args)); });
 }
 

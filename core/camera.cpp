@@ -6,7 +6,6 @@
 namespace csgray {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 Ray Camera::primary_ray(int px, int py, int width, int height) const {

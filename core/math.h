@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace csgray {
 
@@ -33,6 +34,7 @@ inline bool is_finite(Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) 
 
 constexpr uint32_t kNoIndex = 0xffffffffu;  // "no node / primitive"
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kPi = std::numbers::pi;
 
 // An empty box has min > max; merging with it is the identity.
 struct Box {

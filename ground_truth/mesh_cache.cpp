@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "core/atomic_file.h"
+#include "core/byte_io.h"
 
 namespace csgray::ground_truth {
 
@@ -13,22 +14,6 @@ namespace {
 
 constexpr char kMagic[8] = {'c', 's', 'g', 'r', 'm', 's', 'h', '1'};
 
-template <class T>
-void put(std::string& out, const T& v) {
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
-struct Reader {
-    const std::string& data;
-    size_t at = 0;
-    template <class T>
-    bool get(T& v) {
-        if (data.size() - at < sizeof v) return false;
-        std::memcpy(&v, data.data() + at, sizeof v);
-        at += sizeof v;
-        return true;
-    }
-};
 
 }  // namespace
 
@@ -37,12 +22,12 @@ bool read_cached_mesh(const std::string& path, EvaluatedMesh& out) {
     if (!in) return false;
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (data.size() < sizeof kMagic || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) return false;
-    Reader r{data, sizeof kMagic};
+    ByteReader r(data, sizeof kMagic);
     uint64_t nv = 0, nt = 0;
     EvaluatedMesh m;
     if (!r.get(nv) || !r.get(nt) || !r.get(m.volume) || !r.get(m.chord_error)) return false;
     // Sizes must match the file exactly: a truncated or padded file is not trusted.
-    if (data.size() - r.at != nv * sizeof(Vec3) + nt * (sizeof(std::array<uint32_t, 3>) + sizeof(int32_t))) return false;
+    if (r.remaining() != nv * sizeof(Vec3) + nt * (sizeof(std::array<uint32_t, 3>) + sizeof(int32_t))) return false;
     m.mesh.vertices.resize(nv);
     m.mesh.triangles.resize(nt);
     m.face_leaf.resize(nt);
@@ -64,13 +49,13 @@ Status write_cached_mesh(const std::string& path, const EvaluatedMesh& m) {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
     if (ec) return Status::error({path, 0, 0, {}}, "cannot create the cache folder: " + ec.message());
     std::string out(kMagic, sizeof kMagic);
-    put(out, uint64_t(m.mesh.vertices.size()));
-    put(out, uint64_t(m.mesh.triangles.size()));
-    put(out, m.volume);
-    put(out, m.chord_error);
-    for (const Vec3& v : m.mesh.vertices) put(out, v);
-    for (const auto& t : m.mesh.triangles) put(out, t);
-    for (int32_t id : m.face_leaf) put(out, id);
+    append_bytes(out, uint64_t(m.mesh.vertices.size()));
+    append_bytes(out, uint64_t(m.mesh.triangles.size()));
+    append_bytes(out, m.volume);
+    append_bytes(out, m.chord_error);
+    for (const Vec3& v : m.mesh.vertices) append_bytes(out, v);
+    for (const auto& t : m.mesh.triangles) append_bytes(out, t);
+    for (int32_t id : m.face_leaf) append_bytes(out, id);
     return write_file_atomically(path, out);
 }
 

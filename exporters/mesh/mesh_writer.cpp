@@ -5,17 +5,13 @@
 #include <cstring>
 
 #include "core/atomic_file.h"
+#include "core/byte_io.h"
 #include "exporters/mesh/vtp_writer.h"
 #include "exporters/number_text.h"
 
 namespace csgray::exporters {
 
 namespace {
-
-template <class T>
-void put(std::string& out, T v) {
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);  // x86-64 and aarch64: little-endian already
-}
 
 Vec3 face_normal(const TriangleMesh& m, const std::array<uint32_t, 3>& t) {
     Vec3 n = cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]);
@@ -36,12 +32,12 @@ void stl_binary(const TriangleMesh& m, std::string& out) {
     std::string header = "csgray binary STL";
     header.resize(80, ' ');
     out += header;
-    put(out, uint32_t(m.triangles.size()));
+    append_bytes(out, uint32_t(m.triangles.size()));
     for (const auto& t : m.triangles) {
         Vec3 n = face_normal(m, t);
-        put(out, float(n.x)), put(out, float(n.y)), put(out, float(n.z));
-        for (uint32_t i : t) put(out, float(m.vertices[i].x)), put(out, float(m.vertices[i].y)), put(out, float(m.vertices[i].z));
-        put(out, uint16_t(0));
+        append_bytes(out, float(n.x)), append_bytes(out, float(n.y)), append_bytes(out, float(n.z));
+        for (uint32_t i : t) append_bytes(out, float(m.vertices[i].x)), append_bytes(out, float(m.vertices[i].y)), append_bytes(out, float(m.vertices[i].z));
+        append_bytes(out, uint16_t(0));
     }
 }
 
@@ -90,11 +86,11 @@ void ply(const TriangleMesh& m, const std::vector<int32_t>* leaf, std::string& o
     out += "property list uchar int vertex_indices\n";
     if (leaf) out += "property int leaf\n";
     out += "end_header\n";
-    for (const Vec3& v : m.vertices) put(out, v.x), put(out, v.y), put(out, v.z);
+    for (const Vec3& v : m.vertices) append_bytes(out, v.x), append_bytes(out, v.y), append_bytes(out, v.z);
     for (size_t f = 0; f < m.triangles.size(); ++f) {
-        put(out, uint8_t(3));
-        for (uint32_t i : m.triangles[f]) put(out, int32_t(i));
-        if (leaf) put(out, (*leaf)[f]);
+        append_bytes(out, uint8_t(3));
+        for (uint32_t i : m.triangles[f]) append_bytes(out, int32_t(i));
+        if (leaf) append_bytes(out, (*leaf)[f]);
     }
 }
 

@@ -12,7 +12,6 @@ namespace csgray::exporters {
 namespace {
 
 constexpr uint32_t kMaxIndent = 32;
-constexpr double kPi = 3.14159265358979323846;
 
 // csgray (x, y, z) -> POV-Ray (x, z, y).
 Vec3 to_pov(Vec3 v) { return {v.x, v.z, v.y}; }

@@ -12,67 +12,40 @@
 #include <cstring>
 #include <string>
 
+#include "core/byte_io.h"
 #include "importers/freecad/brep_mesh.h"
 
 namespace csgray::freecad {
 namespace {
 
-template <class T>
-void put(std::string& out, const T& v) {
-    out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
 // The child's answer, in this machine's byte order (both ends are the same program).
 std::string encode(const Status& st, const TriangleMesh& mesh, const BrepInfo& info) {
     std::string out;
-    put(out, uint8_t(st.ok));
-    put(out, uint64_t(st.message.size()));
+    append_bytes(out, uint8_t(st.ok));
+    append_bytes(out, uint64_t(st.message.size()));
     out += st.message;
-    put(out, uint8_t(info.has_solid));
-    put(out, info.volume);
-    put(out, uint64_t(info.open_edges));
-    put(out, uint64_t(mesh.vertices.size()));
-    for (const Vec3& v : mesh.vertices) put(out, v.x), put(out, v.y), put(out, v.z);
-    put(out, uint64_t(mesh.triangles.size()));
-    for (const auto& t : mesh.triangles) put(out, t[0]), put(out, t[1]), put(out, t[2]);
+    append_bytes(out, uint8_t(info.has_solid));
+    append_bytes(out, info.volume);
+    append_bytes(out, uint64_t(info.open_edges));
+    append_bytes(out, uint64_t(mesh.vertices.size()));
+    for (const Vec3& v : mesh.vertices) append_bytes(out, v.x), append_bytes(out, v.y), append_bytes(out, v.z);
+    append_bytes(out, uint64_t(mesh.triangles.size()));
+    for (const auto& t : mesh.triangles) append_bytes(out, t[0]), append_bytes(out, t[1]), append_bytes(out, t[2]);
     return out;
 }
 
-class Reader {
-public:
-    explicit Reader(const std::string& bytes) : bytes_(bytes) {}
-    template <class T>
-    bool get(T& v) {
-        if (bytes_.size() - pos_ < sizeof v) return false;
-        std::memcpy(&v, bytes_.data() + pos_, sizeof v);
-        pos_ += sizeof v;
-        return true;
-    }
-    bool get_text(uint64_t n, std::string& s) {
-        if (bytes_.size() - pos_ < n) return false;
-        s.assign(bytes_, pos_, n);
-        pos_ += n;
-        return true;
-    }
-    bool sized(uint64_t count, size_t each) const { return count <= (bytes_.size() - pos_) / each; }
-
-private:
-    const std::string& bytes_;
-    size_t pos_ = 0;
-};
-
 bool decode(const std::string& bytes, const SourceLocation& where, Status& st, TriangleMesh& mesh, BrepInfo& info) {
-    Reader r(bytes);
+    ByteReader r(bytes);
     uint8_t ok = 0, solid = 0;
     uint64_t message_size = 0, open = 0, nv = 0, nt = 0;
     std::string message;
     if (!r.get(ok) || !r.get(message_size) || !r.get_text(message_size, message) || !r.get(solid) ||
-        !r.get(info.volume) || !r.get(open) || !r.get(nv) || !r.sized(nv, 24))
+        !r.get(info.volume) || !r.get(open) || !r.get(nv) || !r.fits(nv, 24))
         return false;
     mesh.vertices.resize(nv);
     for (Vec3& v : mesh.vertices)
         if (!r.get(v.x) || !r.get(v.y) || !r.get(v.z)) return false;
-    if (!r.get(nt) || !r.sized(nt, 12)) return false;
+    if (!r.get(nt) || !r.fits(nt, 12)) return false;
     mesh.triangles.resize(nt);
     for (auto& t : mesh.triangles)
         if (!r.get(t[0]) || !r.get(t[1]) || !r.get(t[2])) return false;

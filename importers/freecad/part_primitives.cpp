@@ -7,7 +7,6 @@ namespace csgray::freecad {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180;
 
 Plane plane(Vec3 n, double offset) {

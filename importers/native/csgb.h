@@ -11,10 +11,6 @@
 
 namespace csgray::native {
 
-struct CsgbReadOptions {
-    uint64_t max_file_bytes = uint64_t(1) << 36;
-};
-
 // Fails (naming `display_name`) on a tree check_tree rejects; the bytes round-trip bit-exactly.
 Status encode_csgb(const Tree& tree, const std::string& display_name, std::string& out);
 
@@ -22,7 +18,8 @@ Status encode_csgb(const Tree& tree, const std::string& display_name, std::strin
 // finite numbers) before `out` is used; errors name `display_name` and the byte offset.
 Status decode_csgb(std::string_view bytes, const std::string& display_name, Tree& out);
 
-Status read_csgb_file(const std::string& path, Tree& out, const CsgbReadOptions& options = {});
+// The file's size is checked against core/limits (--max-file-bytes) before it is read.
+Status read_csgb_file(const std::string& path, Tree& out);
 Status write_csgb_file(const std::string& path, const Tree& tree);  // atomically
 
 }  // namespace csgray::native

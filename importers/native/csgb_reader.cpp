@@ -275,9 +275,9 @@ Status decode_csgb(std::string_view bytes, const std::string& display_name, Tree
     return st;
 }
 
-Status read_csgb_file(const std::string& path, Tree& out, const CsgbReadOptions& options) {
+Status read_csgb_file(const std::string& path, Tree& out) {
     std::string bytes;
-    if (Status st = read_file_bytes(path, options.max_file_bytes, bytes); !st.ok) return st;
+    if (Status st = read_file_bytes(path, bytes); !st.ok) return st;
     return decode_csgb(bytes, path, out);
 }
 

@@ -23,7 +23,7 @@ struct Descriptor {
 
 }  // namespace
 
-Status read_file_bytes(const std::string& path, uint64_t max_bytes, std::string& out) {
+Status read_file_bytes(const std::string& path, std::string& out) {
     const SourceLocation where{path, 0, 0, {}};
     const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
     if (file.fd < 0) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
@@ -31,8 +31,6 @@ Status read_file_bytes(const std::string& path, uint64_t max_bytes, std::string&
     if (::fstat(file.fd, &st) != 0) return Status::error(where, std::string("cannot stat: ") + std::strerror(errno));
     if (!S_ISREG(st.st_mode)) return Status::error(where, "not a regular file");
     if (Status lim = check_file_bytes(uint64_t(st.st_size), where); !lim.ok) return lim;
-    if (uint64_t(st.st_size) > max_bytes)
-        return Status::error(where, "file is " + std::to_string(st.st_size) + " bytes, more than the limit of " + std::to_string(max_bytes));
     // Exactly the size fstat gave, then one byte more to see whether the file grew: a file that
     // shrinks or grows while read (being rewritten) is reported as such; any other change is
     // caught by the decoders, which validate every byte.

@@ -12,8 +12,8 @@
 namespace csgray::native {
 
 // The bytes of the regular file `path` into `out` (left as it was on failure). A missing,
-// unreadable or over-limit file, or one that changes size while read, gives a Status naming
-// `path`.
-Status read_file_bytes(const std::string& path, uint64_t max_bytes, std::string& out);
+// unreadable or over-limit file (core/limits: --max-file-bytes), or one that changes size while
+// read, gives a Status naming `path`.
+Status read_file_bytes(const std::string& path, std::string& out);
 
 }  // namespace csgray::native

@@ -334,9 +334,9 @@ Status decode_json(std::string_view text, const std::string& display_name, Tree&
     return Status::success();
 }
 
-Status read_json_file(const std::string& path, Tree& out, const JsonReadOptions& options) {
+Status read_json_file(const std::string& path, Tree& out) {
     std::string bytes;
-    if (Status st = read_file_bytes(path, options.max_file_bytes, bytes); !st.ok) return st;
+    if (Status st = read_file_bytes(path, bytes); !st.ok) return st;
     return decode_json(bytes, path, out);
 }
 

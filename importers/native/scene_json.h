@@ -11,10 +11,6 @@
 
 namespace csgray::native {
 
-struct JsonReadOptions {
-    uint64_t max_file_bytes = uint64_t(1) << 31;
-};
-
 // Every number is written so that reading it back gives the same bits (-0.0 included); fails
 // on a tree check_tree rejects.
 Status encode_json(const Tree& tree, const std::string& display_name, std::string& out);
@@ -23,7 +19,8 @@ Status encode_json(const Tree& tree, const std::string& display_name, std::strin
 // (e.g. /primitives/3/transform); tree errors (cycles, bad indices) name the node's path.
 Status decode_json(std::string_view text, const std::string& display_name, Tree& out);
 
-Status read_json_file(const std::string& path, Tree& out, const JsonReadOptions& options = {});
+// The file's size is checked against core/limits (--max-file-bytes) before it is read.
+Status read_json_file(const std::string& path, Tree& out);
 Status write_json_file(const std::string& path, const Tree& tree);  // atomically
 
 }  // namespace csgray::native

@@ -58,10 +58,6 @@ void drop_unreachable(Tree& t) {
 
 Status parse_csg(std::string_view text, const std::string& display_name, Tree& out,
                  std::vector<Status>* warnings, const CsgReadOptions& options) {
-    if (text.size() > options.max_file_bytes)
-        return Status::error({display_name, 0, 0, {}}, "input is " + std::to_string(text.size()) +
-                                                           " bytes, more than the limit of " +
-                                                           std::to_string(options.max_file_bytes));
     if (Status lim = check_file_bytes(text.size(), {display_name, 0, 0, {}}); !lim.ok) return lim;
     std::vector<Status> local;
     Diagnostics diag{display_name, &local};
@@ -91,8 +87,6 @@ Status read_csg_file(const std::string& path, Tree& out, std::vector<Status>* wa
         if (got == 0) break;
         // Checked while reading, so a file growing under us cannot get past the limit either.
         if (Status lim = check_file_bytes(data.size() + got, where); !lim.ok) return lim;
-        if (data.size() + got > options.max_file_bytes)
-            return Status::error(where, "file is larger than the limit of " + std::to_string(options.max_file_bytes) + " bytes");
         data.append(buf, got);
     }
     if (std::ferror(f.get())) return Status::error(where, std::string("cannot read: ") + std::strerror(errno));

@@ -27,8 +27,8 @@ enum class Fidelity { Smooth, Faceted };
 // "smooth" / "faceted"; false for anything else.
 bool parse_fidelity(std::string_view text, Fidelity& out);
 
+// The input's size is checked against core/limits (--max-file-bytes).
 struct CsgReadOptions {
-    uint64_t max_file_bytes = 1ull << 30;
     int max_value_depth = 64;  // nesting of [ ] in one argument; values are parsed recursively
     // Unset: such subtrees are an error ("'hull' is not supported yet"), as for a plain .csg.
     SubtreeEvaluator evaluate_subtree;

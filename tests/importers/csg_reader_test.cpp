@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/tree.h"
 #include "importers/openscad/csg_reader.h"
 
@@ -834,11 +835,13 @@ TEST(CsgReader, FileErrorsNameThePath) {
     }
     ASSERT_TRUE(read_csg_file(path, t).ok);
     EXPECT_EQ(t.primitives.at(0).where.to_string(), path + ":1:1");
-    CsgReadOptions tiny;
-    tiny.max_file_bytes = 10;
-    EXPECT_EQ(read_csg_file(path, t, nullptr, tiny).to_string(), path + ": file is larger than the limit of 10 bytes");
-    EXPECT_EQ(parse_csg("sphere(r = 2);", "x.csg", t, nullptr, tiny).to_string(),
-              "x.csg: input is 14 bytes, more than the limit of 10");
+    Limits tiny;
+    tiny.file_bytes = 10;
+    ScopedLimits scoped(tiny);
+    // One limit, core/limits', for the file read and for text handed in directly.
+    EXPECT_EQ(read_csg_file(path, t).to_string(), path + ": 15 bytes of input exceed the limit of 10 (raise it with --max-file-bytes)");
+    EXPECT_EQ(parse_csg("sphere(r = 2);", "x.csg", t).to_string(),
+              "x.csg: 14 bytes of input exceed the limit of 10 (raise it with --max-file-bytes)");
     EXPECT_EQ(read_csg_file(dir.string(), t).to_string().rfind(dir.string() + ": cannot read", 0), 0u);
     std::filesystem::remove_all(dir);
 }

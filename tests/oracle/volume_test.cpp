@@ -14,7 +14,6 @@
 namespace csgray {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 Affine random_placement(std::mt19937_64& rng) {
     std::normal_distribution<double> n(0, 1);
