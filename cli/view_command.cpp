@@ -23,7 +23,7 @@ struct ViewArgs {
     bool no_optimize = false, animate = false;
     double speed = 600;  // simulated seconds per second of --animate
     int frames = 0;
-    OpenScadCameraArgs openscad;  // --imgsize only: the viewer picks its own starting view
+    OpenScadCameraArgs openscad;  // OpenSCAD's --camera, --imgsize, --viewall, --autocenter, --projection
     openscad::ScadOptions scad;   // .scad input: --openscad PATH, -D name=value
 };
 
@@ -37,6 +37,14 @@ int run_view(const ViewArgs& a) {
     o.path = a.input;
     if (!parse_size(a.size, o.width, o.height)) return fail("--size expects WxH (e.g. 1280x720), got '" + a.size + "'");
     if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return fail(st.to_string());
+    if (a.openscad.any()) {
+        // Flag errors (a malformed --camera, --projection=o) before any window opens.
+        Camera probe;
+        if (Status st = openscad_camera(a.openscad, Box{}, o.width, o.height, probe); !st.ok) return fail(st.to_string());
+        o.start_camera = [args = a.openscad](const Box& bounds, int width, int height, Camera& out) {
+            return openscad_camera(args, bounds, width, height, out);
+        };
+    }
     o.optimize = !a.no_optimize;
     o.frames = a.frames;
     o.screenshot = a.screenshot;
@@ -103,7 +111,7 @@ void add_view_command(CLI::App& app) {
     cmd->add_flag("--animate", args->animate, "Satellites orbit (satellites-a|b|c): the top level is rebuilt every frame");
     cmd->add_option("--speed", args->speed, "Simulated seconds per second with --animate")->capture_default_str();
     cmd->add_option("--size", args->size, "Window size WxH")->capture_default_str();
-    cmd->add_option("--imgsize", args->openscad.imgsize, "Window size W,H, as openscad's --imgsize (replaces --size)");
+    add_openscad_camera_options(*cmd, args->openscad);
     cmd->add_flag("--no-optimize", args->no_optimize, "Start with the tree as written (O toggles)");
     add_scad_options(*cmd, args->scad.openscad, args->scad.defines);
     cmd->add_option("--frames", args->frames, "Draw N frames, then exit (0: until the window closes)")

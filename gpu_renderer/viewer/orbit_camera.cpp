@@ -27,6 +27,20 @@ void OrbitCamera::reset(const Box& bounds, int width, int height) {
     fit(bounds, width, height);
 }
 
+void OrbitCamera::look(const Camera& c) {
+    Vec3 offset = c.eye - c.target;
+    distance_ = length(offset);
+    if (!(distance_ > 0)) return;  // Camera::validate refuses eye == target; keep the current view
+    target_ = c.target;
+    fov_degrees = c.fov_degrees;
+    Vec3 v = offset / distance_;
+    // Inverse of toward_eye(): v = (sin az sin tilt, -cos az sin tilt, cos tilt).
+    tilt_ = std::acos(std::clamp(v.z, -1.0, 1.0)) * 180 / kPi;
+    // Straight down or up the azimuth is only in the up vector: up() = (-sin az, cos az, 0) there.
+    azimuth_ = std::hypot(v.x, v.y) > 1e-12 ? std::atan2(v.x, -v.y) * 180 / kPi
+                                             : std::atan2(-c.up.x, c.up.y) * 180 / kPi;
+}
+
 void OrbitCamera::fit(const Box& bounds, int width, int height) {
     Camera fitted = fit_camera(bounds, width, height, fov_degrees);
     target_ = fitted.target;

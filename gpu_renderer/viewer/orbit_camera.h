@@ -16,6 +16,10 @@ public:
     // OpenSCAD's default angles (tilt 55, azimuth 25), distance fitted to `bounds` as
     // fit_camera does, so the first frame equals `csgray render`'s default view.
     void reset(const Box& bounds, int width, int height);
+    // Takes over another camera's view (`view --camera`): the same eye, target and field of
+    // view; the up vector is the orbit's own (this camera has no roll), which equals `c.up`
+    // whenever c.up lies in the vertical plane through the view, as OpenSCAD's cameras do.
+    void look(const Camera& c);
     // Keeps the angles, recenters on `bounds` and sets the distance that fits them (key F).
     void fit(const Box& bounds, int width, int height);
 

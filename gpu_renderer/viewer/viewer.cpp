@@ -47,6 +47,7 @@ private:
     void on_cursor(double x, double y);
     void on_key(int key, int action);
     void framebuffer_pixel(double x, double y, int& px, int& py) const;
+    void reset_camera(int width, int height);
 
     const ViewOptions& options_;
     const ModelLoader& load_;
@@ -152,12 +153,24 @@ void ViewerApp::on_cursor(double x, double y) {
     if (right_) camera_.pan(dx, dy, wh);
 }
 
+void ViewerApp::reset_camera(int width, int height) {
+    camera_.reset(scene_.bounds, width, height);
+    if (!options_.start_camera) return;
+    Camera start;
+    if (Status st = options_.start_camera(scene_.bounds, width, height, start); !st.ok) {
+        // Checked before the window opened; a reload can still change the bounds it depends on.
+        std::fprintf(stderr, "csgray: %s; using the default view\n", st.to_string().c_str());
+        return;
+    }
+    camera_.look(start);
+}
+
 void ViewerApp::on_key(int key, int action) {
     if (action != GLFW_PRESS) return;
     int fw = 1, fh = 1;
     glfwGetFramebufferSize(window_.handle(), &fw, &fh);
     if (key == GLFW_KEY_F) camera_.fit(scene_.bounds, fw, fh);
-    if (key == GLFW_KEY_R) camera_.reset(scene_.bounds, fw, fh);
+    if (key == GLFW_KEY_R) reset_camera(fw, fh);
     if (key == GLFW_KEY_O) load(!optimized_);  // on failure the current tree stays
     if (key == GLFW_KEY_Q || key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
 }
@@ -183,7 +196,7 @@ int ViewerApp::run() {
     glfwGetCursorPos(w, &last_x_, &last_y_);
     int width = 0, height = 0;
     glfwGetFramebufferSize(w, &width, &height);
-    camera_.reset(scene_.bounds, width, height);
+    reset_camera(width, height);
 
     int rc = 0, counted = 0;
     auto since = std::chrono::steady_clock::now();

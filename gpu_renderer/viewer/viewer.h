@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/camera.h"
 #include "core/flat_scene.h"
 #include "core/status.h"
 
@@ -30,6 +31,9 @@ struct ViewOptions {
     // since the window opened (scripted runs: frame / 30). The viewer rebuilds and uploads the
     // object level every frame.
     std::function<Status(double seconds, std::vector<Affine>& to_world)> motion;
+    // Set: the starting view (and the one R returns to) for a model with these bounds at this
+    // framebuffer size, e.g. OpenSCAD's --camera; unset: csgray's fitted default view.
+    std::function<Status(const Box& bounds, int width, int height, Camera& out)> start_camera;
 };
 
 // Runs the window; returns the exit status (0, or 1 after printing why).

@@ -3,6 +3,9 @@
 // pass writes for it, which is what makes the grid and the traced surface occlude each other.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "gpu_renderer/viewer/orbit_camera.h"
 
 namespace csgray {
@@ -52,6 +55,38 @@ TEST(GpuViewerCamera, RasterMatrixMatchesTheRaysAndTheTracedDepth) {
             EXPECT_GT(ndc, -1.0);
             EXPECT_LT(ndc, 1.0);
         }
+}
+
+// `view --camera`: the orbit takes over a camera whose up lies in the vertical plane through the
+// view (OpenSCAD's gimbal and eye/center cameras), ray for ray, straight down included.
+TEST(GpuViewerCamera, LookReproducesAnUprightCameraRayForRay) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-50, 50);
+    int checked = 0;
+    for (int i = 0; i < 200; ++i) {
+        Camera c;
+        c.target = {u(rng), u(rng), u(rng)};
+        c.eye = c.target + Vec3{u(rng), u(rng), u(rng)};
+        c.fov_degrees = 10 + (u(rng) + 50) / 2;
+        if (i == 0) c.eye = c.target + Vec3{0, 0, 30}, c.up = {0.6, 0.8, 0};  // straight down
+        // Upright: the up vector in the vertical plane through the view, as OpenSCAD's are.
+        Vec3 f = normalize(c.target - c.eye);
+        if (i > 0) {
+            if (std::hypot(f.x, f.y) < 1e-3) continue;
+            c.up = normalize(Vec3{0, 0, 1} - f * f.z);
+        }
+        viewer::OrbitCamera orbit;
+        orbit.look(c);
+        Camera back = orbit.camera();
+        for (int y : {0, 99, 199})
+            for (int x : {0, 150, 299}) {
+                Ray a = c.primary_ray(x, y, 300, 200), b = back.primary_ray(x, y, 300, 200);
+                ASSERT_NEAR(length(a.origin - b.origin), 0, 1e-9 * (1 + length(c.eye))) << i;
+                ASSERT_NEAR(length(a.direction - b.direction), 0, 1e-9) << i;
+            }
+        ++checked;
+    }
+    EXPECT_GT(checked, 190);
 }
 
 TEST(GpuViewerCamera, NeverDegeneratesOverThePole) {

@@ -163,6 +163,61 @@ TEST(GpuViewer, PickNamesThePrimitiveUnderThePixel) {
     EXPECT_NE(out.find("pick 0,0: background"), std::string::npos) << out;
 }
 
+// `view --camera` starts where `render --camera` looks: picks at pixels chosen from render's id
+// image of that camera name the same primitives, and at least one of those pixels shows
+// something else in the default view, so a viewer that ignored --camera would fail.
+TEST(GpuViewer, StartsFromOpenscadsCameraLikeRender) {
+    SKIP_WITHOUT_XVFB();
+    test::TempDir dir;
+    std::ofstream(dir.file("two.csg")) << "cube(size = [10, 10, 10], center = true);\n"
+                                          "multmatrix([[1, 0, 0, 20], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {\n"
+                                          "  sphere($fn = 0, $fa = 12, $fs = 2, r = 6);\n"
+                                          "}\n";
+    const std::string model = dir.file("two.csg"), camera = " --camera=60,45,30,10,0,0";
+    std::string out;
+    auto ids_of = [&](const std::string& flags, const std::string& name, PfmImage& ids) {
+        ASSERT_EQ(test::run_command(test::csgray_binary() + " render " + model + " --size 320x240" + flags + " --ids " +
+                                        dir.file(name),
+                                    &out),
+                  0)
+            << out;
+        ASSERT_TRUE(read_pfm(dir.file(name), ids).ok);
+    };
+    PfmImage seen, fitted;
+    ids_of(camera, "camera.pfm", seen);
+    ids_of("", "default.pfm", fitted);
+    // Per id, the first pixel (row-major) whose 7x7 neighbourhood is all that id.
+    std::vector<std::pair<int, int>> picks;
+    std::vector<int> expected;
+    for (int want : {0, 1, -1}) {
+        for (int y = 3, found = 0; !found && y + 3 < seen.height; ++y)
+            for (int x = 3; !found && x + 3 < seen.width; ++x) {
+                bool solid = true;
+                for (int dy = -3; dy <= 3; ++dy)
+                    for (int dx = -3; dx <= 3; ++dx) solid &= int(seen.data[size_t(y + dy) * seen.width + x + dx]) == want;
+                if (solid) picks.push_back({x, y}), expected.push_back(want), found = 1;
+            }
+    }
+    ASSERT_EQ(picks.size(), 3u) << "the camera should show both primitives and background";
+    int differ = 0;
+    std::string flags;
+    for (auto [x, y] : picks) {
+        differ += int(fitted.data[size_t(y) * fitted.width + x]) != int(seen.data[size_t(y) * seen.width + x]);
+        flags += " --pick " + std::to_string(x) + "," + std::to_string(y);
+    }
+    ASSERT_GT(differ, 0) << "pick pixels that tell the two views apart";
+    ASSERT_EQ(run_under_xvfb(test::csgray_binary() + " view " + model + " --size 320x240 --frames 1" + camera + flags, &out), 0)
+        << out;
+    for (size_t i = 0; i < picks.size(); ++i) {
+        std::string at = "pick " + std::to_string(picks[i].first) + "," + std::to_string(picks[i].second) + ": ";
+        std::string want = expected[i] < 0 ? at + "background" : at + "primitive " + std::to_string(expected[i]) + " ";
+        EXPECT_NE(out.find(want), std::string::npos) << want << "\n" << out;
+    }
+    // Flag errors come before any window: no X server is needed to refuse them.
+    EXPECT_NE(test::run_command(test::csgray_binary() + " view " + model + " --projection=o --frames 1", &out), 0);
+    EXPECT_NE(out.find("--projection=p"), std::string::npos) << out;
+}
+
 TEST(GpuViewer, ReloadsOnChangeAndKeepsTheLastGoodModelOnABrokenSave) {
     SKIP_WITHOUT_XVFB();
     test::TempDir dir;
