@@ -123,11 +123,21 @@ const char* to_string(MeshFormat f) {
     return "?";
 }
 
-Status encode_mesh(const TriangleMesh& mesh, MeshFormat format, const std::vector<int32_t>* leaf, std::string& out) {
-    out.clear();
+namespace {
+
+// Every writer, VTK's included, indexes the vertex array with these: checked once, up front.
+Status check_indices(const TriangleMesh& mesh) {
     for (const auto& t : mesh.triangles)
         for (uint32_t i : t)
             if (i >= mesh.vertices.size()) return Status::error({}, "a triangle refers to a vertex that does not exist");
+    return Status::success();
+}
+
+}  // namespace
+
+Status encode_mesh(const TriangleMesh& mesh, MeshFormat format, const std::vector<int32_t>* leaf, std::string& out) {
+    out.clear();
+    if (Status st = check_indices(mesh); !st.ok) return st;
     if (leaf && leaf->size() != mesh.triangles.size()) leaf = nullptr;
     switch (format) {
         case MeshFormat::StlBinary: stl_binary(mesh, out); break;
@@ -142,7 +152,10 @@ Status encode_mesh(const TriangleMesh& mesh, MeshFormat format, const std::vecto
 
 Status write_mesh_file(const std::string& path, const TriangleMesh& mesh, MeshFormat format,
                        const std::vector<int32_t>* face_leaf) {
-    if (format == MeshFormat::Vtp) return write_vtp_file(path, mesh, face_leaf);
+    if (format == MeshFormat::Vtp) {
+        if (Status st = check_indices(mesh); !st.ok) return st.where.file = path, st;
+        return write_vtp_file(path, mesh, face_leaf);
+    }
     std::string bytes;
     if (Status st = encode_mesh(mesh, format, face_leaf, bytes); !st.ok) return st.where.file = path, st;
     return write_file_atomically(path, bytes);

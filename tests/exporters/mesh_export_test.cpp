@@ -186,8 +186,15 @@ TEST(MeshExport, UnwritablePathIsAnErrorAndLeavesNoFile) {
     TriangleMesh bad;
     bad.vertices = {{0, 0, 0}};
     bad.triangles = {{0, 1, 2}};
-    EXPECT_FALSE(exporters::write_mesh_file(dir.file("bad.off"), bad, MeshFormat::Off).ok);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.off")));
+    // Every format refuses a triangle past the vertex array, VTK's .vtp included (VTK itself
+    // would read past the array).
+    for (auto [name, f] : {std::pair{"bad.off", MeshFormat::Off}, std::pair{"bad.stl", MeshFormat::StlBinary},
+                           std::pair{"bad.vtp", MeshFormat::Vtp}}) {
+        Status st = exporters::write_mesh_file(dir.file(name), bad, f);
+        EXPECT_FALSE(st.ok) << name;
+        EXPECT_NE(st.to_string().find("vertex that does not exist"), std::string::npos) << st.to_string();
+        EXPECT_FALSE(std::filesystem::exists(dir.file(name))) << name;
+    }
 }
 
 }  // namespace
