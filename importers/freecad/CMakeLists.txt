@@ -11,6 +11,7 @@ add_library(csgray_freecad STATIC
   brep_mesh.cpp
   fcstd_archive.cpp
   fcstd_document.cpp
+  fcstd_graph.cpp
   fcstd_reader.cpp
   part_primitives.cpp
 )
