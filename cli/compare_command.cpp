@@ -84,7 +84,8 @@ Status load(const CompareArgs& a, const std::string& path, Model& m, double& sec
     o.optimize = !a.no_optimize;
     if (Status st = load_model(path, m.loaded, o); !st.ok) return st;
     for (const Status& w : m.loaded.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
-    m.as_written = flatten(m.loaded.tree);
+    // Without the optimizer the loaded scene already is the tree as written.
+    m.as_written = o.optimize ? flatten(m.loaded.tree) : m.loaded.scene;
     seconds = since(t0);
     return Status::success();
 }

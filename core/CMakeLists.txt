@@ -7,6 +7,7 @@ find_package(TBB REQUIRED)
 add_library(csgray_core STATIC
   atomic_file.cpp
   child_process.cpp
+  scratch_dir.cpp
   camera.cpp
   flatten.cpp
   frame_io.cpp

@@ -5,9 +5,6 @@
 
 namespace csgray {
 
-namespace {
-}
-
 Ray Camera::primary_ray(int px, int py, int width, int height) const {
     Vec3 f = normalize(target - eye);
     Vec3 r = normalize(cross(f, up));

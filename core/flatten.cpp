@@ -241,8 +241,8 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
     std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>> plane_slots;
     std::unordered_map<uint32_t, MeshSlot> mesh_slots;
     const bool shared_shapes = !tree.polyhedra.empty() || !tree.meshes.empty();
-    for (const Slot& s : slots) {
-        if (!shared_shapes) break;
+    for (size_t k = 0; shared_shapes && k < slots.size(); ++k) {
+        const Slot& s = slots[k];
         if (s.leaf == kNoIndex) continue;
         const Primitive& p = tree.primitives[bin.nodes[s.bin_node].primitive];
         if (p.kind == PrimitiveKind::ConvexPolyhedron || p.kind == PrimitiveKind::Mesh)

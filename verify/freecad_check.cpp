@@ -6,7 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/child_process.h"
-#include "verify/scratch_dir.h"
+#include "core/scratch_dir.h"
 
 namespace csgray::verify {
 

@@ -29,11 +29,12 @@ void OrbitCamera::reset(const Box& bounds, int width, int height) {
 
 void OrbitCamera::look(const Camera& c) {
     Vec3 offset = c.eye - c.target;
-    distance_ = length(offset);
-    if (!(distance_ > 0)) return;  // Camera::validate refuses eye == target; keep the current view
+    const double distance = length(offset);
+    if (!(distance > 0)) return;  // Camera::validate refuses eye == target; keep the current view
+    distance_ = distance;
     target_ = c.target;
     fov_degrees = c.fov_degrees;
-    Vec3 v = offset / distance_;
+    Vec3 v = offset / distance;
     // Inverse of toward_eye(): v = (sin az sin tilt, -cos az sin tilt, cos tilt).
     tilt_ = std::acos(std::clamp(v.z, -1.0, 1.0)) * 180 / kPi;
     // Straight down or up the azimuth is only in the up vector: up() = (-sin az, cos az, 0) there.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/limits.h"
 #include "importers/freecad/fcstd_reader_state.h"
 
 namespace csgray::freecad {
@@ -18,6 +19,8 @@ bool is_binary_shape(const std::string& file) {
 }  // namespace
 
 void Reader::check_stored_shape(size_t i, double parameter_volume) {
+    // A primitive used by several booleans is built once per use; its stored shape is read once.
+    if (!stored_shape_checked.insert(i).second) return;
     std::string file = shape_file(doc.objects[i]);
     if (file.empty() || !archive.has(file)) return;
     std::string brep;
@@ -44,6 +47,8 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
     } else {
         std::string file = shape_file(doc.objects[i]);
         if (file.empty()) return Status::error(where(i), "has no stored shape (Shape property without a file)");
+        // Archive::read refuses such a name too, but only after has() reports it missing; this
+        // names the object and the reason.
         if (!safe_entry_name(file))
             return Status::error(where(i), "refusing archive entry name '" + file + "' (absolute or '..' path)");
         if (!archive.has(file)) return Status::error(where(i), "stored shape '" + file + "' is missing from the archive");
@@ -54,6 +59,7 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
         BrepInfo info;
         st = brep_to_mesh(brep, where(i), options.mesh, mesh, info, is_binary_shape(file));
         if (!st.ok) return st;
+        if (st = check_mesh_triangles(mesh.triangles.size(), where(i)); !st.ok) return st;
         if (!info.has_solid || mesh.triangles.empty()) {
             if (!brep.empty() && nodes[i].role != Role::Body) warn(i, "stored shape has no solid; nothing to show");
             mesh_of[i] = kNoIndex;

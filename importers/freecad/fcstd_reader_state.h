@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct Reader {
     std::vector<Node> nodes;
     LeafMaker maker{tree};
     std::map<size_t, uint32_t> mesh_of;  // object -> Tree::meshes index, tessellated once
+    std::set<size_t> stored_shape_checked;  // primitives whose stored shape was compared once
 
     SourceLocation where(size_t i) const { return {archive.path(), 0, 0, doc.objects[i].display()}; }
     void warn(size_t i, std::string message) {

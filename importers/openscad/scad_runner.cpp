@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "core/child_process.h"
+#include "core/scratch_dir.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/stl_reader.h"
 
@@ -27,27 +28,6 @@ const char* const kInstallHint =
     "openscad is needed to read .scad files; install it (Debian/Ubuntu: apt-get install openscad) "
     "or name the program with --openscad PATH";
 
-// A private folder for openscad's outputs, removed with everything in it on every path out.
-class ScratchDir {
-public:
-    Status create() {
-        std::string templ = (fs::temp_directory_path() / "csgray-scad-XXXXXX").string();
-        if (!mkdtemp(templ.data()))
-            return Status::error({}, std::string("cannot create a temporary folder: ") + std::strerror(errno));
-        path_ = templ;
-        return Status::success();
-    }
-    ~ScratchDir() {
-        if (path_.empty()) return;
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return path_ + "/" + name; }
-
-private:
-    std::string path_;
-};
-
 std::string read_text(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
     std::ostringstream ss;
@@ -56,7 +36,6 @@ std::string read_text(const std::string& path) {
 }
 
 struct RunResult {
-    bool started = false;
     int exit_code = -1;  // -1: killed by a signal
     std::string std_err;
 };
@@ -83,7 +62,6 @@ Status run_program(const std::vector<std::string>& argv, const ScratchDir& scrat
         case ChildResult::Outcome::Killed:
             break;
     }
-    r.started = true;
     r.exit_code = run.outcome == ChildResult::Outcome::Exited ? run.exit_code : -1;
     r.std_err = read_text(child.stderr_path);
     return Status::success();
@@ -371,7 +349,7 @@ Status read_scad_file(const std::string& path, Tree& out, std::vector<Status>* w
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return Status::error({path}, "cannot open: no such file");
     ScratchDir scratch;
-    Status st = scratch.create();
+    Status st = scratch.create("csgray-scad");
     if (!st.ok) return Status::error({path}, st.message);
     const std::string program = options.openscad.empty() ? "openscad" : options.openscad;
     const std::string csg = scratch.file("model.csg");  // absolute: openscad resolves -o oddly

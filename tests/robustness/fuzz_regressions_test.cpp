@@ -4,6 +4,8 @@
 // for what went wrong (fuzz/README.md lists them with their fixes).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,17 +23,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The inputs that once crashed a reader (tests/robustness/fuzz_cases/TARGET; none yet for csgb),
+// and the fuzz target's seed corpus (fuzz/corpus/TARGET), which every target starts from.
 std::vector<std::pair<std::string, std::string>> cases(const std::string& target) {
     std::vector<std::pair<std::string, std::string>> out;
-    const fs::path dir = test::source_path("tests/robustness/fuzz_cases/" + target);
-    if (!fs::exists(dir)) return out;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        std::ifstream in(e.path(), std::ios::binary);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        out.emplace_back(e.path().filename().string(), ss.str());
+    for (const std::string folder : {"tests/robustness/fuzz_cases/", "fuzz/corpus/"}) {
+        const fs::path dir = test::source_path(folder + target);
+        if (!fs::is_directory(dir)) continue;
+        for (const auto& e : fs::directory_iterator(dir))
+            out.emplace_back(folder + target + "/" + e.path().filename().string(), test::read_file(e.path().string()));
     }
     std::sort(out.begin(), out.end());
+    // An empty list would make the test below loop over nothing and pass.
+    EXPECT_FALSE(out.empty()) << "no inputs for " << target;
     return out;
 }
 
@@ -79,7 +83,9 @@ TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
     test::TempDir dir;
     for (const auto& [name, bytes] : cases("fcstd")) {
         SCOPED_TRACE(name);
-        const std::string path = dir.file(name + ".FCStd");
+        std::string flat = name;
+        std::replace(flat.begin(), flat.end(), '/', '_');
+        const std::string path = dir.file(flat + ".FCStd");
         ASSERT_TRUE(fuzz::write_fcstd_input(bytes, path));
         Tree tree;
         std::vector<Status> warnings;

@@ -1,11 +1,11 @@
-#include "verify/scratch_dir.h"
+#include "core/scratch_dir.h"
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
-namespace csgray::verify {
+namespace csgray {
 
 ScratchDir::~ScratchDir() {
     if (path_.empty()) return;
@@ -21,4 +21,4 @@ Status ScratchDir::create(const std::string& prefix) {
     return Status::success();
 }
 
-}  // namespace csgray::verify
+}  // namespace csgray

@@ -1,11 +1,11 @@
-// A private temporary folder for a check's files (scripts, reports, HOME), removed with
-// everything in it on every path out.
+// A private temporary folder for a child program's files (openscad's exports, freecadcmd's
+// script, report and HOME), removed with everything in it on every path out.
 #pragma once
 #include <string>
 
 #include "core/status.h"
 
-namespace csgray::verify {
+namespace csgray {
 
 class ScratchDir {
 public:
@@ -21,4 +21,4 @@ private:
     std::string path_;
 };
 
-}  // namespace csgray::verify
+}  // namespace csgray
