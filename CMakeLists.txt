@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
 # VTK (a later mesh writer) needs the C language enabled as well.
-project(csgray C CXX)
+project(csgray VERSION 0.4.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -37,6 +37,7 @@ add_subdirectory(verify)
 add_subdirectory(scenes)
 add_subdirectory(ground_truth)
 add_subdirectory(compare)
+add_subdirectory(pipeline)
 add_subdirectory(cli)
 if(CSGRAY_FUZZ)
   add_subdirectory(fuzz)

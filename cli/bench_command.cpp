@@ -9,16 +9,13 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/fidelity_option.h"
-#include "cli/load_model.h"
-#include "cli/paper_scene.h"
+#include "cli/command_support.h"
 #include "cli/peak_memory.h"
-#include "cli/renderer_factory.h"
 #include "cli/vector_option.h"
 #include "core/camera.h"
-#include "core/flatten.h"
 #include "core/render_frame.h"
-#include "scenes/scenes.h"
+#include "pipeline/backends.h"
+#include "pipeline/paper_scenes.h"
 
 namespace csgray::cli {
 
@@ -30,7 +27,7 @@ struct BenchArgs {
     int frames = 10, warmup = 1, threads = 0;
     bool no_optimize = false, json = false, animate = false;
     double seconds_per_frame = 60;  // simulated time between frames with --animate
-    openscad::Fidelity fidelity = openscad::Fidelity::Smooth;
+    pipeline::LoadOptions load;     // --fidelity, --openscad, -D
 };
 
 struct Row {
@@ -39,6 +36,7 @@ struct Row {
     uint32_t height = 0;
     double load_s = 0, optimize_s = 0, build_s = 0, median_ms = 0, p90_ms = 0, fps = 0, mrays = 0;
     uint64_t peak_bytes = 0, aborted = 0;
+    double hit_fraction = 0;  // of the last frame's pixels: a blank frame times nothing
     double rebuild_ms = -1;  // median top-level rebuild per frame; < 0 when not animated
 };
 
@@ -55,48 +53,46 @@ Camera orbit(const Camera& base, double angle) {
     return c;
 }
 
-Status bench_one(const BenchArgs& a, const std::string& path, int w, int h, Row& row) {
+Status bench_one(const BenchArgs& a, const CliContext& context, const std::string& path, int w, int h, Row& row) {
     reset_peak_resident();
     row.scene = path;
     row.renderer = a.renderer;
-    auto t0 = std::chrono::steady_clock::now();
+    const pipeline::Backend* backend = pipeline::find_backend(a.renderer);
+    if (!backend) return pipeline::check_backend_name(a.renderer, "--renderer");
     std::fprintf(stderr, "bench: loading %s\n", path.c_str());
-    LoadedModel model;
-    std::string family;
-    char variant = 0;
-    scenes::GeneratedScene generated;
-    bool paper = !std::filesystem::exists(path) && parse_paper_scene(path, family, variant);
-    if (paper) {
-        if (Status st = scenes::generate_scene(family, variant, scenes::kDefaultSeed, generated); !st.ok) return st;
-        model.tree = std::move(generated.tree);
-    } else if (Status st = load_tree(path, model.tree, &model.warnings, {}, a.fidelity); !st.ok) {
-        return st;
-    }
-    row.load_s = seconds_since(t0);
-    bool animate = a.animate && !generated.satellites.orbits.empty();
-    if (a.animate && !animate) return Status::error({path}, "--animate needs a satellites scene (satellites-a|b|c)");
-    auto t_opt = std::chrono::steady_clock::now();
-    FlattenOptions flatten_options;
-    flatten_options.root_operands_as_objects = animate;
-    model.scene = a.no_optimize ? flatten(model.tree, flatten_options)
-                                : optimizer::optimize(model.tree, nullptr, flatten_options);
-    row.optimize_s = seconds_since(t_opt);
-    model.tree = {};  // the flat scene carries all a frame needs; don't count the tree's memory twice
+    pipeline::LoadOptions load = a.load;
+    load.limits = context.limits;
+    load.optimize = !a.no_optimize;
+    load.flatten.root_operands_as_objects = a.animate;
+    pipeline::Model model;
+    if (Status st = pipeline::load(path, load, model); !st.ok) return st;
+    print_diagnostics(model.diagnostics);
+    row.load_s = model.read_seconds;
+    row.optimize_s = model.optimize_seconds;
+    const bool animate = a.animate;
+    if (animate && model.satellites.orbits.empty())
+        return Status::error({path}, "--animate needs a satellites scene (satellites-a|b|c)");
+    // The flat scene carries all a CSG tracer needs: don't count the tree's memory twice. The
+    // mesh backends evaluate the tree, and the oracle traces it as written.
+    if (!backend->traits.mesh && !backend->traits.as_written) model.tree = {};
     row.primitives = model.scene.primitives.size();
     row.height = model.scene.height;
 
     std::fprintf(stderr, "bench: building the %s renderer\n", a.renderer.c_str());
     auto t1 = std::chrono::steady_clock::now();
-    RendererOptions ropt;
-    ropt.threads = a.threads;
+    pipeline::BackendOptions options;
+    options.renderer.threads = a.threads;
+    options.openscad = a.load.openscad;
     std::unique_ptr<Renderer> renderer;
-    if (Status st = make_renderer(a.renderer, model.scene, ropt, renderer, &model.tree); !st.ok) return st;
+    if (Status st = backend->create(model, options, renderer); !st.ok) return st;
     row.build_s = seconds_since(t1);
+    const FlatScene& scene = backend->traits.as_written ? model.as_written() : model.scene;
 
-    Camera base = fit_camera(model.scene.bounds, w, h);
+    Camera base = fit_camera(scene.bounds, w, h);
     FrameRenderer frames;
     TraceStats warm;
-    for (int i = 0; i < a.warmup; ++i) frames.render(*renderer, model.scene, base, w, h, warm);
+    for (int i = 0; i < a.warmup; ++i)
+        if (Status st = frames.render(*renderer, scene, base, w, h, warm); !st.ok) return st;
     std::vector<double> ms, rebuild;
     TraceStats stats;
     for (int i = 0; i < a.frames; ++i) {
@@ -104,11 +100,11 @@ Status bench_one(const BenchArgs& a, const std::string& path, int w, int h, Row&
         auto tf = std::chrono::steady_clock::now();
         if (animate) {
             // The satellites move, the top-level BVH over them is rebuilt: part of the frame.
-            auto motion = satellite_motion(generated.satellites, model.scene.objects.size(), (i + 1) * a.seconds_per_frame);
+            auto motion = pipeline::satellite_motion(model.satellites, model.scene.objects.size(), (i + 1) * a.seconds_per_frame);
             if (Status st = renderer->set_object_transforms(motion); !st.ok) return st;
             rebuild.push_back(seconds_since(tf) * 1e3);
         }
-        frames.render(*renderer, model.scene, cam, w, h, stats);
+        if (Status st = frames.render(*renderer, scene, cam, w, h, stats); !st.ok) return st;
         ms.push_back(seconds_since(tf) * 1e3);
         std::fprintf(stderr, "bench: frame %d/%d %.1f ms\n", i + 1, a.frames, ms.back());
     }
@@ -122,27 +118,22 @@ Status bench_one(const BenchArgs& a, const std::string& path, int w, int h, Row&
     row.fps = 1e3 / row.median_ms;
     row.mrays = stats.seconds > 0 ? stats.rays / stats.seconds / 1e6 : 0;
     row.aborted = stats.aborted;
+    const Frame& last = frames.frame();
+    size_t hits = 0;
+    for (float d : last.depth) hits += std::isfinite(d);
+    row.hit_fraction = last.depth.empty() ? 0 : double(hits) / double(last.depth.size());
     row.peak_bytes = peak_resident_bytes();
     return Status::success();
 }
 
-int run_bench(const BenchArgs& a) {
+int run_bench(const BenchArgs& a, const CliContext& context) {
     int w = 0, h = 0;
-    if (!parse_size(a.size, w, h)) {
-        std::fprintf(stderr, "csgray: --size expects WxH, got '%s'\n", a.size.c_str());
-        return 1;
-    }
-    if (a.frames < 1) {
-        std::fprintf(stderr, "csgray: --frames must be at least 1\n");
-        return 1;
-    }
+    if (!parse_size(a.size, w, h)) return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (a.frames < 1) return fail(Status::error({}, "--frames must be at least 1"));
     std::vector<Row> rows;
     for (const std::string& path : a.scenes) {
         Row row;
-        if (Status st = bench_one(a, path, w, h, row); !st.ok) {
-            std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
-            return 1;
-        }
+        if (Status st = bench_one(a, context, path, w, h, row); !st.ok) return fail(st);
         rows.push_back(row);
     }
     if (a.json) {
@@ -153,10 +144,10 @@ int run_bench(const BenchArgs& a) {
                            {"height", r.height}, {"load_s", r.load_s}, {"optimize_s", r.optimize_s},
                            {"build_s", r.build_s}, {"median_ms", r.median_ms}, {"p90_ms", r.p90_ms},
                            {"fps", r.fps}, {"mrays_per_s", r.mrays}, {"peak_bytes", r.peak_bytes},
-                           {"aborted_rays", r.aborted}, {"animated", r.rebuild_ms >= 0},
+                           {"aborted_rays", r.aborted}, {"hit_fraction", r.hit_fraction}, {"animated", r.rebuild_ms >= 0},
                            {"rebuild_ms", r.rebuild_ms >= 0 ? nlohmann::json(r.rebuild_ms) : nlohmann::json()}});
         std::printf("%s\n", out.dump(2).c_str());
-        return 0;
+        return kExitOk;
     }
     std::printf("| scene | primitives | height | renderer | optimized | load s | optimize s | build s | median ms | p90 ms | FPS | Mrays/s | peak MB | top-level rebuild ms |\n");
     std::printf("|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -166,31 +157,28 @@ int run_bench(const BenchArgs& a) {
                     r.primitives, r.height, r.renderer.c_str(), a.no_optimize ? "no" : "yes", r.load_s, r.optimize_s,
                     r.build_s, r.median_ms, r.p90_ms, r.fps, r.mrays, r.peak_bytes / 1048576.0, rebuild.c_str());
     }
-    return 0;
+    return kExitOk;
 }
 
 }  // namespace
 
-void add_bench_command(CLI::App& app) {
+void add_bench_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "Frames per second and Mrays/s over a camera orbit, one row per scene");
-    cmd->add_option("scenes", args->scenes,
-                    "Model files, or paper scenes generated in memory: city-a .. city-c, cheese-a .. cheese-c, "
-                    "satellites-a .. satellites-c")
-        ->required();
-    cmd->add_option("--renderer", args->renderer, "Backend")->capture_default_str()->check(CLI::IsMember(renderer_names()));
+    cmd->add_option("scenes", args->scenes, model_argument_help(true) + "; one or more")->required();
+    add_renderer_option(*cmd, args->renderer);
     cmd->add_option("--size", args->size, "Frame size WxH")->capture_default_str();
     cmd->add_option("--frames", args->frames, "Timed frames (the camera orbits once over them)")->capture_default_str();
     cmd->add_option("--warmup", args->warmup, "Untimed frames first")->capture_default_str();
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd->add_flag("--no-optimize", args->no_optimize, "Trace the tree as written");
     cmd->add_flag("--json", args->json, "Print JSON instead of a table");
-    add_fidelity_option(*cmd, args->fidelity);
+    add_model_options(*cmd, args->load);
     cmd->add_flag("--animate", args->animate,
                   "Satellites orbit: every frame moves them and rebuilds the top-level BVH (timed per frame)");
     cmd->add_option("--seconds-per-frame", args->seconds_per_frame, "Simulated seconds between --animate frames")
         ->capture_default_str();
-    cmd->callback([args] { throw CLI::RuntimeError(run_bench(*args)); });
+    cmd->callback([args, &context] { throw CLI::RuntimeError(run_bench(*args, context)); });
 }
 
 }  // namespace csgray::cli

@@ -4,8 +4,10 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "cli/command_support.h"
+
 namespace csgray::cli {
 
-void add_compare_command(CLI::App& app);
+void add_compare_command(CLI::App& app, const CliContext& context);
 
 }  // namespace csgray::cli

@@ -4,12 +4,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/fidelity_option.h"
-#include "cli/load_model.h"
-#include "cli/save_model.h"
-#include "cli/scad_options.h"
+#include "cli/command_support.h"
 #include "cli/vector_option.h"
-#include "cli/verified_save.h"
+#include "pipeline/model.h"
+#include "pipeline/save_model.h"
+#include "pipeline/verified_save.h"
 
 namespace csgray::cli {
 
@@ -21,18 +20,12 @@ struct ConvertArgs {
     bool verify = false;
     std::string freecadcmd;  // --verify of .FCStd output
     int verify_timeout = 300;
-    openscad::Fidelity fidelity = openscad::Fidelity::Smooth;  // .csg and .scad input
-    std::string openscad;              // .scad input only
-    std::vector<std::string> defines;  // .scad input only: -D name=value
+    pipeline::LoadOptions load;  // --fidelity; .scad input: --openscad, -D
 };
 
-int fail(const Status& st) {
-    std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
-    return 1;
-}
-
-int run_convert(const ConvertArgs& a) {
+int run_convert(const ConvertArgs& a, const CliContext& context) {
     namespace fs = std::filesystem;
+    using pipeline::SaveOptions;
     SaveOptions save;
     if (!parse_size(a.size, save.width, save.height))
         return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
@@ -43,45 +36,45 @@ int run_convert(const ConvertArgs& a) {
             return fail(Status::error({a.output}, "output is the input file; convert never overwrites its input"));
         if (!a.force) return fail(Status::error({a.output}, "output exists; pass --force to replace it"));
     }
-    if (Status st = check_save_format(a.output, a.format); !st.ok) return fail(st);
+    if (Status st = pipeline::check_save_format(a.output, a.format); !st.ok) return fail(st);
     if (a.verify)
-        if (Status st = check_verifiable(a.output, a.format); !st.ok) return fail(st);
+        if (Status st = pipeline::check_verifiable(a.output, a.format); !st.ok) return fail(st);
     save.format = a.format;
 
     Tree tree;
-    std::vector<Status> warnings;
-    openscad::ScadOptions scad;
-    scad.openscad = a.openscad;
-    scad.defines = a.defines;
-    if (Status st = load_tree(a.input, tree, &warnings, scad, a.fidelity); !st.ok) return fail(st);
-    for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
+    pipeline::LoadOptions load = a.load;
+    load.limits = context.limits;
+    Diagnostics read_diagnostics;
+    if (Status st = pipeline::load_tree(a.input, load, tree, read_diagnostics); !st.ok) return fail(st);
+    print_diagnostics(read_diagnostics);
     save.source_name = a.input;
-    warnings.clear();
+    std::vector<Status> warnings;
     std::string verified;
     Status st;
     if (a.verify) {
-        VerifyOptions v;
+        pipeline::VerifyOptions v;
         v.freecadcmd = a.freecadcmd;
-        v.openscad = a.openscad;
+        v.openscad = a.load.openscad.program;
         v.timeout_seconds = a.verify_timeout;
-        st = save_verified(a.output, tree, save, v, &warnings, verified);
+        st = pipeline::save_verified(a.output, tree, save, v, &warnings, verified);
     } else {
-        st = save_model(a.output, tree, save, &warnings);
+        st = pipeline::save_model(a.output, tree, save, &warnings);
     }
     for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     if (!st.ok) return fail(st);
     if (!verified.empty()) std::printf("%s: verified: %s\n", a.output.c_str(), verified.c_str());
-    return 0;
+    return kExitOk;
 }
 
 }  // namespace
 
-void add_convert_command(CLI::App& app) {
+void add_convert_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<ConvertArgs>();
     CLI::App* cmd = app.add_subcommand("convert", "Convert a model between .scad/.csg, .FCStd, .csgb and .json (also to .pov)");
-    cmd->add_option("input", args->input, "Model file (.scad, .csg, .FCStd, .csgb, .json)")->required()->check(CLI::ExistingFile);
-    cmd->add_option("output", args->output, "Output file (.csg, .scad, .FCStd, .csgb, .json, .pov)")->required();
-    cmd->add_option("--to", args->format, "Output format regardless of OUT's extension (csg, scad, fcstd, csgb, json, pov)");
+    cmd->add_option("input", args->input, model_argument_help(false))->required()->check(CLI::ExistingFile);
+    cmd->add_option("output", args->output, "Output file (" + pipeline::save_extensions_text() + ")")->required();
+    cmd->add_option("--to", args->format,
+                    "Output format regardless of OUT's extension (" + pipeline::save_formats_help() + ")");
     cmd->add_flag("--force", args->force, "Replace an existing output file (never the input)");
     cmd->add_flag("--verify", args->verify,
                   "Before the output appears, open it in the program that reads it (freecadcmd for .FCStd: recompute, "
@@ -90,10 +83,9 @@ void add_convert_command(CLI::App& app) {
     cmd->add_option("--verify-timeout", args->verify_timeout, "Seconds the checking program may take before it is stopped")
         ->capture_default_str()
         ->check(CLI::Range(1, 86400));
-    add_fidelity_option(*cmd, args->fidelity);
-    add_scad_options(*cmd, args->openscad, args->defines);
+    add_model_options(*cmd, args->load);
     cmd->add_option("--size", args->size, "Image size WxH the .pov camera is fitted for")->capture_default_str();
-    cmd->callback([args] { throw CLI::RuntimeError(run_convert(*args)); });
+    cmd->callback([args, &context] { throw CLI::RuntimeError(run_convert(*args, context)); });
 }
 
 }  // namespace csgray::cli

@@ -3,9 +3,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/fidelity_option.h"
-#include "cli/load_model.h"
-#include "cli/scad_options.h"
+#include "cli/command_support.h"
+#include "pipeline/model.h"
 #include "core/flatten.h"
 #include "optimizer/optimize.h"
 
@@ -17,7 +16,7 @@ struct InfoArgs {
     std::string input;
     bool no_optimize = false;
     bool type1_only = false;
-    LoadOptions load;  // --openscad, -D, --fidelity; the optimizer runs here, not in the loader
+    pipeline::LoadOptions load;  // --openscad, -D, --fidelity; the optimizer runs here, not in the loader
 };
 
 void print_row(const char* label, const FlatScene& s, double seconds) {
@@ -27,15 +26,13 @@ void print_row(const char* label, const FlatScene& s, double seconds) {
     std::printf("\n");
 }
 
-int run_info(const InfoArgs& a) {
-    LoadedModel model;
-    LoadOptions options = a.load;
+int run_info(const InfoArgs& a, const CliContext& context) {
+    pipeline::Model model;
+    pipeline::LoadOptions options = a.load;
+    options.limits = context.limits;
     options.optimize = false;
-    if (Status st = load_model(a.input, model, options); !st.ok) {
-        std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
-        return 1;
-    }
-    for (const Status& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
+    if (Status st = pipeline::load(a.input, options, model); !st.ok) return fail(st);
+    print_diagnostics(model.diagnostics);
     std::printf("%s\n", a.input.c_str());
     std::printf("%-10s %12s %12s %8s %12s %12s %12s\n", "tree", "primitives", "nodes", "height", "SAH cost",
                 "stack bound", "optimize s");
@@ -49,23 +46,22 @@ int run_info(const InfoArgs& a) {
         std::printf("rotations: %llu (type 2: %llu)\n", (unsigned long long)report.rotations,
                     (unsigned long long)report.rotations_type2);
     }
-    return 0;
+    return kExitOk;
 }
 
 }  // namespace
 
-void add_info_command(CLI::App& app) {
+void add_info_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<InfoArgs>();
     CLI::App* cmd = app.add_subcommand(
         "info", "Print primitives, nodes, height, SAH cost, stack bound and optimize time, before and after");
-    cmd->add_option("input", args->input, "Model file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("input", args->input, model_argument_help(true))->required();
     cmd->add_flag("--no-optimize", args->no_optimize, "Only describe the tree as written");
     cmd->add_flag("--type1-only", args->type1_only,
                   "Lower the height with associative (type 1) rotations only, to compare with the default, which "
                   "adds type 2 (docs/optimizer.md)");
-    add_fidelity_option(*cmd, args->load.fidelity);
-    add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
-    cmd->callback([args] { throw CLI::RuntimeError(run_info(*args)); });
+    add_model_options(*cmd, args->load);
+    cmd->callback([args, &context] { throw CLI::RuntimeError(run_info(*args, context)); });
 }
 
 }  // namespace csgray::cli

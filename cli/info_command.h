@@ -2,8 +2,10 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "cli/command_support.h"
+
 namespace csgray::cli {
 
-void add_info_command(CLI::App& app);
+void add_info_command(CLI::App& app, const CliContext& context);
 
 }  // namespace csgray::cli

@@ -4,15 +4,12 @@
 #include <memory>
 
 #include "cli/camera_options.h"
-#include "cli/fidelity_option.h"
-#include "cli/load_model.h"
-#include "cli/scad_options.h"
-#include "cli/renderer_factory.h"
+#include "cli/command_support.h"
 #include "cli/vector_option.h"
 #include "core/camera.h"
 #include "core/frame_io.h"
 #include "core/render_frame.h"
-#include "gpu_renderer/gpu_renderer.h"
+#include "pipeline/backends.h"
 
 namespace csgray::cli {
 
@@ -27,14 +24,9 @@ struct RenderArgs {
     bool no_optimize = false;
     int threads = 0;
     uint32_t max_iterations = 0;
-    LoadOptions load;  // --openscad, -D, --fidelity (bound directly); optimize from --no-optimize
+    pipeline::LoadOptions load;  // --openscad, -D, --fidelity (bound directly); optimize from --no-optimize
     OpenScadCameraArgs openscad_camera;  // --camera, --imgsize, --viewall, ... as openscad takes them
 };
-
-int fail(const Status& st) {
-    std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
-    return 1;
-}
 
 Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Camera& cam) {
     if (a.openscad_camera.any()) {
@@ -62,34 +54,35 @@ Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Ca
     return cam.validate();
 }
 
-int run_render(const RenderArgs& a) {
+int run_render(const RenderArgs& a, const CliContext& context) {
     int w = 0, h = 0;
     if (!parse_size(a.size, w, h)) return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
     if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return fail(st);
     if (a.output.empty() && a.depth.empty() && a.normals.empty() && a.ids.empty() && !a.stats)
         return fail(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
 
-    LoadedModel model;
-    LoadOptions load_options = a.load;
+    pipeline::Model model;
+    pipeline::LoadOptions load_options = a.load;
+    load_options.limits = context.limits;
     load_options.optimize = !a.no_optimize;
-    if (Status st = load_model(a.input, model, load_options); !st.ok) return fail(st);
-    for (const Status& warning : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
+    if (Status st = pipeline::load(a.input, load_options, model); !st.ok) return fail(st);
+    print_diagnostics(model.diagnostics);
     if (model.scene.empty()) std::fprintf(stderr, "csgray: warning: %s: the model is empty\n", a.input.c_str());
 
     Camera cam;
     if (Status st = make_camera(a, model.scene, w, h, cam); !st.ok) return fail(st);
 
-    RendererOptions options;
-    options.threads = a.threads;
-    options.max_iterations = a.max_iterations;
+    pipeline::BackendOptions options;
+    options.renderer.threads = a.threads;
+    options.renderer.max_iterations = a.max_iterations;
+    options.openscad = a.load.openscad;
     std::unique_ptr<Renderer> renderer;
-    if (Status st = make_renderer(a.renderer, model.scene, options, renderer, &model.tree); !st.ok) return fail(st);
+    if (Status st = pipeline::create_backend(a.renderer, model, options, renderer); !st.ok) return fail(st);
 
     TraceStats stats;
-    Frame frame = render_frame(*renderer, model.scene, cam, w, h, stats);
+    Frame frame;
     // A device failure mid-frame leaves misses, not a picture: report it instead of writing one.
-    if (auto* gpu = dynamic_cast<const GpuRenderer*>(renderer.get()); gpu && !gpu->last_error().ok)
-        return fail(gpu->last_error());
+    if (Status st = render_frame(*renderer, model.scene, cam, w, h, stats, frame); !st.ok) return fail(st);
 
     if (!a.output.empty())
         if (Status st = write_png(a.output, frame); !st.ok) return fail(st);
@@ -104,8 +97,8 @@ int run_render(const RenderArgs& a) {
         double ms = stats.seconds * 1e3;
         std::printf("renderer        %s\n", renderer->name().c_str());
         // Which GL device ran it: llvmpipe and a real GPU differ by orders of magnitude.
-        if (auto* gpu = dynamic_cast<const GpuRenderer*>(renderer.get()))
-            std::printf("device          %s\n", gpu->device_description().c_str());
+        if (std::string device = renderer->device(); !device.empty())
+            std::printf("device          %s\n", device.c_str());
         std::printf("size            %dx%d\n", w, h);
         std::printf("primitives      %zu\n", model.scene.primitives.size());
         std::printf("nodes           %zu\n", model.scene.nodes.size());
@@ -125,15 +118,12 @@ int run_render(const RenderArgs& a) {
 
 }  // namespace
 
-void add_render_command(CLI::App& app) {
+void add_render_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Ray-trace a model to a PNG image and optional per-pixel data");
-    cmd->add_option("input", args->input, "Model file (.scad, .csg, .csgb, .json)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("input", args->input, model_argument_help(true))->required();
     cmd->add_option("-o,--output", args->output, "Color image to write (PNG)");
-    cmd->add_option("--renderer", args->renderer,
-                    "Backend: cpu (Embree + single-hit CSG), oracle (all intersections; slow, exact) or gpu (OpenGL compute, float)")
-        ->capture_default_str()
-        ->check(CLI::IsMember(renderer_names()));
+    add_renderer_option(*cmd, args->renderer);
     cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
     cmd->add_option("--eye", args->eye, "Camera position X,Y,Z (default: fit the model from OpenSCAD's default angle)");
     cmd->add_option("--target", args->target, "Point the camera looks at X,Y,Z (default: the model's center)");
@@ -150,10 +140,9 @@ void add_render_command(CLI::App& app) {
     cmd->add_option("--max-iterations", args->max_iterations,
                     "Per-ray bound on traversal steps; a ray past it is counted and shown as a miss (0: automatic)")
         ->capture_default_str();
-    add_fidelity_option(*cmd, args->load.fidelity);
+    add_model_options(*cmd, args->load);
     add_openscad_camera_options(*cmd, args->openscad_camera);
-    add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
-    cmd->callback([args] { throw CLI::RuntimeError(run_render(*args)); });
+    cmd->callback([args, &context] { throw CLI::RuntimeError(run_render(*args, context)); });
 }
 
 }  // namespace csgray::cli

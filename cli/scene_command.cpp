@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/save_model.h"
+#include "cli/command_support.h"
+#include "pipeline/save_model.h"
 #include "cli/vector_option.h"
 #include "core/flatten.h"
 #include "scenes/scenes.h"
@@ -19,29 +20,24 @@ struct SceneArgs {
     bool stats = false;
 };
 
-int fail(const Status& st) {
-    std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
-    return 1;
-}
-
 int run_scene(const SceneArgs& a) {
-    SaveOptions save;
+    pipeline::SaveOptions save;
     if (!parse_size(a.size, save.width, save.height))
         return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
-    if (Status st = check_save_format(a.output); !st.ok) return fail(st);
+    if (Status st = pipeline::check_save_format(a.output); !st.ok) return fail(st);
     const auto start = std::chrono::steady_clock::now();
     scenes::GeneratedScene scene;
     if (Status st = scenes::generate_scene(a.family, a.variant[0], a.seed, scene); !st.ok) return fail(st);
     const double generate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     save.source_name = scene.label + " (seed " + std::to_string(a.seed) + ")";
-    if (Status st = save_model(a.output, scene.tree, save); !st.ok) return fail(st);
+    if (Status st = pipeline::save_model(a.output, scene.tree, save); !st.ok) return fail(st);
     std::printf("%s: %zu primitives, %zu nodes -> %s\n", save.source_name.c_str(), scene.tree.primitives.size(),
                 scene.tree.nodes.size(), a.output.c_str());
     if (a.stats) {
         std::printf("binary height   %u (before optimization)\n", flatten(scene.tree).height);
         std::printf("generate ms     %.1f\n", generate_s * 1e3);
     }
-    return 0;
+    return kExitOk;
 }
 
 }  // namespace

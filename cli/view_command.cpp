@@ -5,13 +5,11 @@
 #include <memory>
 
 #include "cli/camera_options.h"
-#include "cli/load_model.h"
-#include "cli/paper_scene.h"
-#include "cli/scad_options.h"
-#include "core/flatten.h"
-#include "optimizer/optimize.h"
+#include "cli/command_support.h"
 #include "cli/vector_option.h"
 #include "gpu_renderer/viewer/viewer.h"
+#include "pipeline/model.h"
+#include "pipeline/paper_scenes.h"
 
 namespace csgray::cli {
 
@@ -24,15 +22,12 @@ struct ViewArgs {
     double speed = 600;  // simulated seconds per second of --animate
     int frames = 0;
     OpenScadCameraArgs openscad;  // OpenSCAD's --camera, --imgsize, --viewall, --autocenter, --projection
-    openscad::ScadOptions scad;   // .scad input: --openscad PATH, -D name=value
+    pipeline::LoadOptions load;   // --fidelity; .scad input: --openscad PATH, -D name=value
 };
 
-int fail(const std::string& message) {
-    std::fprintf(stderr, "csgray: %s\n", message.c_str());
-    return 1;
-}
+int fail(const std::string& message) { return cli::fail(Status::error({}, message)); }
 
-int run_view(const ViewArgs& a) {
+int run_view(const ViewArgs& a, const CliContext& context) {
     viewer::ViewOptions o;
     o.path = a.input;
     if (!parse_size(a.size, o.width, o.height)) return fail("--size expects WxH (e.g. 1280x720), got '" + a.size + "'");
@@ -56,27 +51,30 @@ int run_view(const ViewArgs& a) {
             return fail("--pick expects X,Y pixel coordinates (row 0 at the top), got '" + p + "'");
         o.picks.push_back({x, y});
     }
-    std::string family;
-    char variant = 0;
-    if (!std::filesystem::exists(a.input)) {
-        if (!parse_paper_scene(a.input, family, variant))
-            return fail(a.input + ": no such file (nor one of the paper's scenes city-a .. satellites-c)");
-        // A generated scene: no file to watch, and the satellites' orbits for --animate.
-        auto generated = std::make_shared<scenes::GeneratedScene>();
-        if (Status st = scenes::generate_scene(family, variant, scenes::kDefaultSeed, *generated); !st.ok)
-            return fail(st.to_string());
-        bool animate = a.animate;
-        if (animate && generated->satellites.orbits.empty()) return fail("--animate needs a satellites scene");
-        viewer::ModelLoader generated_loader = [generated, animate](const std::string&, bool optimize, FlatScene& out) {
-            FlattenOptions f;
-            f.root_operands_as_objects = animate;
-            out = optimize ? optimizer::optimize(generated->tree, nullptr, f) : flatten(generated->tree, f);
+    pipeline::LoadOptions load = a.load;
+    load.limits = context.limits;
+    load.flatten.root_operands_as_objects = a.animate;
+    std::error_code ec;
+    pipeline::PaperSceneName paper;
+    if (!std::filesystem::exists(a.input, ec) && pipeline::parse_paper_scene(a.input, paper)) {
+        // A generated scene: no file to watch, and the satellites' orbits for --animate. Generated
+        // once; the optimizer toggle (O) re-flattens the same tree.
+        auto generated = std::make_shared<pipeline::Model>();
+        load.optimize = false;
+        if (Status st = pipeline::load(a.input, load, *generated); !st.ok) return cli::fail(st);
+        if (a.animate && generated->satellites.orbits.empty()) return fail("--animate needs a satellites scene");
+        viewer::ModelLoader generated_loader = [generated, load](const std::string&, bool optimize, FlatScene& out) {
+            pipeline::LoadOptions again = load;
+            again.optimize = optimize;
+            pipeline::Model m;
+            if (Status st = pipeline::model_from_tree(generated->tree, generated->path, again, m); !st.ok) return st;
+            out = std::move(m.scene);
             return Status::success();
         };
-        if (animate) {
+        if (a.animate) {
             double speed = a.speed;
             o.motion = [generated, speed](double seconds, std::vector<Affine>& to_world) {
-                to_world = satellite_motion(generated->satellites, generated->satellites.orbits.size() + 1, seconds * speed);
+                to_world = pipeline::satellite_motion(generated->satellites, generated->satellites.orbits.size() + 1, seconds * speed);
                 return Status::success();
             };
         }
@@ -84,14 +82,12 @@ int run_view(const ViewArgs& a) {
     }
     if (a.animate) return fail("--animate needs a satellites scene by name (satellites-a|b|c)");
     // The viewer reloads through this on every change; warnings are printed each time.
-    viewer::ModelLoader loader = [scad = a.scad](const std::string& path, bool optimize, FlatScene& out) {
-        LoadedModel model;
-        LoadOptions options;
+    viewer::ModelLoader loader = [load](const std::string& path, bool optimize, FlatScene& out) {
+        pipeline::LoadOptions options = load;
         options.optimize = optimize;
-        options.scad = scad;
-        Status st = load_model(path, model, options);
-        if (!st.ok) return st;
-        for (const Status& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
+        pipeline::Model model;
+        if (Status st = pipeline::load(path, options, model); !st.ok) return st;
+        print_diagnostics(model.diagnostics);
         out = std::move(model.scene);
         return Status::success();
     };
@@ -100,27 +96,25 @@ int run_view(const ViewArgs& a) {
 
 }  // namespace
 
-void add_view_command(CLI::App& app) {
+void add_view_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand(
         "view", "Interactive GPU viewer: left drag rotates, right drag pans, wheel zooms, F fits, R resets, "
                 "O toggles the optimizer, click picks a primitive; reloads when the file changes");
-    cmd->add_option("input", args->input,
-                    "Model file (.csg, .csgb, .json), or a paper scene generated in memory (city-a .. satellites-c)")
-        ->required();
+    cmd->add_option("input", args->input, model_argument_help(true))->required();
     cmd->add_flag("--animate", args->animate, "Satellites orbit (satellites-a|b|c): the top level is rebuilt every frame");
     cmd->add_option("--speed", args->speed, "Simulated seconds per second with --animate")->capture_default_str();
     cmd->add_option("--size", args->size, "Window size WxH")->capture_default_str();
     add_openscad_camera_options(*cmd, args->openscad);
     cmd->add_flag("--no-optimize", args->no_optimize, "Start with the tree as written (O toggles)");
-    add_scad_options(*cmd, args->scad.openscad, args->scad.defines);
+    add_model_options(*cmd, args->load);
     cmd->add_option("--frames", args->frames, "Draw N frames, then exit (0: until the window closes)")
         ->capture_default_str();
     cmd->add_option("--screenshot", args->screenshot, "Write the last frame (grid included) as PNG; needs --frames");
     cmd->add_option("--pick", args->picks,
                     "Pick the primitive at pixel X,Y (row 0 at the top) after the first frame: prints its id and "
                     "file:line and highlights it; repeatable");
-    cmd->callback([args] { throw CLI::RuntimeError(run_view(*args)); });
+    cmd->callback([args, &context] { throw CLI::RuntimeError(run_view(*args, context)); });
 }
 
 }  // namespace csgray::cli

@@ -7,7 +7,6 @@ add_library(csgray_compare STATIC
   edge_mask.cpp
   frame_diff.cpp
   heat_map.cpp
-  openscad_export.cpp
   png_reader.cpp
   report.cpp
   report_html.cpp

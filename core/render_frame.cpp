@@ -35,14 +35,16 @@ Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 view_dir) {
     return {channel(color.x), channel(color.y), channel(color.z)};
 }
 
-Frame render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                   TraceStats& stats, Background background) {
+Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
+                    TraceStats& stats, Frame& out, Background background) {
     FrameRenderer fr;
-    return fr.render(renderer, scene, camera, width, height, stats, background);
+    Status st = fr.render(renderer, scene, camera, width, height, stats, background);
+    out = fr.frame();
+    return st;
 }
 
-const Frame& FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width,
-                                   int height, TraceStats& stats, Background background) {
+Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
+                             TraceStats& stats, Background background) {
     Frame& frame = frame_;
     frame.resize(width, height);
     std::vector<Ray>& rays = rays_;
@@ -56,7 +58,7 @@ const Frame& FrameRenderer::render(Renderer& renderer, const FlatScene& scene, c
     });
     std::vector<RayHit>& hits = hits_;
     hits.resize(rays.size());
-    renderer.trace(rays, hits, stats);
+    if (Status st = renderer.trace(rays, hits, stats); !st.ok) return st;
     tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
         for (size_t i = size_t(r.begin()) * width; i < size_t(r.end()) * width; ++i) {
             const RayHit& h = hits[i];
@@ -70,7 +72,7 @@ const Frame& FrameRenderer::render(Renderer& renderer, const FlatScene& scene, c
             frame.color[i] = shade(scene.primitives[h.primitive].color, h.normal, rays[i].direction);
         }
     });
-    return frame;
+    return Status::success();
 }
 
 }  // namespace csgray

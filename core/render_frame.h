@@ -15,8 +15,10 @@ struct Background {
 // and faulting fresh pages in every frame costs more than tracing a simple model.
 class FrameRenderer {
 public:
-    const Frame& render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                        TraceStats& stats, Background background = {});
+    // On failure the frame holds misses only; frame() stays valid until the next render().
+    Status render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
+                  TraceStats& stats, Background background = {});
+    const Frame& frame() const { return frame_; }
 
 private:
     std::vector<Ray> rays_;
@@ -25,8 +27,8 @@ private:
 };
 
 // One frame, for callers that render once.
-Frame render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                   TraceStats& stats, Background background = {});
+Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
+                    TraceStats& stats, Frame& out, Background background = {});
 
 // Headlight Lambert: the light sits at the eye, so |cos| between the normal and the view ray.
 Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 view_dir);

@@ -47,8 +47,13 @@ class Renderer {
 public:
     virtual ~Renderer() = default;
     virtual std::string name() const = 0;
-    // Fills hits[i] for rays[i]; thread-safe for concurrent calls on disjoint batches.
-    virtual void trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) = 0;
+    // Fills hits[i] for rays[i]; thread-safe for concurrent calls on disjoint batches. A failure
+    // (a lost GPU device) comes back here, with the rays left as misses: a caller can never take
+    // a half-traced batch for a picture.
+    virtual Status trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) = 0;
+    // What ran the rays, for --stats ("llvmpipe (LLVM 15, 256 bits), OpenGL 4.5"); empty when it
+    // is just this process's CPU cores.
+    virtual std::string device() const { return {}; }
     // Moves the scene's objects (FlatScene::objects, object -> world) and rebuilds whatever
     // top-level structure depends on them. Not thread-safe against trace().
     virtual Status set_object_transforms(std::span<const Affine> to_world);

@@ -3,6 +3,7 @@
 #pragma once
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace csgray {
 
@@ -27,5 +28,22 @@ struct Status {
     // "file:line:col: message", the form compilers and editors understand.
     std::string to_string() const;
 };
+
+// A warning or note: something the user should know that did not stop the work (an approximated
+// shape, a skipped object). Kept apart from Status so a warning is never mistaken for a failure.
+struct Diagnostic {
+    enum class Severity { Warning, Note };
+    Severity severity = Severity::Warning;
+    SourceLocation where;
+    std::string message;
+
+    static Diagnostic warning(SourceLocation where, std::string message) {
+        return Diagnostic{Severity::Warning, std::move(where), std::move(message)};
+    }
+    // "file:line:col: message", as Status::to_string.
+    std::string to_string() const;
+};
+
+using Diagnostics = std::vector<Diagnostic>;
 
 }  // namespace csgray

@@ -198,7 +198,7 @@ EmbreeRenderer::~EmbreeRenderer() {
     if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
-void EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
+Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
     auto start = std::chrono::steady_clock::now();
     struct Local {
         uint32_t max_depth = 0, max_steps = 0;
@@ -260,6 +260,7 @@ void EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Tr
     }
     stats.rays += rays.size();
     stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return Status::success();
 }
 
 }  // namespace csgray

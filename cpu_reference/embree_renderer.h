@@ -16,7 +16,7 @@ public:
     EmbreeRenderer(FlatScene&&, RendererOptions = {}) = delete;
     ~EmbreeRenderer() override;
     std::string name() const override { return "cpu"; }
-    void trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
+    Status trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
     // Per object of FlatScene::objects; rebuilds Embree's BVH over the objects (the top level).
     Status set_object_transforms(std::span<const Affine> to_world) override;
 

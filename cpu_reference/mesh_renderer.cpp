@@ -60,7 +60,7 @@ MeshRenderer::~MeshRenderer() {
     if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
-void MeshRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
+Status MeshRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
     auto start = std::chrono::steady_clock::now();
     auto body = [&](const tbb::blocked_range<size_t>& range) {
         for (size_t i = range.begin(); i != range.end(); ++i) {
@@ -106,6 +106,7 @@ void MeshRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Trac
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 256), body); });
     stats.rays += rays.size();
     stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return Status::success();
 }
 
 }  // namespace csgray

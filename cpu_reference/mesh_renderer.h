@@ -20,7 +20,7 @@ public:
     MeshRenderer(const FlatScene& scene, TriangleMesh mesh, std::vector<int32_t> face_ids, RendererOptions options = {});
     ~MeshRenderer() override;
     std::string name() const override { return "mesh"; }
-    void trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
+    Status trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
 
     const TriangleMesh& mesh() const { return mesh_; }
 

@@ -38,7 +38,6 @@ struct GpuRenderer::Impl {
     uint32_t stack = 0;
     uint32_t max_iterations = 0;
     bool use_objects = false;
-    Status last_error;
     std::vector<gpu::GpuRay> ray_staging;
     std::vector<gpu::GpuResult> result_staging;
 };
@@ -99,26 +98,24 @@ Status GpuRenderer::set_object_transforms(std::span<const Affine> to_world) {
     return Status::success();
 }
 
-const std::string& GpuRenderer::device_description() const { return impl_->device->description(); }
+std::string GpuRenderer::device() const { return impl_->device->description(); }
 uint32_t GpuRenderer::stack_size() const { return impl_->stack; }
-const Status& GpuRenderer::last_error() const { return impl_->last_error; }
 
-void GpuRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
+Status GpuRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
     auto start = std::chrono::steady_clock::now();
     Impl& im = *impl_;
     std::fill(hits.begin(), hits.end(), RayHit{});
     auto finish = [&] {
         stats.rays += rays.size();
         stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return Status::success();
     };
     if (scene_.empty() || rays.empty()) return finish();
     gpu::GpuSession session(*im.device);
     auto fail = [&](Status st) {
-        // trace() has no error channel: the rays stay misses and count as aborted, which the
-        // CLI reports as a warning; the reason is kept for last_error().
-        im.last_error = std::move(st);
-        stats.aborted += rays.size();
-        finish();
+        // The rays stay misses; the caller gets the reason instead of a picture.
+        (void)finish();
+        return st;
     };
     if (!session.status().ok) return fail(session.status());
 
@@ -178,7 +175,7 @@ void GpuRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Trace
     stats.max_depth = std::max(stats.max_depth, max_depth);
     stats.max_iterations = std::max(stats.max_iterations, max_steps);
     stats.aborted += aborted;
-    finish();
+    return finish();
 }
 
 }  // namespace csgray

@@ -26,15 +26,14 @@ public:
     ~GpuRenderer() override;
     std::string name() const override { return "gpu"; }
     // Calls are serialised (one GL context). If the device fails mid-trace, every ray of the call
-    // is returned as a miss, counted as aborted, and the reason kept in last_error().
-    void trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
+    // is returned as a miss and the reason as the status.
+    Status trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
     // Rebuilds the top-level BVH over FlatScene::objects on the CPU and uploads it; from then on
     // rays walk the object level instead of node 0.
     Status set_object_transforms(std::span<const Affine> to_world) override;
 
-    const std::string& device_description() const;  // "EGL surfaceless, llvmpipe (...), OpenGL 4.5 ..."
+    std::string device() const override;  // "EGL surfaceless, llvmpipe (...), OpenGL 4.5 ..."
     uint32_t stack_size() const;                    // the compiled CSG_MAX_STACK variant in use
-    const Status& last_error() const;
 
     struct Impl;
 

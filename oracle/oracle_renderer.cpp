@@ -20,7 +20,7 @@ constexpr size_t kBlock = 64;
 OracleRenderer::OracleRenderer(const FlatScene& scene, RendererOptions options)
     : scene_(scene), options_(options) {}
 
-void OracleRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
+Status OracleRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
     auto start = std::chrono::steady_clock::now();
     size_t n = std::min(rays.size(), hits.size());
     auto run = [&] {
@@ -39,6 +39,7 @@ void OracleRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Tr
     stats.rays += n;
     auto elapsed = std::chrono::steady_clock::now() - start;
     stats.seconds += std::chrono::duration<double>(elapsed).count();
+    return Status::success();
 }
 
 }  // namespace csgray

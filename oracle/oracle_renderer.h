@@ -18,7 +18,7 @@ public:
     std::string name() const override { return "oracle"; }
     // Adds the rays and the wall time to stats; max_depth and max_iterations stay untouched
     // (the oracle has no stack and no automaton).
-    void trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
+    Status trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) override;
 
 private:
     const FlatScene& scene_;

@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 
 file(GLOB_RECURSE CSGRAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(csgray_tests ${CSGRAY_TEST_SOURCES} test_helpers.cpp render_agreement.cpp)
-target_link_libraries(csgray_tests PRIVATE csgray_cli_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(csgray_tests PRIVATE csgray_cli_lib csgray_pipeline GTest::gtest GTest::gtest_main)
 target_include_directories(csgray_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The mesh export tests read files back with VTK's own readers (STL, OBJ, PLY, .vtp).
 find_package(VTK COMPONENTS IOGeometry IOPLY IOXML CommonCore CommonDataModel REQUIRED)

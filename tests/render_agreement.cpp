@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "cli/load_model.h"
+#include "pipeline/model.h"
 #include "core/camera.h"
 #include "core/frame_io.h"
 #include "oracle/oracle.h"
@@ -33,8 +33,10 @@ void compare_cpu_and_oracle(const std::string& model, const RenderAgreementOptio
     ASSERT_TRUE(read_pfm(dir.file("oracle_d.pfm"), od).ok);
     ASSERT_TRUE(read_pfm(dir.file("cpu_i.pfm"), ci).ok);
     ASSERT_TRUE(read_pfm(dir.file("oracle_i.pfm"), oi).ok);
-    cli::LoadedModel loaded;
-    ASSERT_TRUE(cli::load_model(model, loaded, {false}).ok);
+    pipeline::Model loaded;
+    pipeline::LoadOptions unoptimized;
+    unoptimized.optimize = false;
+    ASSERT_TRUE(pipeline::load(model, unoptimized, loaded).ok);
     Camera cam = fit_camera(loaded.scene.bounds, cd.width, cd.height);
     out = RenderAgreement{};
     out.pixels = cd.data.size();

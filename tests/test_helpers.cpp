@@ -1,5 +1,7 @@
 #include "test_helpers.h"
 
+#include <gtest/gtest.h>
+
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 
 #include "core/flatten.h"
 #include "core/kernel.h"
+#include "core/render_frame.h"
 
 namespace csgray::test {
 
@@ -73,8 +76,16 @@ std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>&
 std::vector<RayHit> trace_with(Renderer& renderer, const std::vector<Ray>& rays) {
     std::vector<RayHit> hits(rays.size());
     TraceStats stats;
-    renderer.trace(rays, hits, stats);
+    EXPECT_TRUE(renderer.trace(rays, hits, stats).ok);
     return hits;
+}
+
+Frame traced_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
+                   TraceStats& stats) {
+    Frame frame;
+    Status st = render_frame(renderer, scene, camera, width, height, stats, frame);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    return frame;
 }
 
 namespace {

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/camera.h"
 #include "core/flat_scene.h"
+#include "core/frame.h"
 #include "core/renderer.h"
 #include "core/tree.h"
 
@@ -54,6 +56,10 @@ FlatScene one_torus_scene(double minor, const Affine& transform = {});
 std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>& rays, uint64_t* aborted = nullptr);
 // First hits of a renderer on rays.
 std::vector<RayHit> trace_with(Renderer& renderer, const std::vector<Ray>& rays);
+
+// render_frame for tests: a failed trace is a test failure, the frame is returned either way.
+Frame traced_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
+                   TraceStats& stats);
 
 // Same hit/miss, t within rel_tol * max(1, |t|), and normals pointing the same way.
 bool same_first_hit(const RayHit& a, const RayHit& b, double rel_tol = 1e-6);

@@ -31,7 +31,7 @@ TEST(EmbreeRenderer, RootUnionOperandsBecomeSeparatePrimitives) {
     std::vector<Ray> rays{{{-5, 0, 0}, {1, 0, 0}}, {{1.5, 0, 0}, {1, 0, 0}}, {{6, 0, 0}, {-1, 0, 0}}, {{6, 5, 0}, {0, -1, 0}}};
     std::vector<RayHit> hits(rays.size());
     TraceStats stats;
-    r.trace(rays, hits, stats);
+    EXPECT_TRUE(r.trace(rays, hits, stats).ok);
     EXPECT_NEAR(hits[0].t, 4.0, 1e-9);
     EXPECT_EQ(hits[0].id, 0);
     EXPECT_NEAR(hits[1].t, 0.5, 1e-9);
@@ -49,8 +49,8 @@ TEST(EmbreeRenderer, ThreadCountDoesNotChangeTheResult) {
     auto rays = test::random_rays(78, s.bounds, 4000);
     std::vector<RayHit> one(rays.size()), many(rays.size());
     TraceStats st;
-    EmbreeRenderer(s, {1, 0}).trace(rays, one, st);
-    EmbreeRenderer(s, {0, 0}).trace(rays, many, st);
+    EXPECT_TRUE(EmbreeRenderer(s, {1, 0}).trace(rays, one, st).ok);
+    EXPECT_TRUE(EmbreeRenderer(s, {0, 0}).trace(rays, many, st).ok);
     for (size_t i = 0; i < rays.size(); ++i) {
         EXPECT_EQ(one[i].t, many[i].t);
         EXPECT_EQ(one[i].id, many[i].id);
@@ -63,7 +63,7 @@ TEST(EmbreeRenderer, EmptySceneMissesEverything) {
     std::vector<Ray> rays{{{0, 0, 0}, {1, 0, 0}}};
     std::vector<RayHit> hits(1);
     TraceStats st;
-    r.trace(rays, hits, st);
+    EXPECT_TRUE(r.trace(rays, hits, st).ok);
     EXPECT_FALSE(hits[0].hit());
     EXPECT_EQ(hits[0].id, -1);
 }

@@ -30,8 +30,8 @@ TEST(MovingObjects, EmbreeMatchesOracleAfterTheObjectsMove) {
             auto rays = test::random_rays(seed + 9000, plain.bounds, 200);
             std::vector<RayHit> got(rays.size()), want(rays.size());
             TraceStats st;
-            cpu.trace(rays, got, st);
-            oracle.trace(rays, want, st);
+            EXPECT_TRUE(cpu.trace(rays, got, st).ok);
+            EXPECT_TRUE(oracle.trace(rays, want, st).ok);
             for (size_t i = 0; i < rays.size(); ++i)
                 EXPECT_TRUE(test::same_first_hit(got[i], want[i])) << "seed " << seed << ": " << test::describe(rays[i], got[i], want[i]);
         }
@@ -55,8 +55,8 @@ TEST(MovingObjects, EmbreeMatchesOracleAfterTheObjectsMove) {
         auto rays = test::random_rays(seed + 5000, truth.bounds, 400);
         std::vector<RayHit> got(rays.size()), want(rays.size());
         TraceStats st;
-        cpu.trace(rays, got, st);
-        oracle.trace(rays, want, st);
+        EXPECT_TRUE(cpu.trace(rays, got, st).ok);
+        EXPECT_TRUE(oracle.trace(rays, want, st).ok);
         for (size_t i = 0; i < rays.size(); ++i) {
             ++total;
             hits += want[i].hit();
@@ -101,7 +101,7 @@ TEST(MovingObjects, KernelObjectLevelMatchesOracleAfterTheObjectsMove) {
         auto rays = test::random_rays(seed + 7000, truth.bounds, 400);
         std::vector<RayHit> want(rays.size());
         TraceStats st;
-        oracle.trace(rays, want, st);
+        EXPECT_TRUE(oracle.trace(rays, want, st).ok);
         for (size_t i = 0; i < rays.size(); ++i) {
             kernel::CsgStats ks{};
             const Ray& r = rays[i];

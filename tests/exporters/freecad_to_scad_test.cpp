@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/load_model.h"
+#include "pipeline/model.h"
 #include "core/camera.h"
 #include "core/frame_io.h"
 #include "importers/openscad/csg_reader.h"
@@ -52,8 +52,10 @@ TEST_P(FreecadToScad, OpenscadsCsgRendersLikeTheFixture) {
     ASSERT_EQ(test::run_command(test::csgray_binary() + " convert " + fixture + " " + dir.file("m.scad"), &out), 0) << out;
     ASSERT_EQ(test::run_command("cd " + dir.path() + " && HOME=" + dir.path() + " timeout 120 openscad -o back.csg m.scad", &out), 0) << out;
 
-    cli::LoadedModel original;
-    ASSERT_TRUE(cli::load_model(fixture, original, {false}).ok);
+    pipeline::Model original;
+    pipeline::LoadOptions unoptimized;
+    unoptimized.optimize = false;
+    ASSERT_TRUE(pipeline::load(fixture, unoptimized, original).ok);
     std::set<uint32_t> tori;  // input indices of the fixture's torus leaves
     for (const Primitive& p : original.tree.primitives)
         if (p.kind == PrimitiveKind::Torus) tori.insert(p.input_index);
@@ -77,7 +79,8 @@ TEST_P(FreecadToScad, OpenscadsCsgRendersLikeTheFixture) {
                   0)
             << out;
     Tree roundtrip;
-    ASSERT_TRUE(cli::load_tree(back, roundtrip, nullptr).ok);
+    Diagnostics ignored;
+    ASSERT_TRUE(pipeline::load_tree(back, {}, roundtrip, ignored).ok);
     // The faceted tori: mesh leaves made by openscad from a rotate_extrude line of back.scad.
     std::vector<std::string> lines{""};
     {

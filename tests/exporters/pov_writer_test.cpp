@@ -8,7 +8,7 @@
 #include <fstream>
 #include <memory>
 
-#include "cli/renderer_factory.h"
+#include "cpu_reference/embree_renderer.h"
 #include "core/camera.h"
 #include "core/flatten.h"
 #include "core/render_frame.h"
@@ -72,10 +72,9 @@ void expect_povray_renders_like_csgray(const Tree& tree, const std::string& labe
     const int w = 96, h = 72;
     const FlatScene scene = flatten(tree);
     const Camera cam = fit_camera(scene.bounds, w, h);
-    std::unique_ptr<Renderer> renderer;
-    ASSERT_TRUE(cli::make_renderer("cpu", scene, {}, renderer).ok);
+    EmbreeRenderer renderer(scene);
     TraceStats stats;
-    const Frame frame = render_frame(*renderer, scene, cam, w, h, stats);
+    const Frame frame = test::traced_frame(renderer, scene, cam, w, h, stats);
 
     exporters::PovOptions o;
     o.camera = cam, o.width = w, o.height = h;

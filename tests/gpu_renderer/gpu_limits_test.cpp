@@ -3,7 +3,7 @@
 // TraceStats is filled like the CPU backend's.
 #include <gtest/gtest.h>
 
-#include "cli/renderer_factory.h"
+#include "pipeline/backends.h"
 #include "core/camera.h"
 #include "core/flatten.h"
 #include "gpu_test_support.h"
@@ -44,9 +44,13 @@ TEST(GpuStack, TreeDeeperThanTheGpuStackIsRefused) {
     EXPECT_EQ(gpu, nullptr);
     EXPECT_NE(st.message.find("--renderer cpu"), std::string::npos) << st.message;
     EXPECT_NE(st.message.find("optimized"), std::string::npos) << st.message;
-    // Through the factory too, which is what render and bench call.
+    // Through the backend registry too, which is what render and bench call.
+    pipeline::Model model;
+    pipeline::LoadOptions unoptimized;
+    unoptimized.optimize = false;
+    ASSERT_TRUE(pipeline::model_from_tree(deep_difference(300), "deep", unoptimized, model).ok);
     std::unique_ptr<Renderer> any;
-    EXPECT_FALSE(cli::make_renderer("gpu", scene, {}, any).ok);
+    EXPECT_FALSE(pipeline::create_backend("gpu", model, {}, any).ok);
     EXPECT_EQ(any, nullptr);
 }
 
@@ -75,13 +79,12 @@ TEST(GpuRenderer, FillsTraceStats) {
     ASSERT_TRUE(GpuRenderer::create(scene, {}, gpu).ok);
     std::vector<RayHit> hits(rays.size());
     TraceStats stats;
-    gpu->trace(rays, hits, stats);
+    EXPECT_TRUE(gpu->trace(rays, hits, stats).ok);
     EXPECT_EQ(stats.rays, rays.size());
     EXPECT_EQ(stats.aborted, 0u);
     EXPECT_EQ(stats.max_depth, scene.stack_bound);  // the center rays go all the way down
     EXPECT_GT(stats.max_iterations, stats.max_depth);
     EXPECT_GT(stats.seconds, 0.0);
-    EXPECT_TRUE(gpu->last_error().ok);
 }
 
 TEST(GpuRenderer, IterationBoundStopsRaysAndCountsThem) {
@@ -94,7 +97,7 @@ TEST(GpuRenderer, IterationBoundStopsRaysAndCountsThem) {
     ASSERT_TRUE(GpuRenderer::create(scene, options, gpu).ok);
     std::vector<RayHit> hits(rays.size());
     TraceStats stats;
-    gpu->trace(rays, hits, stats);
+    EXPECT_TRUE(gpu->trace(rays, hits, stats).ok);
     EXPECT_GT(stats.aborted, 0u);
     for (const RayHit& h : hits) EXPECT_FALSE(h.hit());  // an aborted ray is a miss, never a guess
 }
@@ -107,7 +110,7 @@ TEST(GpuRenderer, EmptySceneGivesMisses) {
     std::vector<Ray> rays(10);
     std::vector<RayHit> hits(rays.size());
     TraceStats stats;
-    gpu->trace(rays, hits, stats);
+    EXPECT_TRUE(gpu->trace(rays, hits, stats).ok);
     EXPECT_EQ(stats.rays, 10u);
     for (const RayHit& h : hits) EXPECT_FALSE(h.hit());
 }

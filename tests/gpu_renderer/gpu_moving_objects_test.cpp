@@ -36,8 +36,8 @@ TEST(GpuMovingObjects, MatchesTheCpuAfterTheObjectsMove) {
         auto rays = test::random_rays(seed + 300, world, 300);
         std::vector<RayHit> c(rays.size()), g(rays.size());
         TraceStats st;
-        cpu.trace(rays, c, st);
-        gpu->trace(rays, g, st);
+        EXPECT_TRUE(cpu.trace(rays, c, st).ok);
+        EXPECT_TRUE(gpu->trace(rays, g, st).ok);
         for (size_t i = 0; i < rays.size(); ++i) {
             ++total;
             same_id += c[i].id == g[i].id;

@@ -17,7 +17,7 @@ inline const Status& gpu_probe() {
         static FlatScene empty;
         std::unique_ptr<GpuRenderer> r;
         Status st = GpuRenderer::create(empty, {}, r);
-        if (st.ok) std::printf("GPU device: %s\n", r->device_description().c_str());
+        if (st.ok) std::printf("GPU device: %s\n", r->device().c_str());
         return st;
     }();
     return status;

@@ -81,8 +81,8 @@ TEST(GpuRenderer, MatchesCpuOnTori) {
     ASSERT_TRUE(st.ok) << st.to_string();
     std::vector<RayHit> expected(rays.size()), got(rays.size());
     TraceStats cpu_stats, gpu_stats;
-    cpu.trace(rays, expected, cpu_stats);
-    gpu->trace(rays, got, gpu_stats);
+    EXPECT_TRUE(cpu.trace(rays, expected, cpu_stats).ok);
+    EXPECT_TRUE(gpu->trace(rays, got, gpu_stats).ok);
     EXPECT_EQ(gpu_stats.aborted, 0u);
     uint64_t hits = 0, id_differ = 0, both = 0, t_differ = 0;
     double worst = 0;

@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "cli/load_model.h"
+#include "pipeline/model.h"
 #include "core/camera.h"
 #include "core/flatten.h"
 #include "cpu_reference/embree_renderer.h"
@@ -75,7 +75,7 @@ struct Agreement {
 
 std::vector<RayHit> trace(Renderer& r, const std::vector<Ray>& rays, TraceStats& stats) {
     std::vector<RayHit> hits(rays.size());
-    r.trace(rays, hits, stats);
+    EXPECT_TRUE(r.trace(rays, hits, stats).ok);
     return hits;
 }
 
@@ -120,8 +120,8 @@ TEST(GpuRenderer, MatchesCpuPerPixelOnBundledExamples) {
     constexpr int kWidth = 200, kHeight = 150;
     Agreement total;
     for (const std::string& path : bundled_examples()) {
-        cli::LoadedModel model;  // optimized, as `csgray render` loads it
-        ASSERT_TRUE(cli::load_model(path, model).ok) << path;
+        pipeline::Model model;  // optimized, as `csgray render` loads it
+        ASSERT_TRUE(pipeline::load(path, {}, model).ok) << path;
         Camera cam = fit_camera(model.scene.bounds, kWidth, kHeight);
         std::vector<Ray> rays;
         for (int y = 0; y < kHeight; ++y)

@@ -87,8 +87,8 @@ void compare_on_random_trees(uint64_t first_seed, uint64_t end_seed, Prepare pre
         Reference reference(ev.scene);
         MeshRenderer mesh(ev.scene, ev.mesh.mesh, ev.mesh.face_leaf);
         TraceStats stats;
-        Frame a = render_frame(reference, ev.scene, ev.camera, kSize, kSize, stats);
-        Frame b = render_frame(mesh, ev.scene, ev.camera, kSize, kSize, stats);
+        Frame a = test::traced_frame(reference, ev.scene, ev.camera, kSize, kSize, stats);
+        Frame b = test::traced_frame(mesh, ev.scene, ev.camera, kSize, kSize, stats);
         Compared counts;
         compare(seed, tree, ev, a, b, counts);
         if (::testing::Test::HasFatalFailure()) return;
@@ -172,7 +172,7 @@ TEST(MeshRenderer, HitsReportTheLeafTheFaceCameFrom) {
     rays[1] = {{0.95, 0, 5}, {0, 0, -1}, 0};  // beside it: the box's top at z = 1
     std::vector<RayHit> hits(2);
     TraceStats stats;
-    mesh.trace(rays, hits, stats);
+    EXPECT_TRUE(mesh.trace(rays, hits, stats).ok);
     EXPECT_EQ(hits[0].id, 1);
     EXPECT_NEAR(hits[0].t, 5 - 0.2, 1e-3 * 0.8);
     EXPECT_GT(hits[0].normal.z, 0.99);  // out of the solid: up, into the dent
@@ -181,7 +181,7 @@ TEST(MeshRenderer, HitsReportTheLeafTheFaceCameFrom) {
     EXPECT_NEAR(hits[1].t, 4, 1e-12);
     // tmin past the first hit finds the next crossing, the box's bottom.
     rays[1].tmin = 4.5;
-    mesh.trace(rays, hits, stats);
+    EXPECT_TRUE(mesh.trace(rays, hits, stats).ok);
     EXPECT_NEAR(hits[1].t, 6, 1e-12);
     EXPECT_LT(hits[1].normal.z, -0.99);
 }

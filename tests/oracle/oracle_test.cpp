@@ -333,7 +333,7 @@ TEST(Oracle, EmptySceneMissesEverything) {
     std::vector<RayHit> hits(3);
     hits[1].t = 1, hits[1].primitive = 0;
     TraceStats stats;
-    r.trace(rays, hits, stats);
+    EXPECT_TRUE(r.trace(rays, hits, stats).ok);
     for (const RayHit& h : hits) expect_miss(h);
     EXPECT_EQ(stats.rays, 3u);
 }
@@ -454,7 +454,7 @@ TEST(Oracle, RendererMatchesPerRayTraceInParallel) {
         EXPECT_EQ(r.name(), "oracle");
         std::vector<RayHit> hits(rays.size());
         TraceStats stats;
-        r.trace(rays, hits, stats);
+        EXPECT_TRUE(r.trace(rays, hits, stats).ok);
         EXPECT_EQ(stats.rays, rays.size());
         EXPECT_GE(stats.seconds, 0);
         EXPECT_EQ(stats.max_depth, 0u);

@@ -82,7 +82,7 @@ void run_property(Path path, const Variant& variant = {}) {
             EmbreeRenderer cpu(scene);
             TraceStats stats;
             got.resize(rays.size());
-            cpu.trace(rays, got, stats);
+            EXPECT_TRUE(cpu.trace(rays, got, stats).ok);
             aborted += stats.aborted;
         } else {
             got = trace_kernel(scene, rays, &aborted);

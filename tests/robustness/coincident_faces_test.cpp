@@ -9,9 +9,11 @@
 #include <cmath>
 #include <string>
 
-#include "cli/renderer_factory.h"
+#include "cpu_reference/embree_renderer.h"
+#include "oracle/oracle_renderer.h"
 #include "core/flatten.h"
 #include "core/render_frame.h"
+#include "test_helpers.h"
 #include "cpu_reference/mesh_renderer.h"
 #include "ground_truth/ground_truth.h"
 #include "importers/openscad/csg_reader.h"
@@ -112,7 +114,7 @@ Count compare(const Frame& truth, const Frame& got, double depth_tol) {
 
 Frame frame_of(Renderer& r, const FlatScene& scene, const Camera& cam) {
     TraceStats stats;
-    return render_frame(r, scene, cam, kWidth, kHeight, stats);
+    return test::traced_frame(r, scene, cam, kWidth, kHeight, stats);
 }
 
 void check_backends(bool optimized) {
@@ -137,7 +139,15 @@ void check_backends(bool optimized) {
             for (auto [name, tol] : {std::pair<const char*, double>{"cpu", 1e-6}, {"oracle", 1e-6}, {"gpu", 1e-4}}) {
                 std::unique_ptr<Renderer> r;
                 if (std::string(name) == "gpu" && !test::gpu_probe().ok) continue;
-                ASSERT_TRUE(cli::make_renderer(name, scene, {}, r).ok) << name;
+                // The backends themselves on this scene, optimized or not (the registry's oracle
+                // would trace the tree as written).
+                if (std::string(name) == "cpu") r = std::make_unique<EmbreeRenderer>(scene);
+                if (std::string(name) == "oracle") r = std::make_unique<OracleRenderer>(scene);
+                if (std::string(name) == "gpu") {
+                    std::unique_ptr<GpuRenderer> gpu;
+                    ASSERT_TRUE(GpuRenderer::create(scene, {}, gpu).ok);
+                    r = std::move(gpu);
+                }
                 const Count c = compare(truth, frame_of(*r, scene, cam), tol);
                 EXPECT_EQ(c.wrong(), 0) << m.name << " seen " << v.name << (optimized ? " (optimized)" : "") << " by " << name
                                         << ": " << c.hit_miss << " hit/miss, " << c.depth << " depth, " << c.normal

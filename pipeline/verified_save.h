@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/save_model.h"
+#include "pipeline/save_model.h"
 #include "core/status.h"
 #include "core/tree.h"
 
-namespace csgray::cli {
+namespace csgray::pipeline {
 
 struct VerifyOptions {
     std::string freecadcmd;  // empty: on PATH
@@ -25,4 +25,4 @@ Status check_verifiable(const std::string& path, const std::string& forced_forma
 Status save_verified(const std::string& path, const Tree& tree, const SaveOptions& options, const VerifyOptions& verify,
                      std::vector<Status>* warnings, std::string& summary);
 
-}  // namespace csgray::cli
+}  // namespace csgray::pipeline

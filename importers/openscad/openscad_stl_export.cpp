@@ -1,17 +1,14 @@
-#include "compare/openscad_export.h"
+#include "importers/openscad/openscad_stl_export.h"
 
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/child_process.h"
+#include "core/scratch_dir.h"
 #include "importers/openscad/stl_reader.h"
 
-namespace csgray::compare {
+namespace csgray::openscad {
 
 namespace {
 
@@ -37,16 +34,9 @@ std::string openscad_complaint(const std::string& err) {
 }  // namespace
 
 Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& o, TriangleMesh& out, double& seconds) {
-    std::string scratch = (fs::temp_directory_path() / "csgray-compare-XXXXXX").string();
-    if (!mkdtemp(scratch.data())) return Status::error({input}, std::string("cannot create a temporary folder: ") + std::strerror(errno));
-    struct Remove {
-        std::string dir;
-        ~Remove() {
-            std::error_code ec;
-            fs::remove_all(dir, ec);
-        }
-    } remove{scratch};
-    const std::string stl = scratch + "/model.stl", err_path = scratch + "/stderr.txt";
+    ScratchDir scratch;
+    if (Status st = scratch.create("csgray-openscad-stl"); !st.ok) return Status::error({input}, st.message);
+    const std::string stl = scratch.file("model.stl"), err_path = scratch.file("stderr.txt");
     std::vector<std::string> argv{o.openscad.empty() ? "openscad" : o.openscad, "--export-format", "binstl", "-o", stl};
     for (const std::string& d : o.defines) argv.insert(argv.end(), {"-D", d});
     argv.push_back(input);
@@ -75,17 +65,4 @@ Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& 
     return Status::success();
 }
 
-Tree mesh_tree(TriangleMesh mesh, const std::string& where) {
-    Tree t;
-    t.meshes.push_back(std::move(mesh));
-    Primitive p;
-    p.kind = PrimitiveKind::Mesh;
-    p.shape = 0;
-    p.where = SourceLocation{where, 0, 0, {}};
-    p.input_index = 0;
-    uint32_t leaf = t.add_leaf(p);
-    t.root = leaf;
-    return t;
-}
-
-}  // namespace csgray::compare
+}  // namespace csgray::openscad

@@ -1,4 +1,4 @@
-#include "cli/verified_save.h"
+#include "pipeline/verified_save.h"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include "verify/freecad_check.h"
 #include "verify/openscad_check.h"
 
-namespace csgray::cli {
+namespace csgray::pipeline {
 
 namespace fs = std::filesystem;
 
@@ -71,4 +71,4 @@ Status save_verified(const std::string& path, const Tree& tree, const SaveOption
     return Status::success();
 }
 
-}  // namespace csgray::cli
+}  // namespace csgray::pipeline

@@ -1,5 +1,5 @@
 // A tree to a file, the format chosen by extension or forced by name (`--to`): the one place the
-// CLI knows every writer (load_model.h is its mirror). Every format is written atomically.
+// CLI knows every writer (input_formats.h is its mirror). Every format is written atomically.
 #pragma once
 #include <string>
 #include <vector>
@@ -7,7 +7,7 @@
 #include "core/status.h"
 #include "core/tree.h"
 
-namespace csgray::cli {
+namespace csgray::pipeline {
 
 struct SaveOptions {
     int width = 800, height = 600;  // .pov: the fitted camera's aspect, as `render --size`
@@ -22,8 +22,21 @@ bool has_curved_primitives(const Tree& tree);
 // ".csg" for "x/Y.CSG"; empty without an extension.
 std::string lower_extension(const std::string& path);
 
+struct OutputFormat {
+    std::string name;         // "fcstd": what --to takes
+    std::string extension;    // ".FCStd", compared without case
+    std::string description;  // for help
+};
+
+// Every writer save_model has; help and errors are written from this table.
+const std::vector<OutputFormat>& output_formats();
+
 // The format names save_model accepts ("csg", "scad", "fcstd", ...), each also an extension.
 const std::vector<std::string>& save_formats();
+
+// ".csg, .scad, ..." and "csg, scad, ...", for help.
+std::string save_extensions_text();
+std::string save_formats_help();
 
 // The format a path is written in: `forced` when given, else the path's extension; an error
 // naming the path and the known formats when neither is one of save_formats().
@@ -37,4 +50,4 @@ Status check_save_format(const std::string& path, const std::string& forced = {}
 Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options = {},
                   std::vector<Status>* warnings = nullptr);
 
-}  // namespace csgray::cli
+}  // namespace csgray::pipeline

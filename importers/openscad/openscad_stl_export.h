@@ -1,4 +1,4 @@
-// The `openscad` renderer's geometry: OpenSCAD's own CGAL evaluation of a .scad or .csg file,
+// The `openscad` backend's geometry: OpenSCAD's own CGAL evaluation of a .scad or .csg file,
 // exported as binary STL (`openscad --export-format binstl -o x.stl IN`; no X display needed) and
 // read back as one closed mesh. It is the independent judge csgray shares no code with.
 #pragma once
@@ -8,7 +8,7 @@
 #include "core/status.h"
 #include "core/tree.h"
 
-namespace csgray::compare {
+namespace csgray::openscad {
 
 struct OpenScadExportOptions {
     std::string openscad;              // the program; empty: `openscad` on PATH
@@ -21,7 +21,4 @@ struct OpenScadExportOptions {
 Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& options, TriangleMesh& out,
                          double& seconds);
 
-// The mesh as a tree of one Mesh leaf (identity transform, input index 0).
-Tree mesh_tree(TriangleMesh mesh, const std::string& where);
-
-}  // namespace csgray::compare
+}  // namespace csgray::openscad

@@ -1,14 +1,16 @@
-#include "cli/paper_scene.h"
+#include "pipeline/paper_scenes.h"
 
-namespace csgray::cli {
+namespace csgray::pipeline {
 
-bool parse_paper_scene(const std::string& name, std::string& family, char& variant) {
+bool parse_paper_scene(const std::string& name, PaperSceneName& out) {
     size_t dash = name.rfind('-');
     if (dash == std::string::npos || dash + 2 != name.size()) return false;
-    family = name.substr(0, dash);
-    variant = name[dash + 1];
-    return scenes::paper_primitive_count(family, variant) > 0;
+    out.family = name.substr(0, dash);
+    out.variant = name[dash + 1];
+    return scenes::paper_primitive_count(out.family, out.variant) > 0;
 }
+
+std::string paper_scene_names_text() { return "city-a .. satellites-c"; }
 
 std::vector<Affine> satellite_motion(const scenes::SatelliteSystem& system, size_t objects, double t) {
     std::vector<Affine> out(objects);
@@ -17,4 +19,4 @@ std::vector<Affine> satellite_motion(const scenes::SatelliteSystem& system, size
     return out;
 }
 
-}  // namespace csgray::cli
+}  // namespace csgray::pipeline

@@ -1,4 +1,4 @@
-#include "cli/save_model.h"
+#include "pipeline/save_model.h"
 
 #include <cctype>
 #include <cstdio>
@@ -14,7 +14,7 @@
 #include "importers/native/csgb.h"
 #include "importers/native/scene_json.h"
 
-namespace csgray::cli {
+namespace csgray::pipeline {
 
 namespace {
 
@@ -81,9 +81,42 @@ bool has_curved_primitives(const Tree& tree) {
 
 std::string lower_extension(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
 
-const std::vector<std::string>& save_formats() {
-    static const std::vector<std::string> formats{"csg", "scad", "pov", "csgb", "json", "fcstd", "stl", "off", "obj", "ply", "vtp"};
+const std::vector<OutputFormat>& output_formats() {
+    static const std::vector<OutputFormat> formats{
+        {"csg", ".csg", "OpenSCAD CSG tree"},
+        {"scad", ".scad", "OpenSCAD program"},
+        {"pov", ".pov", "POV-Ray scene"},
+        {"csgb", ".csgb", "csgray's binary scene"},
+        {"json", ".json", "csgray's JSON scene"},
+        {"fcstd", ".FCStd", "FreeCAD document (Part primitives and booleans)"},
+        {"stl", ".stl", "mesh evaluated by CGAL"},
+        {"off", ".off", "mesh evaluated by CGAL"},
+        {"obj", ".obj", "mesh evaluated by CGAL"},
+        {"ply", ".ply", "mesh evaluated by CGAL"},
+        {"vtp", ".vtp", "mesh evaluated by CGAL, for ParaView"},
+    };
     return formats;
+}
+
+const std::vector<std::string>& save_formats() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const OutputFormat& f : output_formats()) n.push_back(f.name);
+        return n;
+    }();
+    return names;
+}
+
+std::string save_extensions_text() {
+    std::string s;
+    for (const OutputFormat& f : output_formats()) s += (s.empty() ? "" : ", ") + f.extension;
+    return s;
+}
+
+std::string save_formats_help() {
+    std::string s;
+    for (const OutputFormat& f : output_formats()) s += (s.empty() ? "" : ", ") + f.name;
+    return s;
 }
 
 Status save_format(const std::string& path, const std::string& forced, std::string& format) {
@@ -127,4 +160,4 @@ Status save_model(const std::string& path, const Tree& tree, const SaveOptions& 
     return native::write_json_file(path, tree);
 }
 
-}  // namespace csgray::cli
+}  // namespace csgray::pipeline

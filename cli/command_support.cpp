@@ -1,0 +1,93 @@
+#include "cli/command_support.h"
+
+#include <cstdio>
+
+#include "pipeline/backends.h"
+#include "pipeline/input_formats.h"
+#include "pipeline/paper_scenes.h"
+
+namespace csgray::cli {
+
+const std::vector<ExitCodeRow>& exit_code_table() {
+    static const std::vector<ExitCodeRow> table{
+        {kExitOk, "success (compare: every pair of renders agrees)"},
+        {kExitDiffer, "compare: some pair of renders differs beyond its tolerance"},
+        {kExitFailure, "the work could not be done: unreadable or malformed input, a limit exceeded, a renderer "
+                       "that cannot run here, an output that could not be written"},
+        {kExitUsage, "the command line is wrong: unknown command or flag, a bad value, a missing argument"},
+    };
+    return table;
+}
+
+int fail(const Status& st) {
+    std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
+    return kExitFailure;
+}
+
+void print_diagnostics(const Diagnostics& diagnostics) {
+    for (const Diagnostic& d : diagnostics)
+        std::fprintf(stderr, "csgray: %s: %s\n", d.severity == Diagnostic::Severity::Note ? "note" : "warning",
+                     d.to_string().c_str());
+}
+
+void add_limits_options(CLI::App& app, Limits& limits) {
+    // Inherited by every subcommand added later: their unknown flags are tried on `app`.
+    app.fallthrough();
+    auto add = [&](const char* name, uint64_t& value, const char* what) {
+        app.add_option(name, value, what)->check(CLI::Range(uint64_t(1), UINT64_MAX))->capture_default_str()->group("Limits");
+    };
+    add("--max-file-bytes", limits.file_bytes, "Largest input file read, in bytes");
+    add("--max-nodes", limits.nodes, "Most tree nodes (operations and primitives) in one model");
+    add("--max-depth", limits.depth, "Deepest nesting of operations in one model");
+    add("--max-zip-entry-bytes", limits.zip_entry_bytes, "Largest uncompressed entry read from a .FCStd zip");
+    add("--max-zip-total-bytes", limits.zip_total_bytes, "Most uncompressed bytes read from one .FCStd zip");
+    add("--max-triangles", limits.mesh_triangles, "Most triangles in one mesh or tessellation");
+}
+
+CLI::Validator one_of(const std::vector<std::string>& choices) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    CLI::Validator v(
+        [choices, list](std::string& value) -> std::string {
+            for (const std::string& c : choices)
+                if (c == value) return {};
+            return "'" + value + "' is not one of: " + list;
+        },
+        "one of: " + list);
+    return v;
+}
+
+void add_model_options(CLI::App& cmd, pipeline::LoadOptions& load, const std::string& fidelity_help) {
+    auto fidelity = std::make_shared<std::string>(load.fidelity == openscad::Fidelity::Faceted ? "faceted" : "smooth");
+    cmd.add_option("--fidelity", *fidelity,
+                   !fidelity_help.empty() ? fidelity_help
+                                          : "For .csg/.scad input: smooth (exact spheres and cones) or faceted (OpenSCAD's "
+                                            "own tessellation from $fn/$fa/$fs, as convex polyhedra)")
+        ->check(one_of({"smooth", "faceted"}))
+        ->capture_default_str()
+        ->each([&load, fidelity](const std::string& v) { (void)openscad::parse_fidelity(v, load.fidelity); });
+    cmd.add_option("--openscad", load.openscad.program, "The openscad program for .scad input (default: openscad on PATH)");
+    // One value per -D (repeat the flag for more), so `-D a=1 model.scad` keeps the positional.
+    cmd.add_option("-D", load.openscad.defines, "For .scad input: set a variable, name=value (passed to openscad as -D)")
+        ->allow_extra_args(false);
+}
+
+std::string model_argument_help(bool paper_scenes) {
+    std::string s = "Model file (" + pipeline::input_extensions_text() + ")";
+    if (paper_scenes) s += ", or one of the paper's scenes generated in memory (" + pipeline::paper_scene_names_text() + ")";
+    return s;
+}
+
+std::string backends_help() {
+    std::string s;
+    for (const pipeline::Backend& b : pipeline::backends()) s += (s.empty() ? "" : "; ") + b.name + ": " + b.summary;
+    return s;
+}
+
+void add_renderer_option(CLI::App& cmd, std::string& name, const std::string& help_lead) {
+    std::vector<std::string> names;
+    for (const pipeline::Backend& b : pipeline::backends()) names.push_back(b.name);
+    cmd.add_option("--renderer", name, help_lead + " (" + backends_help() + ")")->capture_default_str()->check(one_of(names));
+}
+
+}  // namespace csgray::cli

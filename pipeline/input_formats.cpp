@@ -1,0 +1,92 @@
+#include "pipeline/input_formats.h"
+
+#include <cctype>
+#include <filesystem>
+
+#include "importers/freecad/fcstd_reader.h"
+#include "importers/native/csgb.h"
+#include "importers/native/scene_json.h"
+#include "importers/openscad/csg_reader.h"
+#include "importers/openscad/scad_runner.h"
+
+namespace csgray::pipeline {
+
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+void keep_warnings(const std::vector<Status>& warnings, Diagnostics& out) {
+    for (const Status& w : warnings) out.push_back(Diagnostic::warning(w.where, w.message));
+}
+
+Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
+    openscad::CsgReadOptions csg;
+    csg.fidelity = o.fidelity;
+    std::vector<Status> warnings;
+    Status st = openscad::read_csg_file(path, out, &warnings, csg);
+    keep_warnings(warnings, diagnostics);
+    return st;
+}
+
+Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
+    openscad::ScadOptions scad;
+    scad.openscad = o.openscad.program;
+    scad.defines = o.openscad.defines;
+    scad.timeout_seconds = o.openscad.timeout_seconds;
+    scad.fidelity = o.fidelity;
+    std::vector<Status> warnings;
+    Status st = openscad::read_scad_file(path, out, &warnings, scad);
+    keep_warnings(warnings, diagnostics);
+    return st;
+}
+
+Status read_csgb(const std::string& path, const LoadOptions&, Tree& out, Diagnostics&) {
+    return native::read_csgb_file(path, out);
+}
+
+Status read_json(const std::string& path, const LoadOptions&, Tree& out, Diagnostics&) {
+    return native::read_json_file(path, out);
+}
+
+Status read_fcstd(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
+    freecad::FcstdReadOptions fc;
+    fc.archive.max_entry_bytes = o.limits.zip_entry_bytes;
+    fc.archive.max_total_bytes = o.limits.zip_total_bytes;
+    fc.document.max_objects = o.limits.nodes;
+    fc.max_primitives = o.limits.nodes;
+    std::vector<Status> warnings;
+    Status st = freecad::read_fcstd_file(path, out, &warnings, fc);
+    keep_warnings(warnings, diagnostics);
+    return st;
+}
+
+}  // namespace
+
+const std::vector<InputFormat>& input_formats() {
+    static const std::vector<InputFormat> formats{
+        {"scad", ".scad", "OpenSCAD program, evaluated by the real openscad", read_scad},
+        {"csg", ".csg", "OpenSCAD CSG tree (openscad's .csg export)", read_csg},
+        {"fcstd", ".FCStd", "FreeCAD document (Part and PartDesign), read without FreeCAD", read_fcstd},
+        {"csgb", ".csgb", "csgray's binary scene (docs/native_format.md)", read_csgb},
+        {"json", ".json", "csgray's JSON scene (docs/native_format.md)", read_json},
+    };
+    return formats;
+}
+
+const InputFormat* input_format_for(const std::string& path) {
+    std::string ext = lower(std::filesystem::path(path).extension().string());
+    for (const InputFormat& f : input_formats())
+        if (lower(f.extension) == ext) return &f;
+    return nullptr;
+}
+
+std::string input_extensions_text() {
+    std::string s;
+    for (const InputFormat& f : input_formats()) s += (s.empty() ? "" : ", ") + f.extension;
+    return s;
+}
+
+}  // namespace csgray::pipeline

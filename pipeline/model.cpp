@@ -1,0 +1,76 @@
+#include "pipeline/model.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "pipeline/input_formats.h"
+#include "pipeline/paper_scenes.h"
+
+namespace csgray::pipeline {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void build_scene(const LoadOptions& options, Model& m) {
+    auto t0 = std::chrono::steady_clock::now();
+    m.optimized = options.optimize;
+    m.scene = options.optimize ? optimizer::optimize(m.tree, &m.optimize_report, options.flatten, options.optimizer)
+                               : flatten(m.tree, options.flatten);
+    m.optimize_seconds = seconds_since(t0);
+}
+
+}  // namespace
+
+const FlatScene& Model::as_written() const {
+    if (!optimized) return scene;
+    if (!as_written_) as_written_ = std::make_shared<const FlatScene>(flatten(tree));
+    return *as_written_;
+}
+
+Status load_tree(const std::string& path, const LoadOptions& options, Tree& tree, Diagnostics& diagnostics) {
+    const InputFormat* format = input_format_for(path);
+    if (!format) {
+        std::string ext = std::filesystem::path(path).extension().string();
+        return Status::error({path}, "unsupported input format '" + ext + "' (supported: " + input_extensions_text() + ")");
+    }
+    ScopedLimits in_force(options.limits);
+    return format->read(path, options, tree, diagnostics);
+}
+
+Status model_from_tree(Tree tree, const std::string& name, const LoadOptions& options, Model& out) {
+    out = Model{};
+    out.path = name;
+    out.format = "memory";
+    out.tree = std::move(tree);
+    build_scene(options, out);
+    return Status::success();
+}
+
+Status load(const std::string& path, const LoadOptions& options, Model& out) {
+    out = Model{};
+    out.path = path;
+    auto t0 = std::chrono::steady_clock::now();
+    std::error_code ec;
+    PaperSceneName paper;
+    if (!std::filesystem::exists(path, ec) && parse_paper_scene(path, paper)) {
+        scenes::GeneratedScene generated;
+        if (Status st = scenes::generate_scene(paper.family, paper.variant, options.scene_seed, generated); !st.ok) return st;
+        out.format = "paper scene";
+        out.tree = std::move(generated.tree);
+        out.satellites = std::move(generated.satellites);
+    } else {
+        const InputFormat* format = input_format_for(path);
+        if (!format && !std::filesystem::exists(path, ec))
+            return Status::error({path}, "no such file (nor one of the paper's scenes " + paper_scene_names_text() + ")");
+        if (format) out.format = format->name;
+        if (Status st = load_tree(path, options, out.tree, out.diagnostics); !st.ok) return st;
+    }
+    out.read_seconds = seconds_since(t0);
+    build_scene(options, out);
+    return Status::success();
+}
+
+}  // namespace csgray::pipeline
