@@ -27,6 +27,7 @@ endif()
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(core)
+add_subdirectory(geometry)
 add_subdirectory(optimizer)
 add_subdirectory(cpu_reference)
 add_subdirectory(gpu_renderer)

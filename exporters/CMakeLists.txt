@@ -22,7 +22,7 @@ add_library(csgray_freecad_export STATIC
   freecad/zip_archive.cpp
 )
 target_include_directories(csgray_freecad_export SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(csgray_freecad_export PUBLIC csgray_exporters PRIVATE TKernel TKMath TKG3d TKBRep TKTopAlgo TKPrim
+target_link_libraries(csgray_freecad_export PUBLIC csgray_exporters PRIVATE csgray_geometry TKernel TKMath TKG3d TKBRep TKTopAlgo TKPrim
   PkgConfig::CSGRAY_LIBZIP pugixml::pugixml)
 
 # Mesh formats (STL, OFF, OBJ, PLY) for evaluated meshes; .vtp through VTK's XML writer, which

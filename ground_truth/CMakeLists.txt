@@ -8,4 +8,4 @@ add_library(csgray_ground_truth STATIC
   mesh_cache.cpp
   tessellate.cpp
 )
-target_link_libraries(csgray_ground_truth PUBLIC csgray_core PRIVATE csgray_openscad csgray_exporters CGAL::CGAL)
+target_link_libraries(csgray_ground_truth PUBLIC csgray_core PRIVATE csgray_geometry csgray_exporters CGAL::CGAL)

@@ -20,7 +20,8 @@ struct TessellationOptions {
 
 // Faceted mode for a tree read without it (.json, .csgb, generated): every Sphere and Cone leaf
 // becomes the ConvexPolyhedron the .csg importer's --fidelity faceted code makes from the same
-// sphere()/cylinder() call, and every Torus a Mesh in the manner of rotate_extrude(circle()).
+// sphere()/cylinder() call (both call geometry/openscad_facets.h), and every Torus a Mesh in the
+// manner of rotate_extrude(circle()).
 // OpenSCAD's r is read from the leaf's transform as its largest stretch (exact when the
 // transforms above the primitive are rigid). The CSG tracers and the CGAL mesh of the result
 // describe the same solid.

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "exporters/convex_faces.h"
+#include "geometry/unit_shapes.h"
 
 namespace csgray::exporters::freecad {
 
@@ -33,8 +34,9 @@ struct Polygons {
 
 Polygons unit_box() {
     Polygons p;
-    for (int i = 0; i < 8; ++i) p.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
-    p.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const std::array<Vec3, 8> corners = geometry::unit_box_corners();
+    p.points.assign(corners.begin(), corners.end());
+    for (const auto& q : geometry::kUnitBoxQuads) p.faces.push_back({q[0], q[1], q[2], q[3]});
     return p;
 }
 

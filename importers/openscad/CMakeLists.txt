@@ -7,9 +7,8 @@ add_library(csgray_openscad STATIC
   csg_nodes.cpp
   csg_parser.cpp
   csg_reader.cpp
-  polyhedron.cpp
   scad_runner.cpp
   stl_reader.cpp
   torus_pattern.cpp
 )
-target_link_libraries(csgray_openscad PUBLIC csgray_core)
+target_link_libraries(csgray_openscad PUBLIC csgray_core csgray_geometry)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <vector>
 #include <string>
 
@@ -55,35 +54,14 @@ bool parse_hex_color(const std::string& s, float rgba[4]) {
     return true;
 }
 
-// The circle of OpenSCAD's generate_circle: `fragments` points from angle 0, counter-clockwise.
-void add_circle(std::vector<Vec3>& points, double r, double z, int fragments) {
-    for (int i = 0; i < fragments; ++i) {
-        double phi = (M_PI * 2 * i) / fragments;
-        points.push_back({r * std::cos(phi), r * std::sin(phi), z});
-    }
-}
-
-void add_face(PolyhedronFaces& faces, std::initializer_list<uint32_t> corners) {
-    if (faces.starts.empty()) faces.starts.push_back(0);
-    faces.indices.insert(faces.indices.end(), corners);
-    faces.starts.push_back(uint32_t(faces.indices.size()));
-}
-
-// A ring of `n` points from `first`, as one face, counter-clockwise (up) or reversed.
-void add_ring_face(PolyhedronFaces& faces, uint32_t first, int n, bool up) {
-    if (faces.starts.empty()) faces.starts.push_back(0);
-    for (int i = 0; i < n; ++i) faces.indices.push_back(first + uint32_t(up ? i : n - 1 - i));
-    faces.starts.push_back(uint32_t(faces.indices.size()));
-}
-
 // The tessellation as a leaf: a ConvexPolyhedron (always, up to rounding), else a mesh.
-void set_faceted(Solid& out, const std::vector<Vec3>& points, const PolyhedronFaces& faces) {
-    PolyhedronShape shape = make_polyhedron(points, faces);
-    if (shape.kind == PolyhedronShape::Kind::Empty) {
+void set_faceted(Solid& out, const geometry::Facets& facets) {
+    geometry::PolyhedronShape shape = geometry::make_polyhedron(facets.points, facets.faces);
+    if (shape.kind == geometry::PolyhedronShape::Kind::Empty) {
         out.empty = true;
         return;
     }
-    out.kind = shape.kind == PolyhedronShape::Kind::Convex ? PrimitiveKind::ConvexPolyhedron : PrimitiveKind::Mesh;
+    out.kind = shape.kind == geometry::PolyhedronShape::Kind::Convex ? PrimitiveKind::ConvexPolyhedron : PrimitiveKind::Mesh;
     out.local = Affine{};
     out.polyhedron = std::move(shape);
     out.empty = false;
@@ -100,23 +78,6 @@ Resolution read_resolution(const Arguments& a) {
     if (auto v = a.number("$fs")) res.fs = *v;
     return res;
 }
-
-}  // namespace
-
-int openscad_fragments(double r, double fn, double fs, double fa) {
-    constexpr double kGridFine = 0.00000095367431640625;  // 2^-20
-    constexpr double kMinimum = 0.01;                     // F_MINIMUM
-    if (fs < kMinimum) fs = kMinimum;
-    if (fa < kMinimum) fa = kMinimum;
-    if (r < kGridFine || std::isinf(fn) || std::isnan(fn)) return 3;
-    // Clamped before the cast (a double beyond int's range is undefined behaviour); any count
-    // this large is refused by the triangle limit anyway.
-    constexpr double kMaxFragments = 1 << 30;
-    if (fn > 0.0) return static_cast<int>(std::fmin(fn >= 3 ? fn : 3, kMaxFragments));
-    return static_cast<int>(std::fmin(std::ceil(std::fmax(std::fmin(360.0 / fa, r * 2 * M_PI / fs), 5)), kMaxFragments));
-}
-
-namespace {
 
 }  // namespace
 
@@ -156,27 +117,12 @@ Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool
     out.local = Affine::scaling({r, r, r});
     out.empty = false;
     if (faceted) {
-        // primitives.cc: rings = (fragments + 1) / 2, ring i at phi = pi (i + 0.5) / rings.
         Resolution res = read_resolution(a);
         const int fragments = openscad_fragments(r, res.fn, res.fs, res.fa);
-        const int rings = (fragments + 1) / 2;
+        const int rings = geometry::openscad_sphere_rings(fragments);
         // Checked before a single point exists: `sphere($fn=1e6)` alone would be 5e11 quads.
         if (Status lim = check_mesh_triangles(2 * uint64_t(fragments) * uint64_t(rings), diag.at(s)); !lim.ok) return lim;
-        std::vector<Vec3> points;
-        PolyhedronFaces faces;
-        for (int i = 0; i < rings; ++i) {
-            double phi = (M_PI * (i + 0.5)) / rings;
-            add_circle(points, r * std::sin(phi), r * std::cos(phi), fragments);
-        }
-        const uint32_t n = uint32_t(fragments);
-        add_ring_face(faces, 0, fragments, true);
-        for (uint32_t i = 0; i + 1 < uint32_t(rings); ++i)
-            for (uint32_t j = 0; j < n; ++j) {
-                uint32_t k = (j + 1) % n;
-                add_face(faces, {i * n + j, (i + 1) * n + j, (i + 1) * n + k, i * n + k});
-            }
-        add_ring_face(faces, uint32_t(rings - 1) * n, fragments, false);
-        set_faceted(out, points, faces);
+        set_faceted(out, geometry::openscad_sphere(r, fragments));
     }
     return Status::success();
 }
@@ -215,23 +161,7 @@ Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bo
         const int fragments = openscad_fragments(rmax, res.fn, res.fs, res.fa);
         if (Status lim = check_mesh_triangles(4 * uint64_t(fragments), diag.at(s)); !lim.ok) return lim;
         const double z1 = a.flag("center") ? -h / 2 : 0, z2 = a.flag("center") ? h / 2 : h;
-        const uint32_t n = uint32_t(fragments);
-        std::vector<Vec3> points;
-        PolyhedronFaces faces;
-        if (lo > 0) add_circle(points, lo, z1, fragments);
-        else points.push_back({0, 0, z1});
-        const uint32_t top = uint32_t(points.size());
-        if (hi > 0) add_circle(points, hi, z2, fragments);
-        else points.push_back({0, 0, z2});
-        for (uint32_t j = 0; j < n; ++j) {
-            uint32_t k = (j + 1) % n;
-            if (lo > 0 && hi > 0) add_face(faces, {j, k, top + k, top + j});
-            else if (lo > 0) add_face(faces, {j, k, top});
-            else add_face(faces, {0, top + k, top + j});
-        }
-        if (lo > 0) add_ring_face(faces, 0, fragments, false);
-        if (hi > 0) add_ring_face(faces, top, fragments, true);
-        set_faceted(out, points, faces);
+        set_faceted(out, geometry::openscad_cylinder(lo, hi, z1, z2, fragments));
     }
     return Status::success();
 }
@@ -259,7 +189,7 @@ Status read_polyhedron(const Statement& s, const Diagnostics& diag, Solid& out) 
     }
     if (faces->kind != Value::Kind::Vector)
         return Status::error(diag.at(*faces), "polyhedron faces must be a vector of faces");
-    PolyhedronFaces pf;
+    geometry::PolyhedronFaces pf;
     pf.starts.push_back(0);
     for (size_t f = 0; f < faces->items.size(); ++f) {
         const Value& face = faces->items[f];
@@ -278,13 +208,13 @@ Status read_polyhedron(const Statement& s, const Diagnostics& diag, Solid& out) 
         }
         pf.starts.push_back(uint32_t(pf.indices.size()));
     }
-    out.polyhedron = make_polyhedron(points, pf);
+    out.polyhedron = geometry::make_polyhedron(points, pf);
     for (std::string& w : out.polyhedron.warnings) diag.warn(diag.at(s), std::move(w));
     out.polyhedron.warnings.clear();
     switch (out.polyhedron.kind) {
-        case PolyhedronShape::Kind::Empty: return Status::success();
-        case PolyhedronShape::Kind::Convex: out.kind = PrimitiveKind::ConvexPolyhedron; break;
-        case PolyhedronShape::Kind::Mesh: out.kind = PrimitiveKind::Mesh; break;
+        case geometry::PolyhedronShape::Kind::Empty: return Status::success();
+        case geometry::PolyhedronShape::Kind::Convex: out.kind = PrimitiveKind::ConvexPolyhedron; break;
+        case geometry::PolyhedronShape::Kind::Mesh: out.kind = PrimitiveKind::Mesh; break;
     }
     out.empty = false;
     return Status::success();

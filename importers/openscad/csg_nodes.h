@@ -8,7 +8,8 @@
 #include "core/tree.h"
 #include "importers/openscad/csg_arguments.h"
 #include "importers/openscad/csg_parser.h"
-#include "importers/openscad/polyhedron.h"
+#include "geometry/openscad_facets.h"
+#include "geometry/polyhedron.h"
 
 namespace csgray::openscad {
 
@@ -18,7 +19,7 @@ struct Solid {
     PrimitiveKind kind = PrimitiveKind::Box;
     Affine local;  // the unit shape -> the parent's frame
     double cone_r0 = 1, cone_r1 = 1;
-    PolyhedronShape polyhedron;  // ConvexPolyhedron and Mesh
+    geometry::PolyhedronShape polyhedron;  // ConvexPolyhedron and Mesh
 };
 
 // OpenSCAD's lookup_radius: a numeric diameter `d_name` wins over the radius `r_name` (with a
@@ -28,14 +29,12 @@ std::optional<double> lookup_radius(const Arguments& a, const Diagnostics& diag,
 
 Status read_cube(const Statement& s, const Diagnostics& diag, Solid& out);
 // `faceted`: instead of the exact sphere / cone, the ConvexPolyhedron OpenSCAD 2021.01 would
-// tessellate from $fn, $fa and $fs (primitives.cc), vertices in the parent's frame.
+// tessellate from $fn, $fa and $fs (geometry/openscad_facets.h), vertices in the parent's frame.
 Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted = false);
 Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted = false);
 
-// OpenSCAD 2021.01's Calc::get_fragments_from_r, with $fa and $fs first raised to 0.01 as its
-// PrimitiveNode does: 3 below GRID_FINE (2^-20) or for a non-finite $fn; max($fn, 3) truncated
-// when $fn > 0; else ceil(max(min(360 / $fa, 2 pi r / $fs), 5)).
-int openscad_fragments(double r, double fn, double fs, double fa);
+// OpenSCAD 2021.01's get_fragments_from_r, the faceting's one formula (geometry/openscad_facets.h).
+using geometry::openscad_fragments;
 Status read_polyhedron(const Statement& s, const Diagnostics& diag, Solid& out);
 
 // multmatrix(m): the 4x4 matrix as OpenSCAD builds it (identity where entries are missing,

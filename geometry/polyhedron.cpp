@@ -1,10 +1,10 @@
-#include "importers/openscad/polyhedron.h"
+#include "geometry/polyhedron.h"
 
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
-namespace csgray::openscad {
+namespace csgray::geometry {
 
 namespace {
 
@@ -20,13 +20,8 @@ struct Edge {
     bool forward;  // traversed lo -> hi
 };
 
-struct EdgeReport {
-    size_t boundary = 0, nonmanifold = 0, misoriented = 0;
-    bool closed() const { return boundary == 0 && nonmanifold == 0; }
-};
+}  // namespace
 
-// A closed, consistently oriented surface uses every undirected edge exactly twice, once in
-// each direction.
 EdgeReport check_edges(const std::vector<std::array<uint32_t, 3>>& tris) {
     std::vector<Edge> edges;
     edges.reserve(tris.size() * 3);
@@ -49,8 +44,6 @@ EdgeReport check_edges(const std::vector<std::array<uint32_t, 3>>& tris) {
     }
     return r;
 }
-
-}  // namespace
 
 PolyhedronShape make_polyhedron(const std::vector<Vec3>& points, const PolyhedronFaces& faces) {
     PolyhedronShape out;
@@ -171,4 +164,4 @@ PolyhedronShape make_polyhedron(const std::vector<Vec3>& points, const Polyhedro
     return out;
 }
 
-}  // namespace csgray::openscad
+}  // namespace csgray::geometry
