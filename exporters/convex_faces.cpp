@@ -8,7 +8,7 @@ namespace csgray::exporters {
 
 namespace {
 
-constexpr double kRelativeTolerance = 4e-6;  // importers/openscad/polyhedron.cpp's kPlaneTolerance
+constexpr double kRelativeTolerance = 4e-6;  // geometry/polyhedron.cpp's kPlaneTolerance
 
 // Merges vertices closer than `tol` (planes meeting in one corner give it several times),
 // keeping the first of each in input order.

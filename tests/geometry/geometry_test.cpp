@@ -6,12 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "exporters/number_text.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/polyhedron.h"
 #include "geometry/smooth_tessellation.h"
 #include "geometry/unit_shapes.h"
+#include "importers/openscad/csg_reader.h"
 
 using namespace csgray;
 using namespace csgray::geometry;
@@ -256,3 +259,51 @@ TEST(GeometrySmooth, ChordSegmentsBoundTheSag) {
     EXPECT_EQ(chord_segments(0.5, 1, 6), 6);
 }
 
+// The .csg importer's --fidelity faceted reads a sphere() or cylinder() into exactly the
+// polyhedron a direct call makes (make_polyhedron of openscad_sphere / openscad_cylinder), which
+// is the call ground_truth's facet_tree makes instead of printing and re-parsing the statement:
+// same half-spaces and vertices, bit for bit, on random radii and special variables.
+TEST(GeometryConsumers, ImporterFacetsAsADirectCall) {
+    std::mt19937 rng(1501);
+    std::uniform_real_distribution<double> lr(-1.5, 1.5), fa(1, 40), fs(0.05, 3), unit(0, 1);
+    auto text = [](double v) {
+        std::string s;
+        exporters::append_number(s, v);  // as the .csg writer prints numbers: they read back exact
+        return s;
+    };
+    for (int i = 0; i < 40; ++i) {
+        const double fn = i % 4 == 0 ? double(3 + i) : 0, a = fa(rng), s = fs(rng), r = std::pow(10.0, lr(rng));
+        std::string statement;
+        Facets direct;
+        if (i % 2 == 0) {
+            statement = "sphere(r = " + text(r);
+            direct = openscad_sphere(r, openscad_fragments(r, fn, s, a));
+        } else {
+            const double r1 = i % 3 == 0 ? 0 : unit(rng) * r;
+            statement = "cylinder(h = 1, r1 = " + text(r1) + ", r2 = " + text(r) + ", center = true";
+            direct = openscad_cylinder(r1, r, -0.5, 0.5, openscad_fragments(r, fn, s, a));
+        }
+        statement += ", $fn = " + text(fn) + ", $fa = " + text(a) + ", $fs = " + text(s) + ");";
+        Tree parsed;
+        openscad::CsgReadOptions read;
+        read.fidelity = openscad::Fidelity::Faceted;
+        ASSERT_TRUE(openscad::parse_csg(statement, "consumers.csg", parsed, nullptr, read).ok) << statement;
+        ASSERT_EQ(parsed.polyhedra.size(), 1u) << statement;
+        PolyhedronShape shape = make_polyhedron(direct.points, direct.faces);
+        ASSERT_EQ(shape.kind, PolyhedronShape::Kind::Convex) << statement;
+        const ConvexPolyhedron &x = shape.convex, &y = parsed.polyhedra[0];
+        ASSERT_EQ(x.vertices.size(), y.vertices.size()) << statement;
+        ASSERT_EQ(x.planes.size(), y.planes.size()) << statement;
+        for (size_t k = 0; k < x.vertices.size(); ++k) {
+            EXPECT_EQ(x.vertices[k].x, y.vertices[k].x) << statement;
+            EXPECT_EQ(x.vertices[k].y, y.vertices[k].y);
+            EXPECT_EQ(x.vertices[k].z, y.vertices[k].z);
+        }
+        for (size_t k = 0; k < x.planes.size(); ++k) {
+            EXPECT_EQ(x.planes[k].offset, y.planes[k].offset) << statement;
+            EXPECT_EQ(x.planes[k].normal.x, y.planes[k].normal.x);
+            EXPECT_EQ(x.planes[k].normal.y, y.planes[k].normal.y);
+            EXPECT_EQ(x.planes[k].normal.z, y.planes[k].normal.z);
+        }
+    }
+}
