@@ -33,7 +33,7 @@ echo "renderers: $RENDERERS" >&2
 
 models=()
 for f in /usr/share/openscad/examples/*/*.scad; do models+=("$f"); done
-for f in "$ROOT"/tests/freecad/fixtures/*.FCStd; do [ -e "$f" ] && models+=("$f"); done
+for f in "$ROOT"/tests/importers/freecad/fixtures/*.FCStd; do [ -e "$f" ] && models+=("$f"); done
 
 [ -n "${TABLE_ONLY:-}" ] && models=()
 [ -z "${TABLE_ONLY:-}" ] && : > "$OUT/runs.tsv"

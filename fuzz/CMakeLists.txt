@@ -33,9 +33,9 @@ if(GTest_FOUND AND TARGET fcstd_reader_fuzz)
   add_executable(sanitized_tests
     ${CMAKE_SOURCE_DIR}/tests/robustness/fuzz_regressions_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/robustness/limits_test.cpp
-    ${CMAKE_SOURCE_DIR}/tests/importers/csg_reader_test.cpp
-    ${CMAKE_SOURCE_DIR}/tests/freecad/errors_test.cpp
-    ${CMAKE_SOURCE_DIR}/tests/freecad/deep_documents_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/importers/openscad/csg_reader_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/importers/freecad/errors_test.cpp
+    ${CMAKE_SOURCE_DIR}/tests/importers/freecad/deep_documents_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/core/flatten_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/core/kernel_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/optimizer/optimizer_equivalence_test.cpp
@@ -45,7 +45,7 @@ if(GTest_FOUND AND TARGET fcstd_reader_fuzz)
     ${CMAKE_SOURCE_DIR}/tests/property/single_hit_vs_oracle_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/property/torus_vs_oracle_test.cpp
     ${CMAKE_SOURCE_DIR}/tests/test_helpers.cpp)
-  target_include_directories(sanitized_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/freecad)
+  target_include_directories(sanitized_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/importers/freecad)
   target_compile_definitions(sanitized_tests PRIVATE CSGRAY_BINARY="csgray-not-built-here"
     CSGRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(sanitized_tests PRIVATE csgray_openscad csgray_native csgray_freecad csgray_optimizer

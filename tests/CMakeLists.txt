@@ -1,5 +1,6 @@
 # One gtest executable over every *_test.cpp below this folder; the folders mirror the
-# components (tests/core, tests/importers, ...), plus cross-cutting property and CLI tests.
+# components (tests/core, tests/importers/openscad, ...), plus cross-cutting property, robustness
+# and CLI tests (tests/README.md lists them).
 find_package(GTest REQUIRED)
 
 file(GLOB_RECURSE CSGRAY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

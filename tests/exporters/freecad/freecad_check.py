@@ -1,4 +1,4 @@
-# Run by freecadcmd from tests/exporters/freecad_roundtrip_test.cpp: opens each .FCStd named in
+# Run by freecadcmd from tests/exporters/freecad/freecad_roundtrip_test.cpp: opens each .FCStd named in
 # $CSGRAY_FCSTD (os.pathsep-separated), recomputes it and writes, per file, which objects fail
 # or hold an invalid shape and the volume of the top-level shapes, as JSON to $CSGRAY_RESULT.
 #

@@ -1,5 +1,5 @@
 // The FreeCAD importer against FreeCAD itself: fixture documents written by the real freecadcmd
-// (tests/freecad/make_fixtures.py, committed with their reference.json) are imported and judged
+// (tests/importers/freecad/make_fixtures.py, committed with their reference.json) are imported and judged
 // by the oracle: the volume against FreeCAD's Shape.Volume of what it shows, and points FreeCAD
 // classified (clear of the surface) against the oracle's membership, which checks placements
 // and containers where a volume cannot. Renders of every fixture must agree between the cpu
@@ -27,11 +27,11 @@ nlohmann::json load_reference(const std::string& path) {
     return nlohmann::json::parse(in);
 }
 
-std::string fixture(const std::string& name) { return test::source_path("tests/freecad/fixtures/" + name + ".FCStd"); }
+std::string fixture(const std::string& name) { return test::source_path("tests/importers/freecad/fixtures/" + name + ".FCStd"); }
 
 std::vector<std::string> fixture_names() {
     std::vector<std::string> names;
-    nlohmann::json refs = load_reference(test::source_path("tests/freecad/fixtures/reference.json"));
+    nlohmann::json refs = load_reference(test::source_path("tests/importers/freecad/fixtures/reference.json"));
     for (const auto& [name, ref] : refs.items()) names.push_back(name);
     return names;
 }
@@ -63,7 +63,7 @@ void expect_matches_freecad(const std::string& path, const nlohmann::json& ref) 
 class FreecadFixture : public testing::TestWithParam<std::string> {};
 
 TEST_P(FreecadFixture, VolumeAndMembershipMatchFreeCAD) {
-    auto refs = load_reference(test::source_path("tests/freecad/fixtures/reference.json"));
+    auto refs = load_reference(test::source_path("tests/importers/freecad/fixtures/reference.json"));
     expect_matches_freecad(fixture(GetParam()), refs[GetParam()]);
 }
 
@@ -99,11 +99,11 @@ TEST(FreecadFixtures, RegeneratedByFreeCADStillMatch) {
     ASSERT_EQ(test::run_command("mkdir -p " + home + " " + out), 0);
     std::string log;
     int rc = test::run_command("HOME=" + home + " CSGRAY_FIXTURE_DIR=" + out + " timeout 120 freecadcmd " +
-                                   test::source_path("tests/freecad/make_fixtures.py"),
+                                   test::source_path("tests/importers/freecad/make_fixtures.py"),
                                &log);
     ASSERT_EQ(rc, 0) << log;
     auto fresh = load_reference(out + "/reference.json");
-    auto committed = load_reference(test::source_path("tests/freecad/fixtures/reference.json"));
+    auto committed = load_reference(test::source_path("tests/importers/freecad/fixtures/reference.json"));
     ASSERT_EQ(fresh.size(), committed.size()) << "rerun make_fixtures.py and commit its output";
     for (const auto& [name, ref] : fresh.items()) {
         ASSERT_TRUE(committed.contains(name)) << name << ": rerun make_fixtures.py and commit its output";

@@ -1,4 +1,4 @@
-// `.FCStd -> .scad -> openscad -> .csg`: every FreeCAD fixture (tests/freecad/fixtures, made by
+// `.FCStd -> .scad -> openscad -> .csg`: every FreeCAD fixture (tests/importers/freecad/fixtures, made by
 // the real freecadcmd) converted by csgray to .scad, re-exported by the real openscad 2021.01 as
 // .csg, and rendered by the cpu tracer against the fixture itself, per pixel, same camera.
 //
@@ -27,7 +27,7 @@ namespace csgray {
 namespace {
 
 std::vector<std::string> fixture_names() {
-    std::ifstream in(test::source_path("tests/freecad/fixtures/reference.json"));
+    std::ifstream in(test::source_path("tests/importers/freecad/fixtures/reference.json"));
     if (!in) return {};
     std::vector<std::string> names;
     // The document must outlive items(): it iterates over the parsed value, not a copy.
@@ -47,7 +47,7 @@ class FreecadToScad : public testing::TestWithParam<std::string> {};
 TEST_P(FreecadToScad, OpenscadsCsgRendersLikeTheFixture) {
     if (test::run_command("command -v openscad") != 0) GTEST_SKIP() << "openscad is not installed";
     test::TempDir dir;
-    const std::string fixture = test::source_path("tests/freecad/fixtures/" + GetParam() + ".FCStd");
+    const std::string fixture = test::source_path("tests/importers/freecad/fixtures/" + GetParam() + ".FCStd");
     std::string out;
     ASSERT_EQ(test::run_command(test::csgray_binary() + " convert " + fixture + " " + dir.file("m.scad"), &out), 0) << out;
     ASSERT_EQ(test::run_command("cd " + dir.path() + " && HOME=" + dir.path() + " timeout 120 openscad -o back.csg m.scad", &out), 0) << out;

@@ -32,7 +32,7 @@ namespace {
 
 bool have_freecadcmd() { return test::run_command("command -v freecadcmd") == 0; }
 
-// Runs tests/exporters/freecad_check.py on the files; HOME is a temporary folder so FreeCAD's
+// Runs tests/exporters/freecad/freecad_check.py on the files; HOME is a temporary folder so FreeCAD's
 // user settings neither leak in nor get written to the real home.
 nlohmann::json freecad_check(const test::TempDir& dir, const std::vector<std::string>& files) {
     std::string list;
@@ -41,7 +41,7 @@ nlohmann::json freecad_check(const test::TempDir& dir, const std::vector<std::st
     std::filesystem::create_directories(dir.file("home"));
     std::string out;
     test::run_command("cd " + dir.path() + " && HOME=" + dir.file("home") + " CSGRAY_FCSTD='" + list + "' CSGRAY_RESULT=" + result +
-                          " freecadcmd " + test::source_path("tests/exporters/freecad_check.py"),
+                          " freecadcmd " + test::source_path("tests/exporters/freecad/freecad_check.py"),
                       &out);
     std::ifstream in(result);
     if (!in) {

@@ -1,5 +1,5 @@
 # Builds the FreeCAD fixture documents the importer tests read, with the real FreeCAD:
-#   HOME=$(mktemp -d) CSGRAY_FIXTURE_DIR=out/ freecadcmd tests/freecad/make_fixtures.py
+#   HOME=$(mktemp -d) CSGRAY_FIXTURE_DIR=out/ freecadcmd tests/importers/freecad/make_fixtures.py
 # Writes out/<name>.FCStd per fixture plus out/reference.json: per fixture FreeCAD's own volume
 # of what it shows (the fused shapes of the objects listed as shown), its bounding box, and
 # sample points with FreeCAD's isInside verdict, kept only where they lie clearly off the surface
