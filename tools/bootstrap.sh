@@ -25,6 +25,8 @@ packages=(
   libvtk9-dev                # ground_truth: .vtp mesh export through VTK's IOXML
   clang libclang-rt-14-dev   # fuzz/: libFuzzer targets
   chromium                   # tests: compare's HTML report opened headless
+  povray                     # tests: the .pov writer's output rendered by the real POV-Ray
+  python3                    # tools/check_skips.py: CI's check that no test skipped
 )
 missing=()
 for p in "${packages[@]}"; do
