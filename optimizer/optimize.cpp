@@ -68,7 +68,13 @@ FlatScene optimize(const Tree& tree, OptimizeReport* report, const FlattenOption
     bool ok = to_general(positive, general);
     positive = {};
     // A bounded input cannot come back as a complement; if it ever did, the input is safe.
-    if (!ok) general = binarize(tree, options);
+    if (!ok) {
+        general = binarize(tree, options);
+        if (report) {
+            report->fell_back = true;
+            report->why = "the optimized tree came back as a complement (unbounded); the unoptimized tree is used";
+        }
+    }
     FlatScene out = layout(tree, general);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (report) {

@@ -2,6 +2,7 @@
 // general form -> bounds -> flat layout.
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include "core/flat_scene.h"
 #include "core/flatten.h"
@@ -16,6 +17,10 @@ struct OptimizeReport {
     uint64_t rotations = 0;        // all height-lowering rotations
     uint64_t rotations_type2 = 0;  // of them, across two operations (optimizer/height.h)
     double seconds = 0;
+    // The optimized tree could not be used and the scene is the unoptimized one (binarized and
+    // laid out as flatten() would); `why` says what went wrong.
+    bool fell_back = false;
+    std::string why;
 };
 
 struct OptimizeOptions {

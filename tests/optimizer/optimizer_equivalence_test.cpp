@@ -98,6 +98,7 @@ TEST(Optimizer, ThousandHoleChainBecomesLogarithmic) {
     optimizer::OptimizeReport report;
     FlatScene s = optimizer::optimize(t, &report);
     EXPECT_EQ(report.height_before, 1000u);
+    EXPECT_FALSE(report.fell_back) << report.why;
     std::printf("1000-hole chain: height %u -> %u, SAH %.1f -> %.1f, %llu rotations\n", report.height_before,
                 report.height_after, report.sah_before, report.sah_after, (unsigned long long)report.rotations);
     // log2(1001) is about 10; SAH trees over clustered holes are a few levels deeper than perfect.
