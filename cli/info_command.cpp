@@ -48,6 +48,7 @@ int run_info(const InfoArgs& a) {
         print_row("optimized", optimized, report.seconds);
         std::printf("rotations: %llu (type 2: %llu)\n", (unsigned long long)report.rotations,
                     (unsigned long long)report.rotations_type2);
+        if (report.fell_back) std::printf("optimizer fell back to the unoptimized tree: %s\n", report.why.c_str());
     }
     return 0;
 }
