@@ -18,4 +18,9 @@ std::string Status::to_string() const {
     return w.empty() ? message : w + ": " + message;
 }
 
+std::string Diagnostic::to_string() const {
+    std::string w = where.to_string();
+    return w.empty() ? message : w + ": " + message;
+}
+
 }  // namespace csgray

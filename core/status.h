@@ -3,6 +3,7 @@
 #pragma once
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace csgray {
 
@@ -15,7 +16,9 @@ struct SourceLocation {
     std::string to_string() const;
 };
 
-struct Status {
+// [[nodiscard]]: a Status dropped on the floor is an error nobody hears of. Where ignoring one is
+// deliberate, say why and cast it to void.
+struct [[nodiscard]] Status {
     bool ok = true;
     SourceLocation where;
     std::string message;
@@ -27,5 +30,23 @@ struct Status {
     // "file:line:col: message", the form compilers and editors understand.
     std::string to_string() const;
 };
+
+// Something worth telling the user that does not stop the work (a warning), or an aside to
+// one (a note). Kept apart from Status, which is only ever success or an error.
+struct Diagnostic {
+    enum class Severity { Warning, Note };
+    Severity severity = Severity::Warning;
+    SourceLocation where;
+    std::string message;
+
+    static Diagnostic warning(SourceLocation where, std::string message) {
+        return Diagnostic{Severity::Warning, std::move(where), std::move(message)};
+    }
+    // "file:line:col: message", without the severity: printers add "csgray: warning: ".
+    std::string to_string() const;
+};
+
+// Where readers and writers append their diagnostics; a null `Diagnostics*` drops them.
+using Diagnostics = std::vector<Diagnostic>;
 
 }  // namespace csgray
