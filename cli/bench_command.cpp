@@ -25,6 +25,7 @@ namespace csgray::cli {
 namespace {
 
 struct BenchArgs {
+    Limits limits;  // the --max-* flags
     std::vector<std::string> scenes;
     std::string renderer = "cpu", size = "1280x720";
     int frames = 10, warmup = 1, threads = 0;
@@ -69,7 +70,7 @@ Status bench_one(const BenchArgs& a, const std::string& path, int w, int h, Row&
     if (paper) {
         if (Status st = scenes::generate_scene(family, variant, scenes::kDefaultSeed, generated); !st.ok) return st;
         model.tree = std::move(generated.tree);
-    } else if (Status st = load_tree(path, model.tree, &model.warnings, {}, a.fidelity); !st.ok) {
+    } else if (Status st = load_tree(path, model.tree, &model.warnings, a.limits, {}, a.fidelity); !st.ok) {
         return st;
     }
     row.load_s = seconds_since(t0);
@@ -171,7 +172,7 @@ int run_bench(const BenchArgs& a) {
 
 }  // namespace
 
-void add_bench_command(CLI::App& app) {
+void add_bench_command(CLI::App& app, const Limits& limits) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "Frames per second and Mrays/s over a camera orbit, one row per scene");
     cmd->add_option("scenes", args->scenes,
@@ -190,7 +191,10 @@ void add_bench_command(CLI::App& app) {
                   "Satellites orbit: every frame moves them and rebuilds the top-level BVH (timed per frame)");
     cmd->add_option("--seconds-per-frame", args->seconds_per_frame, "Simulated seconds between --animate frames")
         ->capture_default_str();
-    cmd->callback([args] { throw CLI::RuntimeError(run_bench(*args)); });
+    cmd->callback([args, &limits] {
+        args->limits = limits;
+        throw CLI::RuntimeError(run_bench(*args));
+    });
 }
 
 }  // namespace csgray::cli

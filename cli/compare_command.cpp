@@ -83,7 +83,7 @@ Status load(const CompareArgs& a, const std::string& path, Model& m, double& sec
     LoadOptions o = a.load;
     o.optimize = !a.no_optimize;
     if (Status st = load_model(path, m.loaded, o); !st.ok) return st;
-    for (const Status& w : m.loaded.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
+    for (const Diagnostic& w : m.loaded.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
     // Without the optimizer the loaded scene already is the tree as written.
     m.as_written = o.optimize ? flatten(m.loaded.tree) : m.loaded.scene;
     seconds = since(t0);
@@ -279,7 +279,7 @@ int run_compare(const CompareArgs& a) {
 
 }  // namespace
 
-void add_compare_command(CLI::App& app) {
+void add_compare_command(CLI::App& app, const Limits& limits) {
     auto args = std::make_shared<CompareArgs>();
     CLI::App* cmd = app.add_subcommand(
         "compare", "Render a model with several renderers (or two versions with one, --against) and compare them per "
@@ -304,7 +304,10 @@ void add_compare_command(CLI::App& app) {
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
     // Also what the openscad renderer runs, with the same -D values.
     add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
-    cmd->callback([args] { throw CLI::RuntimeError(run_compare(*args)); });
+    cmd->callback([args, &limits] {
+        args->load.limits = limits;
+        throw CLI::RuntimeError(run_compare(*args));
+    });
 }
 
 }  // namespace csgray::cli

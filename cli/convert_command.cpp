@@ -16,6 +16,7 @@ namespace csgray::cli {
 namespace {
 
 struct ConvertArgs {
+    Limits limits;  // the --max-* flags
     std::string input, output, size = "800x600", format;
     bool force = false;
     bool verify = false;
@@ -49,12 +50,12 @@ int run_convert(const ConvertArgs& a) {
     save.format = a.format;
 
     Tree tree;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     openscad::ScadOptions scad;
     scad.openscad = a.openscad;
     scad.defines = a.defines;
-    if (Status st = load_tree(a.input, tree, &warnings, scad, a.fidelity); !st.ok) return fail(st);
-    for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
+    if (Status st = load_tree(a.input, tree, &warnings, a.limits, scad, a.fidelity); !st.ok) return fail(st);
+    for (const Diagnostic& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     save.source_name = a.input;
     warnings.clear();
     std::string verified;
@@ -68,7 +69,7 @@ int run_convert(const ConvertArgs& a) {
     } else {
         st = save_model(a.output, tree, save, &warnings);
     }
-    for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
+    for (const Diagnostic& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     if (!st.ok) return fail(st);
     if (!verified.empty()) std::printf("%s: verified: %s\n", a.output.c_str(), verified.c_str());
     return 0;
@@ -76,7 +77,7 @@ int run_convert(const ConvertArgs& a) {
 
 }  // namespace
 
-void add_convert_command(CLI::App& app) {
+void add_convert_command(CLI::App& app, const Limits& limits) {
     auto args = std::make_shared<ConvertArgs>();
     CLI::App* cmd = app.add_subcommand("convert", "Convert a model between .scad/.csg, .FCStd, .csgb and .json (also to .pov)");
     cmd->add_option("input", args->input, "Model file (.scad, .csg, .FCStd, .csgb, .json)")->required()->check(CLI::ExistingFile);
@@ -93,7 +94,10 @@ void add_convert_command(CLI::App& app) {
     add_fidelity_option(*cmd, args->fidelity);
     add_scad_options(*cmd, args->openscad, args->defines);
     cmd->add_option("--size", args->size, "Image size WxH the .pov camera is fitted for")->capture_default_str();
-    cmd->callback([args] { throw CLI::RuntimeError(run_convert(*args)); });
+    cmd->callback([args, &limits] {
+        args->limits = limits;
+        throw CLI::RuntimeError(run_convert(*args));
+    });
 }
 
 }  // namespace csgray::cli

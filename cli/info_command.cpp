@@ -35,7 +35,7 @@ int run_info(const InfoArgs& a) {
         std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
         return 1;
     }
-    for (const Status& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
+    for (const Diagnostic& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
     std::printf("%s\n", a.input.c_str());
     std::printf("%-10s %12s %12s %8s %12s %12s %12s\n", "tree", "primitives", "nodes", "height", "SAH cost",
                 "stack bound", "optimize s");
@@ -55,7 +55,7 @@ int run_info(const InfoArgs& a) {
 
 }  // namespace
 
-void add_info_command(CLI::App& app) {
+void add_info_command(CLI::App& app, const Limits& limits) {
     auto args = std::make_shared<InfoArgs>();
     CLI::App* cmd = app.add_subcommand(
         "info", "Print primitives, nodes, height, SAH cost, stack bound and optimize time, before and after");
@@ -66,7 +66,10 @@ void add_info_command(CLI::App& app) {
                   "adds type 2 (docs/optimizer.md)");
     add_fidelity_option(*cmd, args->load.fidelity);
     add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
-    cmd->callback([args] { throw CLI::RuntimeError(run_info(*args)); });
+    cmd->callback([args, &limits] {
+        args->load.limits = limits;
+        throw CLI::RuntimeError(run_info(*args));
+    });
 }
 
 }  // namespace csgray::cli

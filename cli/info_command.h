@@ -2,8 +2,11 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "core/limits.h"
+
 namespace csgray::cli {
 
-void add_info_command(CLI::App& app);
+// `limits` (the --max-* flags, filled by the time the command runs) goes to the readers.
+void add_info_command(CLI::App& app, const Limits& limits);
 
 }  // namespace csgray::cli

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/flat_scene.h"
+#include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
 #include "importers/openscad/scad_runner.h"
@@ -14,7 +15,7 @@ namespace csgray::cli {
 struct LoadedModel {
     Tree tree;
     FlatScene scene;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     optimizer::OptimizeReport optimize_report;  // filled when optimized
 };
 
@@ -22,10 +23,11 @@ struct LoadOptions {
     bool optimize = true;  // the paper's tree optimizer; --no-optimize turns it off
     openscad::ScadOptions scad;  // .scad input: --openscad PATH, -D name=value
     openscad::Fidelity fidelity = openscad::Fidelity::Smooth;  // .csg and .scad: --fidelity
+    Limits limits;  // the --max-* flags (cli/limits_option.h), handed to every reader
 };
 
 // The tree alone (convert needs no flat scene); warnings are appended when given.
-Status load_tree(const std::string& path, Tree& tree, std::vector<Status>* warnings,
+Status load_tree(const std::string& path, Tree& tree, Diagnostics* warnings, const Limits& limits,
                  const openscad::ScadOptions& scad = {},
                  openscad::Fidelity fidelity = openscad::Fidelity::Smooth);
 

@@ -17,14 +17,15 @@
 int main(int argc, char** argv) {
     CLI::App app{"csgray: ray-trace OpenSCAD CSG models directly (no meshing)"};
     app.require_subcommand(1);
-    csgray::cli::add_limits_options(app);  // first: the commands inherit its fallthrough
-    csgray::cli::add_render_command(app);
+    csgray::Limits limits;  // the --max-* flags; the commands read it when they run
+    csgray::cli::add_limits_options(app, limits);  // first: the commands inherit its fallthrough
+    csgray::cli::add_render_command(app, limits);
     csgray::cli::add_scene_command(app);
-    csgray::cli::add_convert_command(app);
-    csgray::cli::add_info_command(app);
-    csgray::cli::add_bench_command(app);
-    csgray::cli::add_view_command(app);
-    csgray::cli::add_compare_command(app);
+    csgray::cli::add_convert_command(app, limits);
+    csgray::cli::add_info_command(app, limits);
+    csgray::cli::add_bench_command(app, limits);
+    csgray::cli::add_view_command(app, limits);
+    csgray::cli::add_compare_command(app, limits);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -73,7 +73,7 @@ int run_render(const RenderArgs& a) {
     LoadOptions load_options = a.load;
     load_options.optimize = !a.no_optimize;
     if (Status st = load_model(a.input, model, load_options); !st.ok) return fail(st);
-    for (const Status& warning : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
+    for (const Diagnostic& warning : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
     if (model.scene.empty()) std::fprintf(stderr, "csgray: warning: %s: the model is empty\n", a.input.c_str());
 
     Camera cam;
@@ -125,7 +125,7 @@ int run_render(const RenderArgs& a) {
 
 }  // namespace
 
-void add_render_command(CLI::App& app) {
+void add_render_command(CLI::App& app, const Limits& limits) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Ray-trace a model to a PNG image and optional per-pixel data");
     cmd->add_option("input", args->input, "Model file (.scad, .csg, .csgb, .json)")->required()->check(CLI::ExistingFile);
@@ -153,7 +153,10 @@ void add_render_command(CLI::App& app) {
     add_fidelity_option(*cmd, args->load.fidelity);
     add_openscad_camera_options(*cmd, args->openscad_camera);
     add_scad_options(*cmd, args->load.scad.openscad, args->load.scad.defines);
-    cmd->callback([args] { throw CLI::RuntimeError(run_render(*args)); });
+    cmd->callback([args, &limits] {
+        args->load.limits = limits;
+        throw CLI::RuntimeError(run_render(*args));
+    });
 }
 
 }  // namespace csgray::cli

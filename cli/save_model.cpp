@@ -36,7 +36,7 @@ size_t torus_count(const Tree& tree) {
     return n;
 }
 
-Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& options, std::vector<Status>* warnings) {
+Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings) {
     exporters::FcstdWriteOptions o;
     if (!options.source_name.empty()) o.comment = "written by csgray from " + options.source_name;
     exporters::FcstdReport report;
@@ -45,7 +45,7 @@ Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& 
         std::string names = joined(report.brep_names);
         if (report.brep_features > report.brep_names.size()) names += ", ...";
         // Exact, but no longer editable by parameters: worth telling, not worth failing.
-        warnings->push_back(Status::error({path}, std::to_string(report.brep_features) +
+        warnings->push_back(Diagnostic::warning({path}, std::to_string(report.brep_features) +
                                                       " leaves stored as exact but fixed BRep shapes (Part::Feature), since a Placement "
                                                       "cannot hold their shear or unequal scale, or they are polyhedra/meshes: " +
                                                       names));
@@ -55,7 +55,7 @@ Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& 
 
 // Meshes: the tree evaluated by CGAL's exact booleans (ground_truth/), curved leaves inscribed
 // to the ground truth's default chord error, then written in the mesh format.
-Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, const Tree& tree, std::vector<Status>* warnings) {
+Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, const Tree& tree, Diagnostics* warnings) {
     ground_truth::EvaluateOptions o;
     o.use_cache = false;  // a conversion leaves nothing behind but its output
     o.progress = true;
@@ -64,7 +64,7 @@ Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, con
     if (has_curved_primitives(tree) && warnings) {
         char tol[64];
         std::snprintf(tol, sizeof tol, "%.3g", evaluated.chord_error);
-        warnings->push_back(Status::error({path}, "spheres, cones and tori approximated by inscribed triangles (chord error " +
+        warnings->push_back(Diagnostic::warning({path}, "spheres, cones and tori approximated by inscribed triangles (chord error " +
                                                       std::string(tol) + "); the solid's volume is " +
                                                       std::to_string(evaluated.volume)));
     }
@@ -101,14 +101,14 @@ Status check_save_format(const std::string& path, const std::string& forced) {
     return save_format(path, forced, format);
 }
 
-Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options, std::vector<Status>* warnings) {
+Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings) {
     std::string format;
     if (Status st = save_format(path, options.format, format); !st.ok) return st;
     if (format == "csg" || format == "scad") {
         exporters::CsgWriteOptions o;
         if (!options.source_name.empty()) o.header_comment = "written by csgray from " + options.source_name;
         if (size_t tori = torus_count(tree); tori > 0 && warnings)
-            warnings->push_back(Status::error({path}, std::to_string(tori) + " torus leaves written as rotate_extrude of a circle: OpenSCAD facets them ($fn = " +
+            warnings->push_back(Diagnostic::warning({path}, std::to_string(tori) + " torus leaves written as rotate_extrude of a circle: OpenSCAD facets them ($fn = " +
                                                           std::to_string(o.fragments) + ")"));
         return exporters::write_csg_file(path, tree, o);
     }

@@ -35,6 +35,6 @@ Status check_save_format(const std::string& path, const std::string& forced = {}
 // Lossy steps (a torus OpenSCAD can only facet, ...) append a warning naming what was
 // approximated; notes on exact but non-parametric steps go there too. Both may be null.
 Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options = {},
-                  std::vector<Status>* warnings = nullptr);
+                  Diagnostics* warnings = nullptr);
 
 }  // namespace csgray::cli

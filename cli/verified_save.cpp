@@ -21,7 +21,7 @@ Status check_verifiable(const std::string& path, const std::string& forced_forma
 }
 
 Status save_verified(const std::string& path, const Tree& tree, const SaveOptions& options, const VerifyOptions& verify,
-                     std::vector<Status>* warnings, std::string& summary) {
+                     Diagnostics* warnings, std::string& summary) {
     if (Status st = check_verifiable(path, options.format); !st.ok) return st;
     std::string format;
     if (Status st = save_format(path, options.format, format); !st.ok) return st;

@@ -23,6 +23,6 @@ Status check_verifiable(const std::string& path, const std::string& forced_forma
 
 // save_model, checked: `summary` says what the checking program found.
 Status save_verified(const std::string& path, const Tree& tree, const SaveOptions& options, const VerifyOptions& verify,
-                     std::vector<Status>* warnings, std::string& summary);
+                     Diagnostics* warnings, std::string& summary);
 
 }  // namespace csgray::cli

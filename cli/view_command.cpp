@@ -18,6 +18,7 @@ namespace csgray::cli {
 namespace {
 
 struct ViewArgs {
+    Limits limits;  // the --max-* flags
     std::string input, size = "1024x768", screenshot;
     std::vector<std::string> picks;
     bool no_optimize = false, animate = false;
@@ -84,14 +85,15 @@ int run_view(const ViewArgs& a) {
     }
     if (a.animate) return fail("--animate needs a satellites scene by name (satellites-a|b|c)");
     // The viewer reloads through this on every change; warnings are printed each time.
-    viewer::ModelLoader loader = [scad = a.scad](const std::string& path, bool optimize, FlatScene& out) {
+    viewer::ModelLoader loader = [scad = a.scad, limits = a.limits](const std::string& path, bool optimize, FlatScene& out) {
         LoadedModel model;
         LoadOptions options;
         options.optimize = optimize;
         options.scad = scad;
+        options.limits = limits;
         Status st = load_model(path, model, options);
         if (!st.ok) return st;
-        for (const Status& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
+        for (const Diagnostic& w : model.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.to_string().c_str());
         out = std::move(model.scene);
         return Status::success();
     };
@@ -100,7 +102,7 @@ int run_view(const ViewArgs& a) {
 
 }  // namespace
 
-void add_view_command(CLI::App& app) {
+void add_view_command(CLI::App& app, const Limits& limits) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand(
         "view", "Interactive GPU viewer: left drag rotates, right drag pans, wheel zooms, F fits, R resets, "
@@ -120,7 +122,10 @@ void add_view_command(CLI::App& app) {
     cmd->add_option("--pick", args->picks,
                     "Pick the primitive at pixel X,Y (row 0 at the top) after the first frame: prints its id and "
                     "file:line and highlights it; repeatable");
-    cmd->callback([args] { throw CLI::RuntimeError(run_view(*args)); });
+    cmd->callback([args, &limits] {
+        args->limits = limits;
+        throw CLI::RuntimeError(run_view(*args));
+    });
 }
 
 }  // namespace csgray::cli

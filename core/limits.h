@@ -3,6 +3,9 @@
 // header claiming 2^40 nodes, a zip bomb) fails with a message naming the limit and the flag
 // that raises it, instead of exhausting memory. The defaults admit every real model we know of
 // (the paper's million-primitive scenes, million-deep trees).
+//
+// A Limits value is passed down explicitly: the CLI fills one from its flags, and every reader's
+// options struct carries one (`limits`), so two reads with different limits never interfere.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -20,32 +23,14 @@ struct Limits {
     uint64_t mesh_triangles = uint64_t(1) << 25;     // faces of one mesh or tessellation (--max-triangles)
 };
 
-// The limits in force. Process-wide because they are a policy of the whole run (set once by the
-// CLI from its flags, before any file is read), not a property of one reader call; importers
-// deep inside a format read them without every options struct carrying a copy.
-const Limits& limits();
-void set_limits(const Limits& limits);
-
-// Sets limits for a scope (tests) and restores the previous ones.
-class ScopedLimits {
-public:
-    explicit ScopedLimits(const Limits& l) : saved_(limits()) { set_limits(l); }
-    ~ScopedLimits() { set_limits(saved_); }
-    ScopedLimits(const ScopedLimits&) = delete;
-    ScopedLimits& operator=(const ScopedLimits&) = delete;
-
-private:
-    Limits saved_;
-};
-
-// Each check returns success when `value` is within the current limit, else an error located at
-// `where` such as "model.csg:3:1: 2000000 nodes exceed the limit of 1000000 (raise it with
+// Each check returns success when `value` is within its limit in `limits`, else an error located
+// at `where` such as "model.csg:3:1: 2000000 nodes exceed the limit of 1000000 (raise it with
 // --max-nodes)".
-Status check_file_bytes(uint64_t bytes, const SourceLocation& where);
-Status check_nodes(uint64_t nodes, const SourceLocation& where);
-Status check_depth(uint64_t depth, const SourceLocation& where);
-Status check_zip_entry_bytes(uint64_t bytes, const SourceLocation& where);
-Status check_zip_total_bytes(uint64_t bytes, const SourceLocation& where);
-Status check_mesh_triangles(uint64_t triangles, const SourceLocation& where);
+Status check_file_bytes(const Limits& limits, uint64_t bytes, const SourceLocation& where);
+Status check_nodes(const Limits& limits, uint64_t nodes, const SourceLocation& where);
+Status check_depth(const Limits& limits, uint64_t depth, const SourceLocation& where);
+Status check_zip_entry_bytes(const Limits& limits, uint64_t bytes, const SourceLocation& where);
+Status check_zip_total_bytes(const Limits& limits, uint64_t bytes, const SourceLocation& where);
+Status check_mesh_triangles(const Limits& limits, uint64_t triangles, const SourceLocation& where);
 
 }  // namespace csgray

@@ -6,24 +6,17 @@
 #include <vector>
 
 #include "core/flatten.h"
-#include "core/limits.h"
 #include "importers/openscad/csg_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    // Small tessellations keep each input fast; the limit's own check is what is fuzzed.
-    static const bool lowered = [] {
-        csgray::Limits l;
-        l.mesh_triangles = 512;
-        csgray::set_limits(l);
-        return true;
-    }();
-    (void)lowered;
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     for (auto fidelity : {csgray::openscad::Fidelity::Smooth, csgray::openscad::Fidelity::Faceted}) {
         csgray::openscad::CsgReadOptions options;
         options.fidelity = fidelity;
+        // Small tessellations keep each input fast; the limit's own check is what is fuzzed.
+        options.limits.mesh_triangles = 512;
         csgray::Tree tree;
-        std::vector<csgray::Status> warnings;
+        csgray::Diagnostics warnings;
         if (csgray::openscad::parse_csg(text, "fuzz.csg", tree, &warnings, options).ok) (void)csgray::flatten(tree);
     }
     return 0;

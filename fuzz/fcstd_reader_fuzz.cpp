@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     unlink(scratch_path().c_str());  // an empty stitched input makes no file: a missing-file error
     if (!csgray::fuzz::write_fcstd_input(bytes, scratch_path())) return 0;
     csgray::Tree tree;
-    std::vector<csgray::Status> warnings;
+    csgray::Diagnostics warnings;
     csgray::freecad::FcstdReadOptions options;
     // A damaged BRep can keep OCCT busy for long; the reader kills its worker after this, well
     // inside libFuzzer's -timeout (fuzz/run.sh), so a slow shape is an error, not a "hang".

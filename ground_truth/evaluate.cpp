@@ -210,11 +210,11 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     size_t folded = 0;
     if (Status st = check_rounded_mesh(out.mesh, folded); !st.ok) return st;
     if (folded > 0)
-        out.warnings.push_back(Status::error({}, std::to_string(folded) +
+        out.warnings.push_back(Diagnostic::warning({}, std::to_string(folded) +
                                                      " pairs of faces intersect once the exact result is rounded to doubles "
                                                      "(thin slivers folded by rounding; harmless for ray casting)"));
     if (o.progress)
-        for (const Status& w : out.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.message.c_str());
+        for (const Diagnostic& w : out.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.message.c_str());
     out.volume = final_mesh.volume();
     out.chord_error = chord;
     const auto end = std::chrono::steady_clock::now();

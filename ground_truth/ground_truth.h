@@ -29,7 +29,7 @@ struct EvaluatedMesh {
     std::vector<int32_t> face_leaf;  // per triangle: Primitive::input_index of the leaf it lies on
     double volume = 0;               // computed in the exact kernel, rounded once
     double chord_error = 0;          // the tessellation tolerance actually used (world units)
-    std::vector<Status> warnings;    // e.g. faces that touch after rounding; not cached
+    Diagnostics warnings;            // e.g. faces that touch after rounding; not cached
     bool from_cache = false;
     std::string cache_file;  // where the result was read or written; empty without a cache
 };

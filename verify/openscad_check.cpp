@@ -13,11 +13,11 @@ Status check_with_openscad(const std::string& path, const std::string& shown_as,
     report = {};
     Status st = openscad::read_scad_file(path, tree, &report.warnings, scad);
     // Messages name the checked copy; the user knows the file by its final name.
-    auto rename = [&](Status& s) {
+    auto rename = [&](auto& s) {
         if (s.where.file.compare(0, path.size(), path) == 0) s.where.file.replace(0, path.size(), shown_as);
         if (s.message.find(path) != std::string::npos) s.message.replace(s.message.find(path), path.size(), shown_as);
     };
-    for (Status& w : report.warnings) rename(w);
+    for (Diagnostic& w : report.warnings) rename(w);
     if (!st.ok) {
         rename(st);
         st.message = "OpenSCAD does not accept it: " + st.message;

@@ -15,7 +15,7 @@ struct OpenscadCheckOptions {
 
 struct OpenscadReport {
     size_t primitives = 0;          // in the tree openscad exported back
-    std::vector<Status> warnings;   // openscad's WARNING lines
+    Diagnostics warnings;   // openscad's WARNING lines
 };
 
 Status check_with_openscad(const std::string& path, const std::string& shown_as, const OpenscadCheckOptions& options,

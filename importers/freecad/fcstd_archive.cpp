@@ -27,7 +27,8 @@ bool safe_entry_name(const std::string& name) {
     return true;
 }
 
-Status Archive::open(const std::string& path, const ArchiveLimits& limits, std::unique_ptr<Archive>& out) {
+Status Archive::open(const std::string& path, const Limits& limits, const ArchiveLimits& archive_limits,
+                     std::unique_ptr<Archive>& out) {
     int err = 0;
     // libzip: FCStd is a plain zip; RDONLY so a damaged file is never "repaired" on disk.
     zip_t* z = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &err);
@@ -43,10 +44,11 @@ Status Archive::open(const std::string& path, const ArchiveLimits& limits, std::
     a->impl_->zip = z;
     a->path_ = path;
     a->limits_ = limits;
+    a->archive_limits_ = archive_limits;
     zip_int64_t n = zip_get_num_entries(z, 0);
-    if (n < 0 || uint64_t(n) > limits.max_entries)
+    if (n < 0 || uint64_t(n) > archive_limits.max_entries)
         return Status::error({path}, "archive has " + std::to_string(n) + " entries (limit " +
-                                         std::to_string(limits.max_entries) + ")");
+                                         std::to_string(archive_limits.max_entries) + ")");
     std::set<std::string> seen;
     for (zip_int64_t i = 0; i < n; ++i) {
         const char* raw = zip_get_name(z, zip_uint64_t(i), ZIP_FL_ENC_RAW);
@@ -74,16 +76,18 @@ Status Archive::read(const std::string& name, std::string& bytes) {
         return Status::error({path_}, "archive has no entry '" + name + "'");
     if (!(st.valid & ZIP_STAT_SIZE) || !(st.valid & ZIP_STAT_COMP_SIZE))
         return Status::error({path_}, "archive entry '" + name + "' has no recorded size");
-    if (st.size > limits_.max_entry_bytes)
-        return Status::error({path_}, "archive entry '" + name + "' is " + std::to_string(st.size) +
-                                          " bytes uncompressed (limit " + std::to_string(limits_.max_entry_bytes) + ")");
-    if (st.size >= limits_.ratio_floor_bytes && st.size > st.comp_size * limits_.max_ratio)
+    if (Status lim = check_zip_entry_bytes(limits_, st.size, {path_}); !lim.ok) {
+        lim.message = "archive entry '" + name + "': " + lim.message;
+        return lim;
+    }
+    if (st.size >= archive_limits_.ratio_floor_bytes && st.size > st.comp_size * archive_limits_.max_ratio)
         return Status::error({path_}, "archive entry '" + name + "' expands " + std::to_string(st.comp_size) +
                                           " bytes to " + std::to_string(st.size) + " (ratio over " +
-                                          std::to_string(limits_.max_ratio) + ": a zip bomb?)");
-    if (total_read_ + st.size > limits_.max_total_bytes)
-        return Status::error({path_}, "archive entries read exceed " + std::to_string(limits_.max_total_bytes) +
-                                          " bytes uncompressed");
+                                          std::to_string(archive_limits_.max_ratio) + ": a zip bomb?)");
+    if (Status lim = check_zip_total_bytes(limits_, total_read_ + st.size, {path_}); !lim.ok) {
+        lim.message = "reading archive entry '" + name + "': " + lim.message;
+        return lim;
+    }
     zip_file_t* f = zip_fopen(impl_->zip, name.c_str(), 0);
     if (!f) return Status::error({path_}, "cannot read archive entry '" + name + "': " + zip_strerror(impl_->zip));
     // One byte more than declared: an entry whose data is longer than its header says is refused.

@@ -6,14 +6,15 @@
 #include <memory>
 #include <string>
 
+#include "core/limits.h"
 #include "core/status.h"
 
 namespace csgray::freecad {
 
+// The zip's own bounds beside core/limits' (Limits::zip_entry_bytes for one uncompressed entry,
+// Limits::zip_total_bytes for everything read from one archive), which have CLI flags.
 struct ArchiveLimits {
     uint64_t max_entries = 100000;
-    uint64_t max_entry_bytes = 512ull << 20;  // one uncompressed entry
-    uint64_t max_total_bytes = 2ull << 30;    // everything read from one archive
     // Uncompressed / compressed; FreeCAD's XML and BRep text compress 5-30x. Entries below
     // `ratio_floor_bytes` are exempt: a tiny file may compress far better and costs nothing.
     uint64_t max_ratio = 500;
@@ -23,8 +24,9 @@ struct ArchiveLimits {
 class Archive {
 public:
     // Opens the zip and checks its directory: entry count and every name (no absolute path, no
-    // "..", no backslash, no duplicate).
-    static Status open(const std::string& path, const ArchiveLimits& limits, std::unique_ptr<Archive>& out);
+    // "..", no backslash, no duplicate). Reads are checked against `limits` and `archive_limits`.
+    static Status open(const std::string& path, const Limits& limits, const ArchiveLimits& archive_limits,
+                       std::unique_ptr<Archive>& out);
     ~Archive();
     Archive(const Archive&) = delete;
     Archive& operator=(const Archive&) = delete;
@@ -39,7 +41,8 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::string path_;
-    ArchiveLimits limits_;
+    Limits limits_;
+    ArchiveLimits archive_limits_;
     uint64_t total_read_ = 0;
 };
 

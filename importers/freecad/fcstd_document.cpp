@@ -46,8 +46,8 @@ const FcObject* FcDocument::find(const std::string& name) const {
     return it == index.end() ? nullptr : &objects[it->second];
 }
 
-Status parse_document(const std::string& text, const std::string& file, const DocumentLimits& limits,
-                      FcDocument& out) {
+Status parse_document(const std::string& text, const std::string& file, const Limits& limits,
+                      const DocumentLimits& document_limits, FcDocument& out) {
     // pugixml: a non-recursive parser that never expands external entities or DTDs.
     pugi::xml_parse_result r = out.xml.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
     if (!r) {
@@ -56,17 +56,21 @@ Status parse_document(const std::string& text, const std::string& file, const Do
         return Status::error(where, std::string("Document.xml is malformed XML: ") + r.description());
     }
     DepthWalker walker;
-    walker.limit = limits.max_xml_depth;
+    walker.limit = document_limits.max_xml_depth;
     out.xml.traverse(walker);
-    if (walker.max_depth > limits.max_xml_depth)
-        return Status::error({file}, "Document.xml nests elements deeper than " + std::to_string(limits.max_xml_depth));
+    if (walker.max_depth > document_limits.max_xml_depth)
+        return Status::error({file}, "Document.xml nests elements deeper than " +
+                                         std::to_string(document_limits.max_xml_depth));
 
     pugi::xml_node doc = out.xml.child("Document");
     if (!doc) return Status::error({file}, "Document.xml has no <Document> element (not a FreeCAD document)");
     uint64_t count = 0;
     for (pugi::xml_node o : doc.child("Objects").children("Object")) {
-        if (++count > limits.max_objects)
-            return Status::error({file}, "document has more than " + std::to_string(limits.max_objects) + " objects");
+        if (++count > limits.nodes) {
+            Status lim = check_nodes(limits, count, {file});
+            lim.message = "Document.xml objects: " + lim.message;
+            return lim;
+        }
         FcObject obj;
         obj.name = o.attribute("name").value();
         obj.type = o.attribute("type").value();

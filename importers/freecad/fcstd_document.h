@@ -10,14 +10,15 @@
 
 #include <pugixml.hpp>
 
+#include "core/limits.h"
 #include "core/math.h"
 #include "core/status.h"
 
 namespace csgray::freecad {
 
+// Document.xml's own bound beside core/limits' (Limits::nodes bounds the object count).
 struct DocumentLimits {
-    int max_xml_depth = 64;           // FreeCAD's own files nest about 10 deep
-    uint64_t max_objects = 1000000;
+    int max_xml_depth = 64;  // FreeCAD's own files nest about 10 deep
 };
 
 struct FcObject {
@@ -39,9 +40,9 @@ struct FcDocument {
 };
 
 // Parses Document.xml; `file` is the .FCStd path for messages. A parse error is located at its
-// line and column in Document.xml.
-Status parse_document(const std::string& text, const std::string& file, const DocumentLimits& limits,
-                      FcDocument& out);
+// line and column in Document.xml. More objects than `limits.nodes` is an error (--max-nodes).
+Status parse_document(const std::string& text, const std::string& file, const Limits& limits,
+                      const DocumentLimits& document_limits, FcDocument& out);
 
 // Property readers. Each fails with a message naming the object and property when the value is
 // absent or malformed; `where` carries file and object.

@@ -89,7 +89,7 @@ void Reader::read_colors() {
     if (st.ok && !gui.load_buffer(text.data(), text.size()))
         st = Status::error({archive.path()}, "GuiDocument.xml is malformed XML");
     if (!st.ok) {
-        if (warnings) warnings->push_back(Status::error(st.where, st.message + "; colours ignored"));
+        if (warnings) warnings->push_back(Diagnostic::warning(st.where, st.message + "; colours ignored"));
         return;
     }
     for (pugi::xml_node vp : gui.child("Document").child("ViewProviderData").children("ViewProvider")) {

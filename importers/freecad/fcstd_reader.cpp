@@ -59,7 +59,7 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
         BrepInfo info;
         st = brep_to_mesh(brep, where(i), options.mesh, mesh, info, is_binary_shape(file));
         if (!st.ok) return st;
-        if (st = check_mesh_triangles(mesh.triangles.size(), where(i)); !st.ok) return st;
+        if (st = check_mesh_triangles(options.limits, mesh.triangles.size(), where(i)); !st.ok) return st;
         if (!info.has_solid || mesh.triangles.empty()) {
             if (!brep.empty() && nodes[i].role != Role::Body) warn(i, "stored shape has no solid; nothing to show");
             mesh_of[i] = kNoIndex;
@@ -108,9 +108,11 @@ Status Reader::build(size_t root, const Affine& root_frame, uint32_t& result) {
         if (node != kNoIndex) parent.children.push_back(node);
     };
     while (!stack.empty()) {
-        if (tree.primitives.size() > options.max_primitives)
-            return Status::error(where(root), "expands to more than " + std::to_string(options.max_primitives) +
-                                                  " primitives (inputs shared by many booleans)");
+        if (tree.nodes.size() > options.limits.nodes) {
+            Status lim = check_nodes(options.limits, tree.nodes.size(), where(root));
+            lim.message = "inputs shared by many booleans are copied per use: " + lim.message;
+            return lim;
+        }
         Frame& f = stack.back();
         size_t i = f.object;
         const Node& n = nodes[i];
@@ -171,7 +173,7 @@ using reading::Reader;
 using reading::Role;
 using reading::consuming_properties;
 
-Status read_fcstd(Archive& archive, Tree& out, std::vector<Status>* warnings, const FcstdReadOptions& options) {
+Status read_fcstd(Archive& archive, Tree& out, Diagnostics* warnings, const FcstdReadOptions& options) {
     out = Tree{};
     if (!archive.has("Document.xml"))
         return Status::error({archive.path()}, "archive has no Document.xml: not a FreeCAD document");
@@ -179,7 +181,7 @@ Status read_fcstd(Archive& archive, Tree& out, std::vector<Status>* warnings, co
     Status st = archive.read("Document.xml", xml);
     if (!st.ok) return st;
     Reader r{archive, options, warnings, out, {}, {}};
-    st = parse_document(xml, archive.path(), options.document, r.doc);
+    st = parse_document(xml, archive.path(), options.limits, options.document, r.doc);
     if (!st.ok) return st;
     st = r.classify();
     if (!st.ok) return st;
@@ -217,10 +219,10 @@ Status read_fcstd(Archive& archive, Tree& out, std::vector<Status>* warnings, co
     return Status::success();
 }
 
-Status read_fcstd_file(const std::string& path, Tree& out, std::vector<Status>* warnings,
+Status read_fcstd_file(const std::string& path, Tree& out, Diagnostics* warnings,
                        const FcstdReadOptions& options) {
     std::unique_ptr<Archive> archive;
-    Status st = Archive::open(path, options.archive, archive);
+    Status st = Archive::open(path, options.limits, options.archive, archive);
     if (!st.ok) return st;
     return read_fcstd(*archive, out, warnings, options);
 }

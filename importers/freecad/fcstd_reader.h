@@ -18,21 +18,23 @@
 namespace csgray::freecad {
 
 struct FcstdReadOptions {
-    ArchiveLimits archive;
-    DocumentLimits document;
+    // Checked against these: each zip entry read (--max-zip-entry-bytes) and their sum
+    // (--max-zip-total-bytes); the document's objects and the tree's nodes (--max-nodes; objects
+    // shared by several booleans are copied per use, so a chain of diamonds could multiply);
+    // each tessellated shape's triangles (--max-triangles).
+    Limits limits;
+    ArchiveLimits archive;    // the zip's bounds that have no flag (entry count, ratio)
+    DocumentLimits document;  // Document.xml's nesting
     BrepMeshOptions mesh;
-    // Objects shared by several booleans are copied per use, so a chain of diamonds could
-    // multiply: the tree is refused beyond this many leaves.
-    uint64_t max_primitives = 10000000;
 };
 
-// Every leaf's `where` is {path, 0, 0, "Name (Label)"}. Warnings (ok == false Status values)
-// are appended to `warnings` when given: stored shapes that disagree with their parameters,
-// shapes without solids, meshes that do not close.
-Status read_fcstd_file(const std::string& path, Tree& out, std::vector<Status>* warnings = nullptr,
+// Every leaf's `where` is {path, 0, 0, "Name (Label)"}. Warnings are appended to `warnings`
+// when given: stored shapes that disagree with their parameters, shapes without solids, meshes
+// that do not close.
+Status read_fcstd_file(const std::string& path, Tree& out, Diagnostics* warnings = nullptr,
                        const FcstdReadOptions& options = {});
 
 // The same from an already opened archive (for tests that build archives in memory).
-Status read_fcstd(Archive& archive, Tree& out, std::vector<Status>* warnings, const FcstdReadOptions& options);
+Status read_fcstd(Archive& archive, Tree& out, Diagnostics* warnings, const FcstdReadOptions& options);
 
 }  // namespace csgray::freecad

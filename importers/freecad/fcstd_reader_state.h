@@ -32,7 +32,7 @@ struct Node {
 struct Reader {
     Archive& archive;
     const FcstdReadOptions& options;
-    std::vector<Status>* warnings;
+    Diagnostics* warnings;
     Tree& tree;
     FcDocument doc;
     std::vector<Node> nodes;
@@ -42,7 +42,7 @@ struct Reader {
 
     SourceLocation where(size_t i) const { return {archive.path(), 0, 0, doc.objects[i].display()}; }
     void warn(size_t i, std::string message) {
-        if (warnings) warnings->push_back(Status::error(where(i), std::move(message)));
+        if (warnings) warnings->push_back(Diagnostic::warning(where(i), std::move(message)));
     }
 
     std::map<std::string, Color> colors;  // ShapeColor per object, from GuiDocument.xml

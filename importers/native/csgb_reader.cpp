@@ -14,8 +14,8 @@ namespace {
 
 class Decoder {
 public:
-    Decoder(std::string_view bytes, const std::string& name)
-        : base_(reinterpret_cast<const unsigned char*>(bytes.data())), size_(bytes.size()), name_(name) {}
+    Decoder(std::string_view bytes, const std::string& name, const Limits& limits)
+        : base_(reinterpret_cast<const unsigned char*>(bytes.data())), size_(bytes.size()), name_(name), limits_(limits) {}
 
     Status run(Tree& out);
 
@@ -23,6 +23,7 @@ private:
     const unsigned char* base_;
     uint64_t size_;
     const std::string& name_;
+    const Limits& limits_;
     CsgbSections sec_;
     uint32_t version_ = kCsgbVersion;  // from the header: record sizes depend on it
     std::vector<std::string> strings_;
@@ -256,8 +257,8 @@ Status Decoder::run(Tree& out) {
     out = Tree{};
     if (Status st = header(); !st.ok) return st;
     // The header's counts, against the configured limits, before any array is allocated.
-    if (Status st = check_nodes(sec_.count[kNodes], {name_}); !st.ok) return st;
-    if (Status st = check_mesh_triangles(sec_.count[kTriangles], {name_}); !st.ok) return st;
+    if (Status st = check_nodes(limits_, sec_.count[kNodes], {name_}); !st.ok) return st;
+    if (Status st = check_mesh_triangles(limits_, sec_.count[kTriangles], {name_}); !st.ok) return st;
     out.root = u32(kOffRoot);
     if (Status st = nodes(out); !st.ok) return st;
     if (Status st = strings(); !st.ok) return st;
@@ -269,16 +270,17 @@ Status Decoder::run(Tree& out) {
 
 }  // namespace
 
-Status decode_csgb(std::string_view bytes, const std::string& display_name, Tree& out) {
-    Status st = Decoder(bytes, display_name).run(out);
+Status decode_csgb(std::string_view bytes, const std::string& display_name, Tree& out,
+                   const CsgbReadOptions& options) {
+    Status st = Decoder(bytes, display_name, options.limits).run(out);
     if (!st.ok) out = Tree{};
     return st;
 }
 
-Status read_csgb_file(const std::string& path, Tree& out) {
+Status read_csgb_file(const std::string& path, Tree& out, const CsgbReadOptions& options) {
     std::string bytes;
-    if (Status st = read_file_bytes(path, bytes); !st.ok) return st;
-    return decode_csgb(bytes, path, out);
+    if (Status st = read_file_bytes(path, options.limits, bytes); !st.ok) return st;
+    return decode_csgb(bytes, path, out, options);
 }
 
 }  // namespace csgray::native

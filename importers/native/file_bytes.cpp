@@ -23,14 +23,14 @@ struct Descriptor {
 
 }  // namespace
 
-Status read_file_bytes(const std::string& path, std::string& out) {
+Status read_file_bytes(const std::string& path, const Limits& limits, std::string& out) {
     const SourceLocation where{path, 0, 0, {}};
     const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
     if (file.fd < 0) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
     struct stat st {};
     if (::fstat(file.fd, &st) != 0) return Status::error(where, std::string("cannot stat: ") + std::strerror(errno));
     if (!S_ISREG(st.st_mode)) return Status::error(where, "not a regular file");
-    if (Status lim = check_file_bytes(uint64_t(st.st_size), where); !lim.ok) return lim;
+    if (Status lim = check_file_bytes(limits, uint64_t(st.st_size), where); !lim.ok) return lim;
     // Exactly the size fstat gave, then one byte more to see whether the file grew: a file that
     // shrinks or grows while read (being rewritten) is reported as such; any other change is
     // caught by the decoders, which validate every byte.

@@ -7,13 +7,14 @@
 #include <cstdint>
 #include <string>
 
+#include "core/limits.h"
 #include "core/status.h"
 
 namespace csgray::native {
 
 // The bytes of the regular file `path` into `out` (left as it was on failure). A missing,
-// unreadable or over-limit file (core/limits: --max-file-bytes), or one that changes size while
-// read, gives a Status naming `path`.
-Status read_file_bytes(const std::string& path, std::string& out);
+// unreadable or over-limit file (`limits.file_bytes`: --max-file-bytes), or one that changes size
+// while read, gives a Status naming `path`.
+Status read_file_bytes(const std::string& path, const Limits& limits, std::string& out);
 
 }  // namespace csgray::native

@@ -292,7 +292,8 @@ Status located(std::string_view text, const std::string& name, size_t offset, co
 
 }  // namespace
 
-Status decode_json(std::string_view text, const std::string& display_name, Tree& out) {
+Status decode_json(std::string_view text, const std::string& display_name, Tree& out,
+                   const JsonReadOptions& options) {
     out = Tree{};
     if (size_t deep = json_too_deep(text, kMaxNesting); deep != std::string_view::npos)
         return located(text, display_name, deep, "nesting deeper than " + std::to_string(kMaxNesting) + " levels is not a csgray scene");
@@ -319,7 +320,7 @@ Status decode_json(std::string_view text, const std::string& display_name, Tree&
     }
     // The configured node limit, before the tree is built from the document.
     if (auto it = doc.find("nodes"); it != doc.end() && it->is_array())
-        if (Status lim = check_nodes(it->size(), {display_name}); !lim.ok) return lim;
+        if (Status lim = check_nodes(options.limits, it->size(), {display_name}); !lim.ok) return lim;
     std::optional<Problem> problem;
     Decoder decoder(problem);
     if (!decoder.run(doc, out) || problem) {
@@ -334,10 +335,10 @@ Status decode_json(std::string_view text, const std::string& display_name, Tree&
     return Status::success();
 }
 
-Status read_json_file(const std::string& path, Tree& out) {
+Status read_json_file(const std::string& path, Tree& out, const JsonReadOptions& options) {
     std::string bytes;
-    if (Status st = read_file_bytes(path, bytes); !st.ok) return st;
-    return decode_json(bytes, path, out);
+    if (Status st = read_file_bytes(path, options.limits, bytes); !st.ok) return st;
+    return decode_json(bytes, path, out, options);
 }
 
 }  // namespace csgray::native

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
 
@@ -15,12 +16,18 @@ namespace csgray::native {
 // on a tree check_tree rejects.
 Status encode_json(const Tree& tree, const std::string& display_name, std::string& out);
 
+struct JsonReadOptions {
+    // The file's size (--max-file-bytes, before it is read) and the node count (--max-nodes,
+    // before the tree is built) are checked against these.
+    Limits limits;
+};
+
 // Syntax errors and schema errors are located `file:line:col` and name the JSON path
 // (e.g. /primitives/3/transform); tree errors (cycles, bad indices) name the node's path.
-Status decode_json(std::string_view text, const std::string& display_name, Tree& out);
+Status decode_json(std::string_view text, const std::string& display_name, Tree& out,
+                   const JsonReadOptions& options = {});
 
-// The file's size is checked against core/limits (--max-file-bytes) before it is read.
-Status read_json_file(const std::string& path, Tree& out);
+Status read_json_file(const std::string& path, Tree& out, const JsonReadOptions& options = {});
 Status write_json_file(const std::string& path, const Tree& tree);  // atomically
 
 }  // namespace csgray::native

@@ -6,7 +6,7 @@
 namespace csgray::openscad {
 
 Arguments::Arguments(const Statement& s, std::vector<std::string_view> positional,
-                     std::vector<std::string_view> named_only, const Diagnostics& diag) {
+                     std::vector<std::string_view> named_only, const ReadContext& diag) {
     size_t next_positional = 0;
     for (const Argument& a : s.args) {
         if (a.name.empty()) {

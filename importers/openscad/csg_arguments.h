@@ -6,22 +6,25 @@
 #include <string_view>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/math.h"
 #include "core/status.h"
 #include "importers/openscad/csg_parser.h"
 
 namespace csgray::openscad {
 
-// Where a node's diagnostics go: the file name for locations and the caller's warning list.
-struct Diagnostics {
+// What reading a node needs besides its statement: the file name for locations, the caller's
+// warning list, and the limits its sizes are checked against.
+struct ReadContext {
     const std::string& file;
-    std::vector<Status>* warnings;  // may be null
+    Diagnostics* warnings;  // may be null
+    Limits limits;
 
     SourceLocation at(int line, int col) const { return {file, line, col, {}}; }
     SourceLocation at(const Value& v) const { return at(v.line, v.col); }
     SourceLocation at(const Statement& s) const { return at(s.line, s.col); }
     void warn(SourceLocation where, std::string message) const {
-        if (warnings) warnings->push_back(Status::error(std::move(where), std::move(message)));
+        if (warnings) warnings->push_back(Diagnostic::warning(std::move(where), std::move(message)));
     }
 };
 
@@ -32,7 +35,7 @@ public:
     // for the faceted fidelity); any other name or a surplus positional argument is reported as
     // ignored.
     Arguments(const Statement& s, std::vector<std::string_view> positional,
-              std::vector<std::string_view> named_only, const Diagnostics& diag);
+              std::vector<std::string_view> named_only, const ReadContext& diag);
 
     // The value bound to `name`, or null. Of duplicates the last one wins, as in OpenSCAD.
     const Value* get(std::string_view name) const;

@@ -34,7 +34,7 @@ std::string at_text(int line, int col) { return std::to_string(line) + ":" + std
 // ancestors' transforms do not apply (`multmatrix(translate 10) { !cube(1); }` is at the origin).
 class RootFinder : public StatementSink {
 public:
-    explicit RootFinder(const Diagnostics& diag) : diag_(diag) {}
+    explicit RootFinder(const ReadContext& diag) : diag_(diag) {}
     uint32_t root() const { return root_; }
 
     Status open(const Statement& s) override {
@@ -58,7 +58,7 @@ public:
     }
 
 private:
-    const Diagnostics& diag_;
+    const ReadContext& diag_;
     uint32_t ordinal_ = 0;
     uint32_t disabled_depth_ = 0;
     uint32_t root_ = kNoIndex;
@@ -94,7 +94,7 @@ struct Frame {
 
 class Builder : public StatementSink {
 public:
-    Builder(const Diagnostics& diag, Tree& tree, uint32_t root, std::string_view text,
+    Builder(const ReadContext& diag, Tree& tree, uint32_t root, std::string_view text,
             const SubtreeEvaluator* evaluate, bool faceted)
         : diag_(diag), tree_(tree), root_(root), mode_(root == kNoIndex ? Mode::Model : Mode::Before),
           text_(text), evaluate_(evaluate && *evaluate ? evaluate : nullptr), faceted_(faceted) {
@@ -112,7 +112,7 @@ private:
     // Before / After: outside the `!` root, where statements only count for input_index.
     enum class Mode { Before, Model, After };
 
-    const Diagnostics& diag_;
+    const ReadContext& diag_;
     Tree& tree_;
     const uint32_t root_;
     Mode mode_;
@@ -176,8 +176,8 @@ Status Builder::open(const Statement& s) {
     if (is_primitive(s.name) || (evaluate_ && !is_operation(s.name))) ++next_input_index_;
     ++depth_;
     // Statements bound the nodes built (one each at most); both checked before building.
-    if (Status lim = check_nodes(uint64_t(ordinal) + 1, diag_.at(s)); !lim.ok) return lim;
-    if (Status lim = check_depth(depth_, diag_.at(s)); !lim.ok) return lim;
+    if (Status lim = check_nodes(diag_.limits, uint64_t(ordinal) + 1, diag_.at(s)); !lim.ok) return lim;
+    if (Status lim = check_depth(diag_.limits, depth_, diag_.at(s)); !lim.ok) return lim;
     if (mode_ == Mode::Before && ordinal == root_) {
         mode_ = Mode::Model;
         root_depth_ = depth_ - 1;
@@ -435,7 +435,7 @@ Child Builder::combine(Op op, const std::vector<Child>& children) {
 
 }  // namespace
 
-Status build_tree(std::string_view text, int max_value_depth, const Diagnostics& diag, Tree& out,
+Status build_tree(std::string_view text, int max_value_depth, const ReadContext& diag, Tree& out,
                   const SubtreeEvaluator* evaluate, bool faceted) {
     out = Tree{};
     uint32_t root = kNoIndex;

@@ -12,7 +12,7 @@ namespace csgray::openscad {
 // Parses `text` and builds `out` (replacing its contents). The tree may hold nodes the root does
 // not reach (an intersection emptied by a late child); warnings go to `diag`.
 // `evaluate` (may be null or empty) turns unsupported subtrees into mesh leaves.
-Status build_tree(std::string_view text, int max_value_depth, const Diagnostics& diag, Tree& out,
+Status build_tree(std::string_view text, int max_value_depth, const ReadContext& diag, Tree& out,
                   const SubtreeEvaluator* evaluate = nullptr, bool faceted = false);
 
 }  // namespace csgray::openscad

@@ -11,7 +11,7 @@
 
 namespace csgray::openscad {
 
-std::optional<double> lookup_radius(const Arguments& a, const Diagnostics& diag, const Statement& s,
+std::optional<double> lookup_radius(const Arguments& a, const ReadContext& diag, const Statement& s,
                                     std::string_view r_name, std::string_view d_name) {
     std::optional<double> d = a.number(d_name), r = a.number(r_name);
     if (d) {
@@ -25,7 +25,7 @@ std::optional<double> lookup_radius(const Arguments& a, const Diagnostics& diag,
 
 namespace {
 
-void warn_empty(const Statement& s, const Diagnostics& diag, const std::string& why) {
+void warn_empty(const Statement& s, const ReadContext& diag, const std::string& why) {
     diag.warn(diag.at(s), std::string(s.name) + " with " + why + " is empty, as in OpenSCAD");
 }
 
@@ -120,7 +120,7 @@ namespace {
 
 }  // namespace
 
-Status read_cube(const Statement& s, const Diagnostics& diag, Solid& out) {
+Status read_cube(const Statement& s, const ReadContext& diag, Solid& out) {
     Arguments a(s, {"size", "center"}, {}, diag);
     Vec3 size{1, 1, 1};
     if (const Value* v = a.get("size")) {
@@ -144,7 +144,7 @@ Status read_cube(const Statement& s, const Diagnostics& diag, Solid& out) {
     return Status::success();
 }
 
-Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted) {
+Status read_sphere(const Statement& s, const ReadContext& diag, Solid& out, bool faceted) {
     Arguments a(s, {"r"}, {"d"}, diag);
     double r = lookup_radius(a, diag, s, "r", "d").value_or(1);
     out = Solid{};
@@ -161,7 +161,7 @@ Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool
         const int fragments = openscad_fragments(r, res.fn, res.fs, res.fa);
         const int rings = (fragments + 1) / 2;
         // Checked before a single point exists: `sphere($fn=1e6)` alone would be 5e11 quads.
-        if (Status lim = check_mesh_triangles(2 * uint64_t(fragments) * uint64_t(rings), diag.at(s)); !lim.ok) return lim;
+        if (Status lim = check_mesh_triangles(diag.limits, 2 * uint64_t(fragments) * uint64_t(rings), diag.at(s)); !lim.ok) return lim;
         std::vector<Vec3> points;
         PolyhedronFaces faces;
         for (int i = 0; i < rings; ++i) {
@@ -181,7 +181,7 @@ Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool
     return Status::success();
 }
 
-Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted) {
+Status read_cylinder(const Statement& s, const ReadContext& diag, Solid& out, bool faceted) {
     Arguments a(s, {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"}, diag);
     double h = a.number("h").value_or(1);
     std::optional<double> r = lookup_radius(a, diag, s, "r", "d");
@@ -213,7 +213,7 @@ Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bo
         // radius is one apex point.
         Resolution res = read_resolution(a);
         const int fragments = openscad_fragments(rmax, res.fn, res.fs, res.fa);
-        if (Status lim = check_mesh_triangles(4 * uint64_t(fragments), diag.at(s)); !lim.ok) return lim;
+        if (Status lim = check_mesh_triangles(diag.limits, 4 * uint64_t(fragments), diag.at(s)); !lim.ok) return lim;
         const double z1 = a.flag("center") ? -h / 2 : 0, z2 = a.flag("center") ? h / 2 : h;
         const uint32_t n = uint32_t(fragments);
         std::vector<Vec3> points;
@@ -236,7 +236,7 @@ Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bo
     return Status::success();
 }
 
-Status read_polyhedron(const Statement& s, const Diagnostics& diag, Solid& out) {
+Status read_polyhedron(const Statement& s, const ReadContext& diag, Solid& out) {
     Arguments a(s, {"points", "faces", "convexity"}, {"triangles"}, diag);
     out = Solid{};
     const Value* pts = a.get("points");
@@ -290,7 +290,7 @@ Status read_polyhedron(const Statement& s, const Diagnostics& diag, Solid& out) 
     return Status::success();
 }
 
-Status read_multmatrix(const Statement& s, const Diagnostics& diag, Affine& out) {
+Status read_multmatrix(const Statement& s, const ReadContext& diag, Affine& out) {
     Arguments a(s, {"m"}, {}, diag);
     double m[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
     const Value* v = a.get("m");
@@ -327,7 +327,7 @@ Status read_multmatrix(const Statement& s, const Diagnostics& diag, Affine& out)
     return Status::success();
 }
 
-std::optional<Color> read_color(const Statement& s, const Diagnostics& diag) {
+std::optional<Color> read_color(const Statement& s, const ReadContext& diag) {
     Arguments a(s, {"c", "alpha"}, {}, diag);
     float rgba[4] = {-1, -1, -1, 1};  // OpenSCAD's "no colour"
     const Value* c = a.get("c");

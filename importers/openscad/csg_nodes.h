@@ -23,27 +23,27 @@ struct Solid {
 
 // OpenSCAD's lookup_radius: a numeric diameter `d_name` wins over the radius `r_name` (with a
 // warning when both are given); nullopt when neither is a number.
-std::optional<double> lookup_radius(const Arguments& a, const Diagnostics& diag, const Statement& s,
+std::optional<double> lookup_radius(const Arguments& a, const ReadContext& diag, const Statement& s,
                                     std::string_view r_name, std::string_view d_name);
 
-Status read_cube(const Statement& s, const Diagnostics& diag, Solid& out);
+Status read_cube(const Statement& s, const ReadContext& diag, Solid& out);
 // `faceted`: instead of the exact sphere / cone, the ConvexPolyhedron OpenSCAD 2021.01 would
 // tessellate from $fn, $fa and $fs (primitives.cc), vertices in the parent's frame.
-Status read_sphere(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted = false);
-Status read_cylinder(const Statement& s, const Diagnostics& diag, Solid& out, bool faceted = false);
+Status read_sphere(const Statement& s, const ReadContext& diag, Solid& out, bool faceted = false);
+Status read_cylinder(const Statement& s, const ReadContext& diag, Solid& out, bool faceted = false);
 
 // OpenSCAD 2021.01's Calc::get_fragments_from_r, with $fa and $fs first raised to 0.01 as its
 // PrimitiveNode does: 3 below GRID_FINE (2^-20) or for a non-finite $fn; max($fn, 3) truncated
 // when $fn > 0; else ceil(max(min(360 / $fa, 2 pi r / $fs), 5)).
 int openscad_fragments(double r, double fn, double fs, double fa);
-Status read_polyhedron(const Statement& s, const Diagnostics& diag, Solid& out);
+Status read_polyhedron(const Statement& s, const ReadContext& diag, Solid& out);
 
 // multmatrix(m): the 4x4 matrix as OpenSCAD builds it (identity where entries are missing,
 // divided by m[3][3]); its projective row is dropped, as OpenSCAD's renderer does.
-Status read_multmatrix(const Statement& s, const Diagnostics& diag, Affine& out);
+Status read_multmatrix(const Statement& s, const ReadContext& diag, Affine& out);
 
 // color(c, alpha). nullopt when OpenSCAD would consider the colour unset (any channel
 // negative, e.g. color(alpha = 0.5) alone), so that an inner color() may still apply.
-std::optional<Color> read_color(const Statement& s, const Diagnostics& diag);
+std::optional<Color> read_color(const Statement& s, const ReadContext& diag);
 
 }  // namespace csgray::openscad

@@ -23,7 +23,7 @@ std::string where(int line, int col) { return std::to_string(line) + ":" + std::
 class Parser {
 public:
     Parser(std::string_view text, const std::string& file, int max_depth, StatementSink& sink,
-           std::vector<Status>* warnings)
+           Diagnostics* warnings)
         : text_(text), lex_(text), file_(file), max_depth_(max_depth), sink_(sink), warnings_(warnings) {}
 
     Status run();
@@ -34,7 +34,7 @@ private:
     const std::string& file_;
     int max_depth_;
     StatementSink& sink_;
-    std::vector<Status>* warnings_;
+    Diagnostics* warnings_;
     Token buf_[2];
     int buffered_ = 0;
     std::vector<Open> stack_;
@@ -153,7 +153,7 @@ Status Parser::statement() {
         if (peek().kind != TokenKind::Semicolon) return unexpected(peek(), "';' after the assignment");
         take();
         if (warnings_)
-            warnings_->push_back(Status::error({file_, name.line, name.col, {}},
+            warnings_->push_back(Diagnostic::warning({file_, name.line, name.col, {}},
                                               "ignoring assignment to '" + std::string(name.text) +
                                                   "': variables are not evaluated"));
         return Status::success();
@@ -320,7 +320,7 @@ Status Parser::signed_number(Value& v) {
 }  // namespace
 
 Status parse_statements(std::string_view text, const std::string& file, int max_value_depth,
-                        StatementSink& sink, std::vector<Status>* warnings) {
+                        StatementSink& sink, Diagnostics* warnings) {
     Parser p(text, file, max_value_depth, sink, warnings);
     return p.run();
 }

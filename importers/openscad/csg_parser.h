@@ -57,6 +57,6 @@ public:
 // its token; opens and closes are balanced when it succeeds. Ignored constructs (assignments)
 // are reported in `warnings` when given.
 Status parse_statements(std::string_view text, const std::string& file, int max_value_depth,
-                        StatementSink& sink, std::vector<Status>* warnings);
+                        StatementSink& sink, Diagnostics* warnings);
 
 }  // namespace csgray::openscad

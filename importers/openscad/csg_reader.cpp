@@ -57,10 +57,10 @@ void drop_unreachable(Tree& t) {
 }  // namespace
 
 Status parse_csg(std::string_view text, const std::string& display_name, Tree& out,
-                 std::vector<Status>* warnings, const CsgReadOptions& options) {
-    if (Status lim = check_file_bytes(text.size(), {display_name, 0, 0, {}}); !lim.ok) return lim;
-    std::vector<Status> local;
-    Diagnostics diag{display_name, &local};
+                 Diagnostics* warnings, const CsgReadOptions& options) {
+    if (Status lim = check_file_bytes(options.limits, text.size(), {display_name, 0, 0, {}}); !lim.ok) return lim;
+    Diagnostics local;
+    ReadContext diag{display_name, &local, options.limits};
     Status s = build_tree(text, options.max_value_depth, diag, out, &options.evaluate_subtree,
                           options.fidelity == Fidelity::Faceted);
     if (s.ok) drop_unreachable(out);
@@ -69,13 +69,13 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
         warnings->insert(warnings->end(), std::make_move_iterator(local.begin()),
                          std::make_move_iterator(local.begin() + std::ptrdiff_t(keep)));
         if (local.size() > keep)
-            warnings->push_back(Status::error({display_name, 0, 0, {}},
+            warnings->push_back(Diagnostic::warning({display_name, 0, 0, {}},
                                               std::to_string(local.size() - keep) + " more warnings not shown"));
     }
     return s;
 }
 
-Status read_csg_file(const std::string& path, Tree& out, std::vector<Status>* warnings,
+Status read_csg_file(const std::string& path, Tree& out, Diagnostics* warnings,
                      const CsgReadOptions& options) {
     const SourceLocation where{path, 0, 0, {}};
     std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
@@ -86,7 +86,7 @@ Status read_csg_file(const std::string& path, Tree& out, std::vector<Status>* wa
         size_t got = std::fread(buf, 1, sizeof buf, f.get());
         if (got == 0) break;
         // Checked while reading, so a file growing under us cannot get past the limit either.
-        if (Status lim = check_file_bytes(data.size() + got, where); !lim.ok) return lim;
+        if (Status lim = check_file_bytes(options.limits, data.size() + got, where); !lim.ok) return lim;
         data.append(buf, got);
     }
     if (std::ferror(f.get())) return Status::error(where, std::string("cannot read: ") + std::strerror(errno));

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
 
@@ -27,8 +28,10 @@ enum class Fidelity { Smooth, Faceted };
 // "smooth" / "faceted"; false for anything else.
 bool parse_fidelity(std::string_view text, Fidelity& out);
 
-// The input's size is checked against core/limits (--max-file-bytes).
 struct CsgReadOptions {
+    // The input's size (--max-file-bytes), node count (--max-nodes), nesting (--max-depth) and
+    // faceted tessellations (--max-triangles) are checked against these.
+    Limits limits;
     int max_value_depth = 64;  // nesting of [ ] in one argument; values are parsed recursively
     // Unset: such subtrees are an error ("'hull' is not supported yet"), as for a plain .csg.
     SubtreeEvaluator evaluate_subtree;
@@ -37,14 +40,13 @@ struct CsgReadOptions {
 
 // Parses OpenSCAD .csg text. `display_name` is used in every error/warning location. On error
 // the returned Status is located at the offending token (`file:line:col: message`) and `out` is
-// unspecified. Warnings are Status values too (ok == false, so to_string() shows their
-// location); they are appended to `warnings` when it is given.
+// unspecified. Warnings are appended to `warnings` when it is given.
 Status parse_csg(std::string_view text, const std::string& display_name, Tree& out,
-                 std::vector<Status>* warnings = nullptr, const CsgReadOptions& options = {});
+                 Diagnostics* warnings = nullptr, const CsgReadOptions& options = {});
 
 // Reads the file and parses it with the path as display name; a missing, unreadable or too
 // large file gives a Status naming the path.
-Status read_csg_file(const std::string& path, Tree& out, std::vector<Status>* warnings = nullptr,
+Status read_csg_file(const std::string& path, Tree& out, Diagnostics* warnings = nullptr,
                      const CsgReadOptions& options = {});
 
 }  // namespace csgray::openscad

@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "core/child_process.h"
+#include "core/limits.h"
 #include "core/scratch_dir.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/stl_reader.h"
@@ -96,7 +97,7 @@ SourceLocation locate(const std::string& message, const std::string& scad_path) 
 
 // OpenSCAD's WARNING / ERROR / DEPRECATED lines, in order; the first ERROR is returned in
 // `first_error` (ok when there was none).
-void relay_messages(const std::string& std_err, const std::string& scad_path, std::vector<Status>* warnings,
+void relay_messages(const std::string& std_err, const std::string& scad_path, Diagnostics* warnings,
                     Status& first_error) {
     std::istringstream in(std_err);
     std::string line;
@@ -108,9 +109,9 @@ void relay_messages(const std::string& std_err, const std::string& scad_path, st
         // Re-reading its own export, openscad 2021.01 complains about the import() argument it
         // wrote itself; that says nothing about the user's program.
         if (line.find("variable timestamp not specified as parameter") != std::string::npos) continue;
-        Status s = Status::error(locate(line, scad_path), "openscad: " + line);
-        if (is_error && first_error.ok) first_error = s;
-        else if (warnings) warnings->push_back(std::move(s));
+        SourceLocation at = locate(line, scad_path);
+        if (is_error && first_error.ok) first_error = Status::error(std::move(at), "openscad: " + line);
+        else if (warnings) warnings->push_back(Diagnostic::warning(std::move(at), "openscad: " + line));
     }
 }
 
@@ -257,7 +258,7 @@ struct TwoD {
 // One unsupported subtree: written out as a .csg in the scratch folder, with the files it reads
 // named by absolute paths, and exported as STL.
 Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, const std::string& scad_path,
-                        int timeout_seconds, std::vector<Status>* warnings, int& counter, std::string_view source,
+                        const ScadOptions& options, Diagnostics* warnings, int& counter, std::string_view source,
                         const SourceLocation& where, TriangleMesh& mesh, TwoD& two_d) {
     std::vector<std::string> files;
     const std::string text = absolute_file_arguments(source, fs::absolute(scad_path).parent_path(), files);
@@ -282,7 +283,7 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
         }
         if (two_d.count++ == 0) two_d.first = at, two_d.first_name = name;
         if (warnings)
-            warnings->push_back(Status::error(at, name + which + " makes 2D geometry beside 3D objects; ignored, as "
+            warnings->push_back(Diagnostic::warning(at, name + which + " makes 2D geometry beside 3D objects; ignored, as "
                                                   "OpenSCAD 2021.01 does (\"Mixing 2D and 3D objects is not "
                                                   "supported\")"));
     };
@@ -291,6 +292,9 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
         auto it = cache().meshes.find(key);
         if (it != cache().meshes.end()) {
             ++cache().stats.reused;
+            // Cached under this call's limits or others': checked again against this call's.
+            if (Status lim = check_mesh_triangles(options.limits, it->second.mesh.triangles.size(), where); !lim.ok)
+                return lim;
             mesh = it->second.mesh;
             if (it->second.two_d) note_2d();
             return Status::success();
@@ -306,7 +310,7 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
     RunResult r;
     // Binary STL keeps float precision; openscad's ASCII STL prints only 6 significant digits.
     Status st = run_program({program, "--export-format", "binstl", "-o", sub_stl, sub_csg}, scratch,
-                            timeout_seconds, scad_path, r);
+                            options.timeout_seconds, scad_path, r);
     if (!st.ok) return Status::error(where, st.message);
     if (r.std_err.find("not a 3D object") != std::string::npos) {
         mesh = TriangleMesh{};
@@ -318,17 +322,19 @@ Status evaluate_subtree(const std::string& program, const ScratchDir& scratch, c
     }
     // Its messages have no .scad line (the text is the export), so they are located at the statement.
     Status err;
-    std::vector<Status> sub_warnings;
+    Diagnostics sub_warnings;
     relay_messages(r.std_err, "", &sub_warnings, err);
     if (!err.ok) return Status::error(where, "evaluating " + name + ": " + err.message);
     if (warnings)
-        for (const Status& w : sub_warnings) warnings->push_back(Status::error(where, w.message));
+        for (const Diagnostic& w : sub_warnings) warnings->push_back(Diagnostic::warning(where, w.message));
     mesh = TriangleMesh{};
     if (r.std_err.find("top level object is empty") == std::string::npos) {
         if (r.exit_code != 0 || !fs::exists(sub_stl))
             return Status::error(where, "openscad failed to evaluate " + name + " (exit status " +
                                             std::to_string(r.exit_code) + "): " + tail(r.std_err));
-        st = read_stl_file(sub_stl, mesh);
+        StlReadOptions stl;
+        stl.limits = options.limits;
+        st = read_stl_file(sub_stl, mesh, stl);
         if (!st.ok) return Status::error(where, "reading openscad's mesh of " + name + ": " + st.to_string());
     }
     std::lock_guard<std::mutex> lock(cache().mutex);
@@ -344,7 +350,7 @@ ScadCacheStats scad_cache_stats() {
     return cache().stats;
 }
 
-Status read_scad_file(const std::string& path, Tree& out, std::vector<Status>* warnings,
+Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
                       const ScadOptions& options) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return Status::error({path}, "cannot open: no such file");
@@ -383,10 +389,11 @@ Status read_scad_file(const std::string& path, Tree& out, std::vector<Status>* w
     const std::string data = read_text(csg);
     CsgReadOptions csg_options;
     csg_options.fidelity = options.fidelity;
+    csg_options.limits = options.limits;
     int counter = 0;
     TwoD two_d;
     csg_options.evaluate_subtree = [&](std::string_view source, const SourceLocation& where, TriangleMesh& mesh) {
-        return evaluate_subtree(program, scratch, path, options.timeout_seconds, warnings, counter, source, where,
+        return evaluate_subtree(program, scratch, path, options, warnings, counter, source, where,
                                 mesh, two_d);
     };
     st = parse_csg(data, path + " (exported .csg)", out, warnings, csg_options);

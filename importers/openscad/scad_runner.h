@@ -17,12 +17,12 @@ struct ScadOptions {
     std::vector<std::string> defines;  // "name=value", each passed as `-D name=value`
     int timeout_seconds = 120;         // per openscad run; the child is killed after it
     Fidelity fidelity = Fidelity::Smooth;  // of the exported .csg's spheres and cylinders
+    Limits limits;  // for the exported .csg (as CsgReadOptions::limits) and each subtree's STL
 };
 
 // Runs `openscad -o TMP.csg path` in a private temporary folder (removed afterwards) and reads
-// the result. OpenSCAD's own WARNING/ERROR lines become Status values located at the .scad file
-// and line they name (warnings are appended to `warnings` when given; the first ERROR is the
-// returned Status). A missing openscad gives a message saying how to install it.
+// the result. OpenSCAD's own WARNING/ERROR lines are located at the .scad file and line they name
+// (warnings are appended to `warnings` when given; the first ERROR is the returned Status). A missing openscad gives a message saying how to install it.
 //
 // A 2D object beside 3D ones is ignored with a warning, as OpenSCAD 2021.01 does (it renders
 // such a model and warns "Mixing 2D and 3D objects is not supported"); the warning names the
@@ -35,7 +35,7 @@ struct ScadOptions {
 // Provenance: the .csg export carries no .scad line numbers (modules and loops are already
 // expanded), so primitives cannot be traced back to a .scad line. Their `where` names the .scad
 // with the suffix " (exported .csg)" and keeps the line:column in the exported .csg text.
-Status read_scad_file(const std::string& path, Tree& out, std::vector<Status>* warnings = nullptr,
+Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings = nullptr,
                       const ScadOptions& options = {});
 
 // How many subtree evaluations ran openscad / were served from the in-process cache (tests).

@@ -48,12 +48,13 @@ bool looks_binary(std::string_view d) {
     return d.substr(0, 5) != "solid";
 }
 
-Status parse_binary(std::string_view d, const std::string& name, TriangleMesh& out) {
+Status parse_binary(std::string_view d, const std::string& name, const Limits& limits, TriangleMesh& out) {
     uint32_t n;
     std::memcpy(&n, d.data() + 80, 4);
     if (84 + uint64_t(n) * 50 > d.size())
         return Status::error({name}, "binary STL declares " + std::to_string(n) + " triangles but is only " +
                                          std::to_string(d.size()) + " bytes");
+    if (Status lim = check_mesh_triangles(limits, n, {name}); !lim.ok) return lim;
     Welder w{out, {}};
     for (uint32_t t = 0; t < n; ++t) {
         const char* p = d.data() + 84 + size_t(t) * 50 + 12;  // skip the normal
@@ -68,10 +69,11 @@ Status parse_binary(std::string_view d, const std::string& name, TriangleMesh& o
     return Status::success();
 }
 
-Status parse_ascii(std::string_view d, const std::string& name, TriangleMesh& out) {
+Status parse_ascii(std::string_view d, const std::string& name, const Limits& limits, TriangleMesh& out) {
     Welder w{out, {}};
     Vec3 corners[3];
     int count = 0;
+    uint64_t facets = 0;
     int line = 1;
     size_t pos = 0;
     while (pos < d.size()) {
@@ -91,6 +93,7 @@ Status parse_ascii(std::string_view d, const std::string& name, TriangleMesh& ou
                 corners[count++] = Vec3{x, y, z};
             } else if (l.substr(0, 8) == "endfacet") {
                 if (count != 3) return Status::error({name, line, 0, {}}, "a facet without three vertices");
+                if (++facets > limits.mesh_triangles) return check_mesh_triangles(limits, facets, {name, line, 0, {}});
                 w.triangle(corners[0], corners[1], corners[2]);
                 count = 0;
             }
@@ -102,21 +105,30 @@ Status parse_ascii(std::string_view d, const std::string& name, TriangleMesh& ou
 
 }  // namespace
 
-Status parse_stl(std::string_view data, const std::string& display_name, TriangleMesh& out) {
+Status parse_stl(std::string_view data, const std::string& display_name, TriangleMesh& out,
+                 const StlReadOptions& options) {
     out = TriangleMesh{};
-    Status st = looks_binary(data) ? parse_binary(data, display_name, out) : parse_ascii(data, display_name, out);
+    if (Status lim = check_file_bytes(options.limits, data.size(), {display_name}); !lim.ok) return lim;
+    Status st = looks_binary(data) ? parse_binary(data, display_name, options.limits, out)
+                                   : parse_ascii(data, display_name, options.limits, out);
     if (!st.ok) return st;
     orient_outward(out);
     return Status::success();
 }
 
-Status read_stl_file(const std::string& path, TriangleMesh& out) {
+Status read_stl_file(const std::string& path, TriangleMesh& out, const StlReadOptions& options) {
+    const SourceLocation where{path, 0, 0, {}};
     std::ifstream f(path, std::ios::binary);
-    if (!f) return Status::error({path}, std::string("cannot open: ") + std::strerror(errno));
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    if (f.bad()) return Status::error({path}, "cannot read");
-    return parse_stl(ss.str(), path, out);
+    if (!f) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
+    std::string data;
+    char buf[1 << 16];
+    while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+        // Checked while reading, so a file growing under us cannot get past the limit either.
+        if (Status lim = check_file_bytes(options.limits, data.size() + size_t(f.gcount()), where); !lim.ok) return lim;
+        data.append(buf, size_t(f.gcount()));
+    }
+    if (f.bad()) return Status::error(where, "cannot read");
+    return parse_stl(data, path, out, options);
 }
 
 }  // namespace csgray::openscad

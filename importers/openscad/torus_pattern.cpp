@@ -7,7 +7,7 @@
 namespace csgray::openscad {
 namespace {
 
-bool is_full_turn(const Statement& extrude, const Diagnostics& diag) {
+bool is_full_turn(const Statement& extrude, const ReadContext& diag) {
     // OpenSCAD 2021.01's rotate_extrude parameters; `file` means a DXF profile, not a circle.
     Arguments args(extrude, {}, {"file", "layer", "origin", "scale", "convexity", "angle"}, diag);
     if (args.get("file")) return false;
@@ -17,7 +17,7 @@ bool is_full_turn(const Statement& extrude, const Diagnostics& diag) {
     return angle->kind == Value::Kind::Number && std::fabs(angle->number) >= 360;
 }
 
-std::optional<double> circle_radius(const Statement& circle, const Diagnostics& diag) {
+std::optional<double> circle_radius(const Statement& circle, const ReadContext& diag) {
     Arguments args(circle, {"r"}, {"d"}, diag);
     std::optional<double> r = lookup_radius(args, diag, circle, "r", "d");
     if (!r || !std::isfinite(*r) || *r <= 0) return std::nullopt;
@@ -26,7 +26,7 @@ std::optional<double> circle_radius(const Statement& circle, const Diagnostics& 
 
 // A pure translation in the profile plane (x radial, y becoming z): anything else would make
 // an elliptic or tilted tube.
-std::optional<Vec3> profile_offset(const Statement& multmatrix, const Diagnostics& diag) {
+std::optional<Vec3> profile_offset(const Statement& multmatrix, const ReadContext& diag) {
     Affine m;
     if (!read_multmatrix(multmatrix, diag, m).ok) return std::nullopt;
     for (int r = 0; r < 3; ++r)
@@ -41,7 +41,7 @@ std::optional<Vec3> profile_offset(const Statement& multmatrix, const Diagnostic
 std::optional<TorusShape> match_torus(const Statement& extrude, const std::vector<NestedStatement>& body,
                                       const std::string& file) {
     // Silent: a candidate that does not match goes to openscad, which reports on it.
-    const Diagnostics diag{file, nullptr};
+    const ReadContext diag{file, nullptr};
     if (!is_full_turn(extrude, diag)) return std::nullopt;
     // A circle directly below (centred on the axis: no hole) is never a torus, so the only
     // shape is multmatrix (a translation in the profile plane) over one circle.

@@ -17,10 +17,10 @@ namespace {
 
 Tree read_back(const std::string& text) {
     Tree t;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     Status st = openscad::parse_csg(text, "written.csg", t, &warnings);
     EXPECT_TRUE(st.ok) << st.to_string();
-    for (const Status& w : warnings) ADD_FAILURE() << "warning: " << w.to_string();
+    for (const Diagnostic& w : warnings) ADD_FAILURE() << "warning: " << w.to_string();
     return t;
 }
 

@@ -77,7 +77,7 @@ TEST_P(FreecadToScad, OpenscadsCsgRendersLikeTheFixture) {
                   0)
             << out;
     Tree roundtrip;
-    ASSERT_TRUE(cli::load_tree(back, roundtrip, nullptr).ok);
+    ASSERT_TRUE(cli::load_tree(back, roundtrip, nullptr, Limits{}).ok);
     // The faceted tori: mesh leaves made by openscad from a rotate_extrude line of back.scad.
     std::vector<std::string> lines{""};
     {

@@ -39,7 +39,7 @@ std::vector<std::string> fixture_names() {
 // The import of `path` matches FreeCAD's reference entry.
 void expect_matches_freecad(const std::string& path, const nlohmann::json& ref) {
     Tree tree;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     Status st = freecad::read_fcstd_file(path, tree, &warnings);
     ASSERT_TRUE(st.ok) << st.to_string();
     FlatScene scene = flatten(tree);
@@ -148,7 +148,7 @@ TEST(FreecadImport, PartDesignBodiesAndOtherShapesBecomeMeshes) {
 
 // Imports fixture `name` into `tree`: it must warn once, about `object`, with `text` in the message.
 void import_warning_once(const std::string& name, const std::string& object, const std::string& text, Tree& tree) {
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     ASSERT_TRUE(freecad::read_fcstd_file(fixture(name), tree, &warnings).ok);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0].where.object, object);
@@ -169,7 +169,7 @@ TEST(FreecadImport, UnmappedParametersFallBackToTheStoredShapeWithAWarning) {
 TEST(FreecadImport, CleanFixturesImportWithoutWarnings) {
     for (const char* name : {"primitives", "booleans", "containers", "breps", "breps_binary", "visibility"}) {
         Tree tree;
-        std::vector<Status> warnings;
+        Diagnostics warnings;
         ASSERT_TRUE(freecad::read_fcstd_file(fixture(name), tree, &warnings).ok);
         EXPECT_TRUE(warnings.empty()) << name << ": " << warnings[0].to_string();
     }

@@ -20,11 +20,11 @@ using namespace csgray::openscad;
 
 namespace {
 
-Status parse(const std::string& text, Tree& t, std::vector<Status>* w = nullptr, const CsgReadOptions& o = {}) {
+Status parse(const std::string& text, Tree& t, Diagnostics* w = nullptr, const CsgReadOptions& o = {}) {
     return parse_csg(text, "in.csg", t, w, o);
 }
 
-Tree parse_ok(const std::string& text, std::vector<Status>* w = nullptr) {
+Tree parse_ok(const std::string& text, Diagnostics* w = nullptr) {
     Tree t;
     Status s = parse(text, t, w);
     EXPECT_TRUE(s.ok) << s.to_string();
@@ -38,8 +38,8 @@ std::string error_of(const std::string& text, const CsgReadOptions& o = {}) {
     return s.to_string();
 }
 
-bool has_warning(const std::vector<Status>& w, const std::string& part) {
-    for (const Status& s : w)
+bool has_warning(const Diagnostics& w, const std::string& part) {
+    for (const Diagnostic& s : w)
         if (s.to_string().find(part) != std::string::npos) return true;
     return false;
 }
@@ -185,7 +185,7 @@ TEST(CsgReader, CubeScalarPositionalAndDefaults) {
     // center must be the boolean true: OpenSCAD ignores center = 1.
     Tree d = parse_ok("cube(size = 2, center = 1);");
     expect_affine(only_primitive(d).transform, Affine::scaling({2, 2, 2}));
-    std::vector<Status> w;
+    Diagnostics w;
     Tree e = parse_ok("cube(size = [1, 2]);", &w);
     expect_affine(only_primitive(e).transform, Affine{});
     EXPECT_TRUE(has_warning(w, "in.csg:1:13: cube size is neither"));
@@ -199,7 +199,7 @@ TEST(CsgReader, SphereRadiusDiameterAndTessellationArguments) {
     expect_affine(only_primitive(b).transform, Affine::scaling({2.5, 2.5, 2.5}));
     Tree c = parse_ok("sphere(3);");
     expect_affine(only_primitive(c).transform, Affine::scaling({3, 3, 3}));
-    std::vector<Status> w;
+    Diagnostics w;
     Tree d = parse_ok("sphere(r = 1, d = 4);", &w);  // OpenSCAD: the diameter wins, with a warning
     expect_affine(only_primitive(d).transform, Affine::scaling({2, 2, 2}));
     EXPECT_TRUE(has_warning(w, "in.csg:1:1: ignoring radius 'r'"));
@@ -227,7 +227,7 @@ TEST(CsgReader, CylinderIsAConeFrustum) {
     EXPECT_EQ(d.primitives[0].cone_r0, 1.0);
     EXPECT_EQ(d.primitives[0].cone_r1, 1.0);
 
-    std::vector<Status> w;  // verified: r = 3, r1 = 1 gives r1 = 1, r2 = 3 and a warning
+    Diagnostics w;  // verified: r = 3, r1 = 1 gives r1 = 1, r2 = 3 and a warning
     Tree e = parse_ok("cylinder(h = 2, r = 3, r1 = 1);", &w);
     EXPECT_NEAR(e.primitives.at(0).cone_r0, 1.0 / 3, 1e-15);
     EXPECT_EQ(e.primitives[0].cone_r1, 1.0);
@@ -245,7 +245,7 @@ TEST(CsgReader, DegenerateSizesAreEmptyAsInOpenScad) {
                              "cylinder(h = 0, r1 = 1, r2 = 1);", "cylinder(h = -1, r1 = 1, r2 = 1);",
                              "cylinder(h = 1, r1 = 0, r2 = 0);", "cylinder(h = 1, r1 = -1, r2 = 1);",
                              "cylinder(h = inf, r = 1);"}) {
-        std::vector<Status> w;
+        Diagnostics w;
         Tree t = parse_ok(text, &w);
         EXPECT_TRUE(t.empty()) << text;
         EXPECT_TRUE(has_warning(w, "in.csg:1:1:")) << text;
@@ -282,7 +282,7 @@ TEST(CsgReader, MultmatrixAsOpenScadBuildsIt) {
     // row is dropped by OpenSCAD's renderer; missing rows stay the identity's.
     Tree a = parse_ok("multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 2]]) cube();");
     expect_affine(only_primitive(a).transform, Affine::scaling({0.5, 0.5, 0.5}));
-    std::vector<Status> w;
+    Diagnostics w;
     Tree b = parse_ok("multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 1, 1, 2]]) cube();", &w);
     expect_affine(only_primitive(b).transform, Affine::scaling({0.5, 0.5, 0.5}));
     EXPECT_TRUE(has_warning(w, "in.csg:1:1: ignoring the projective part"));
@@ -303,7 +303,7 @@ TEST(CsgReader, MultmatrixNonFiniteIsALocatedError) {
 
 TEST(CsgReader, SingularMultmatrixEmptiesItsSubtreeWithAWarning) {
     const char* singular = "multmatrix([[0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) { cube(); }";
-    std::vector<Status> w;
+    Diagnostics w;
     Tree t = parse_ok(singular, &w);
     EXPECT_TRUE(t.empty());
     EXPECT_TRUE(has_warning(w, "in.csg:1:1: multmatrix is singular"));
@@ -348,11 +348,11 @@ TEST(CsgReader, ColorOfTheEnclosingColorNode) {
     EXPECT_NEAR(only_primitive(gray).color.r, 128 / 255.f, 1e-6);
     Tree clear = parse_ok("color(\"transparent\") cube();");
     EXPECT_FLOAT_EQ(only_primitive(clear).color.a, 0);
-    std::vector<Status> w;
+    Diagnostics w;
     Tree unknown = parse_ok("color(\"notacolour\") cube();", &w);
     EXPECT_FALSE(only_primitive(unknown).has_color);
     EXPECT_TRUE(has_warning(w, "in.csg:1:7: ignoring unknown colour \"notacolour\""));
-    std::vector<Status> w2;
+    Diagnostics w2;
     Tree bright = parse_ok("color([2, 0.5, 0]) cube();", &w2);
     EXPECT_FLOAT_EQ(only_primitive(bright).color.r, 1);
     EXPECT_FLOAT_EQ(bright.primitives[0].color.g, 0.5);
@@ -448,7 +448,7 @@ TEST(CsgReader, ModifiersFollowOpenScad) {
     EXPECT_EQ(shape_of("!union() { %cube(1); } cube(2);"), "empty");
     EXPECT_EQ(shape_of("*!cube(2); cube(1);"), "B1");
     EXPECT_EQ(shape_of("!union() { !cube(1); cube(2); }"), "U(B0,B1)");
-    std::vector<Status> w;
+    Diagnostics w;
     Tree t = parse_ok("!cube(1);\n!cube(2);", &w);
     EXPECT_EQ(shape(t, t.root), "B0");
     EXPECT_TRUE(has_warning(w, "in.csg:2:2: more than one root modifier (!); using the one at 1:2"));
@@ -471,7 +471,7 @@ TEST(CsgReader, InputIndexCountsEveryPrimitiveStatement) {
         "}\n"
         "cube() { sphere(); }\n"                            // 7, and 8 ignored
         "cylinder();\n";                                    // 9
-    std::vector<Status> w;
+    Diagnostics w;
     Tree t = parse_ok(text, &w);
     expect_valid(t);
     ASSERT_EQ(t.primitives.size(), 4u);
@@ -494,11 +494,11 @@ TEST(CsgReader, SyntaxVariantsOfHandWrittenFiles) {
     EXPECT_EQ(shape(t, t.root), "U(S0,B1)");
     expect_affine(t.primitives[0].transform, Affine::translation({1, 0, 0}));
     EXPECT_EQ(t.primitives[1].where.to_string(), "in.csg:5:5");
-    std::vector<Status> w;
+    Diagnostics w;
     Tree a = parse_ok("$fn = 32;\ncube();", &w);
     EXPECT_EQ(a.primitives.size(), 1u);
     EXPECT_TRUE(has_warning(w, "in.csg:1:1: ignoring assignment to '$fn'"));
-    std::vector<Status> w2;
+    Diagnostics w2;
     parse_ok("cube(size = 1, colour = 2);", &w2);
     EXPECT_TRUE(has_warning(w2, "in.csg:1:16: ignoring unknown parameter 'colour' of 'cube'"));
 }
@@ -527,7 +527,7 @@ TEST(CsgReader, RealOpenScadExportParses) {
         "[0, 2, 3], [1, 3, 2]], convexity = 1);\n"
         "}\n"
         "cube(size = [1e-05, 1e-05, 1e-05], center = false);\n";
-    std::vector<Status> w;
+    Diagnostics w;
     Tree t = parse_ok(text, &w);
     expect_valid(t);
     EXPECT_EQ(shape(t, t.root), "U(B0,C1,D(B2,S4),P5,B6)");
@@ -600,7 +600,7 @@ TEST(CsgReader, ConcavePolyhedronIsAnOutwardMeshInEitherWinding) {
         SCOPED_TRACE(reverse ? "clockwise faces" : "counter-clockwise faces");
         std::string text = std::string("polyhedron(points = ") + kLPoints +
                            ", faces = " + (reverse ? reversed_faces(kLFaces) : faces_text(kLFaces)) + ");";
-        std::vector<Status> w;
+        Diagnostics w;
         Tree t = parse_ok(text, &w);
         const Primitive& p = only_primitive(t);
         ASSERT_EQ(p.kind, PrimitiveKind::Mesh);
@@ -625,22 +625,22 @@ TEST(CsgReader, PolyhedronUnderATransformAndLegacyTriangles) {
 }
 
 TEST(CsgReader, OpenOrFlatPolyhedraWarn) {
-    std::vector<Status> w;
+    Diagnostics w;
     Tree open = parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);", &w);
     EXPECT_EQ(only_primitive(open).kind, PrimitiveKind::Mesh);
     EXPECT_TRUE(has_warning(w, "in.csg:1:1: polyhedron is not closed (3 edge(s) used once"));
 
-    std::vector<Status> w2;
+    Diagnostics w2;
     Tree flat = parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, 2], [2, 1, 0]]);", &w2);
     EXPECT_TRUE(flat.empty());
     EXPECT_TRUE(has_warning(w2, "encloses no volume"));
 
-    std::vector<Status> w3;
+    Diagnostics w3;
     Tree none = parse_ok("polyhedron(points = [], faces = []);", &w3);
     EXPECT_TRUE(none.empty());
     EXPECT_TRUE(has_warning(w3, "no faces"));
 
-    std::vector<Status> w4;  // one face flipped against the rest
+    Diagnostics w4;  // one face flipped against the rest
     Tree bad = parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 2, 3]]);", &w4);
     EXPECT_EQ(only_primitive(bad).kind, PrimitiveKind::Mesh);
     EXPECT_TRUE(has_warning(w4, "not consistently oriented"));
@@ -715,7 +715,7 @@ TEST(CsgReader, ValueDepthIsLimited) {
         return "cube(size = " + std::string(size_t(depth), '[') + "1" + std::string(size_t(depth), ']') + ");";
     };
     Tree t;
-    std::vector<Status> w;
+    Diagnostics w;
     EXPECT_TRUE(parse(nested(64), t, &w).ok);  // accepted (and ignored as a size)
     EXPECT_EQ(error_of(nested(65)), "in.csg:1:77: values nested deeper than 64 levels");
     CsgReadOptions shallow;
@@ -727,7 +727,7 @@ TEST(CsgReader, ValueDepthIsLimited) {
 }
 
 TEST(CsgReader, HugeNumbersBehaveLikeStrtod) {
-    std::vector<Status> w;
+    Diagnostics w;
     Tree t = parse_ok("cube(size = [1e999, 1, 1]); cube(size = [1e-999, 1, 1]); cube(size = 0.000000000000000000001e-400);", &w);
     EXPECT_TRUE(t.empty());  // inf and 0 sizes: empty, as OpenSCAD would make them
     Tree big = parse_ok("sphere(r = 100000000000000000000000000000000000000000000000000000000000000000000);");
@@ -779,7 +779,7 @@ TEST(CsgReader, TruncatedInputNeverCrashes) {
     size_t ok = 0, failed = 0;
     for (size_t n = 0; n <= text.size(); ++n) {
         Tree t;
-        std::vector<Status> w;
+        Diagnostics w;
         Status s = parse(text.substr(0, n), t, &w);
         if (s.ok) {
             ++ok;
@@ -811,7 +811,7 @@ TEST(CsgReader, RandomInputNeverCrashes) {
             else text += pieces[rng() % pieces.size()];
         }
         Tree t;
-        std::vector<Status> w;
+        Diagnostics w;
         Status s = parse(text, t, &w);
         if (s.ok) expect_valid(t);
         else EXPECT_EQ(s.to_string().rfind("in.csg:", 0), 0u) << s.to_string();
@@ -835,12 +835,12 @@ TEST(CsgReader, FileErrorsNameThePath) {
     }
     ASSERT_TRUE(read_csg_file(path, t).ok);
     EXPECT_EQ(t.primitives.at(0).where.to_string(), path + ":1:1");
-    Limits tiny;
-    tiny.file_bytes = 10;
-    ScopedLimits scoped(tiny);
-    // One limit, core/limits', for the file read and for text handed in directly.
-    EXPECT_EQ(read_csg_file(path, t).to_string(), path + ": 15 bytes of input exceed the limit of 10 (raise it with --max-file-bytes)");
-    EXPECT_EQ(parse_csg("sphere(r = 2);", "x.csg", t).to_string(),
+    CsgReadOptions tiny;
+    tiny.limits.file_bytes = 10;
+    // One limit, the options' Limits, for the file read and for text handed in directly.
+    EXPECT_EQ(read_csg_file(path, t, nullptr, tiny).to_string(),
+              path + ": 15 bytes of input exceed the limit of 10 (raise it with --max-file-bytes)");
+    EXPECT_EQ(parse_csg("sphere(r = 2);", "x.csg", t, nullptr, tiny).to_string(),
               "x.csg: 14 bytes of input exceed the limit of 10 (raise it with --max-file-bytes)");
     EXPECT_EQ(read_csg_file(dir.string(), t).to_string().rfind(dir.string() + ": cannot read", 0), 0u);
     std::filesystem::remove_all(dir);

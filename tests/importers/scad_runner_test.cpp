@@ -171,12 +171,12 @@ TEST(ScadRunner, ModulesAndLoopsMatchTheHandWrittenCsg) {
     csg += "difference() { multmatrix([[1,0,0,0],[0,1,0,3],[0,0,1,0],[0,0,0,1]]) cube(size = [2, 2, 2]);"
            " sphere($fn = 24, $fa = 12, $fs = 2, r = 1.5); }\n";
     Tree from_scad, by_hand;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     ScadOptions o;
     o.defines = {"size=2"};
     Status st = read_scad_file(dir.file("m.scad"), from_scad, &warnings, o);
     ASSERT_TRUE(st.ok) << st.to_string();
-    for (const Status& w : warnings) ADD_FAILURE() << "unexpected warning: " << w.to_string();
+    for (const Diagnostic& w : warnings) ADD_FAILURE() << "unexpected warning: " << w.to_string();
     ASSERT_TRUE(parse_csg(csg, "hand.csg", by_hand).ok);
     EXPECT_EQ(from_scad.primitives.size(), by_hand.primitives.size());
     EXPECT_EQ(from_scad.primitives.size(), 6u);
@@ -202,7 +202,7 @@ TEST(ScadRunner, WarningsAreRelayedWithTheirLine) {
     test::TempDir dir;
     write(dir.file("w.scad"), "cube(1);\ncube(undefined_size);\n");
     Tree t;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     ASSERT_TRUE(read_scad_file(dir.file("w.scad"), t, &warnings).ok);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0].where.file, dir.file("w.scad"));
@@ -220,7 +220,7 @@ TEST(ScadRunner, HullAndExtrudeBecomeMeshLeavesLikeOpenscadsOwnMesh) {
         " square([2, 1]);\n";
     write(dir.file("h.scad"), model);
     Tree t;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     Status st = read_scad_file(dir.file("h.scad"), t, &warnings);
     ASSERT_TRUE(st.ok) << st.to_string();
     ASSERT_EQ(t.primitives.size(), 2u);
@@ -276,12 +276,12 @@ TEST(ScadRunner, TwoDimensionalBesideThreeDIsIgnoredWithAWarning) {
     // OpenSCAD 2021.01 renders this cube and warns "Mixing 2D and 3D objects is not supported".
     write(dir.file("m.scad"), "cube(1);\ntranslate([3, 0, 0])\n  square(2); // beside\n");
     Tree t;
-    std::vector<Status> warnings;
+    Diagnostics warnings;
     Status st = read_scad_file(dir.file("m.scad"), t, &warnings);
     ASSERT_TRUE(st.ok) << st.to_string();
     EXPECT_EQ(flatten(t).primitives.size(), 1u);
     auto it = std::find_if(warnings.begin(), warnings.end(),
-                           [](const Status& w) { return w.message.find("2D") != std::string::npos; });
+                           [](const Diagnostic& w) { return w.message.find("2D") != std::string::npos; });
     ASSERT_NE(it, warnings.end());
     EXPECT_EQ(it->where.file, dir.file("m.scad")) << it->to_string();
     EXPECT_EQ(it->where.line, 3) << it->to_string();

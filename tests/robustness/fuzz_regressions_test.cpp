@@ -52,7 +52,7 @@ TEST(FuzzRegressions, CsgInputsGiveAStatus) {
             openscad::CsgReadOptions options;
             options.fidelity = fidelity;
             Tree tree;
-            std::vector<Status> warnings;
+            Diagnostics warnings;
             Status st = openscad::parse_csg(text, name, tree, &warnings, options);
             expect_a_status(st, tree, name);
         }
@@ -88,7 +88,7 @@ TEST(FuzzRegressions, FcstdInputsGiveAStatus) {
         const std::string path = dir.file(flat + ".FCStd");
         ASSERT_TRUE(fuzz::write_fcstd_input(bytes, path));
         Tree tree;
-        std::vector<Status> warnings;
+        Diagnostics warnings;
         freecad::FcstdReadOptions options;
         options.mesh.timeout_seconds = 2;  // occt-slow-shape.bin keeps OCCT busy past any patience
         Status st = freecad::read_fcstd_file(path, tree, &warnings, options);
