@@ -48,7 +48,8 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
     if (Status st = pipeline::load_tree(a.input, load, tree, read_diagnostics); !st.ok) return fail(st);
     print_diagnostics(read_diagnostics);
     save.source_name = a.input;
-    std::vector<Status> warnings;
+    save.limits = load.limits;
+    Diagnostics warnings;
     std::string verified;
     Status st;
     if (a.verify) {
@@ -60,7 +61,7 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
     } else {
         st = pipeline::save_model(a.output, tree, save, &warnings);
     }
-    for (const Status& warning : warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.to_string().c_str());
+    print_diagnostics(warnings);
     if (!st.ok) return fail(st);
     if (!verified.empty()) std::printf("%s: verified: %s\n", a.output.c_str(), verified.c_str());
     return kExitOk;

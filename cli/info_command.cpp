@@ -43,6 +43,7 @@ int run_info(const InfoArgs& a, const CliContext& context) {
         optimize_options.type2_rotations = !a.type1_only;
         FlatScene optimized = optimizer::optimize(model.tree, &report, {}, optimize_options);
         print_row("optimized", optimized, report.seconds);
+        if (report.fell_back) std::printf("optimizer fell back to the unoptimized tree: %s\n", report.why.c_str());
         std::printf("rotations: %llu (type 2: %llu)\n", (unsigned long long)report.rotations,
                     (unsigned long long)report.rotations_type2);
     }

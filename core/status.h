@@ -16,7 +16,9 @@ struct SourceLocation {
     std::string to_string() const;
 };
 
-struct Status {
+// [[nodiscard]]: a Status dropped on the floor is an error nobody hears of. Where ignoring one is
+// deliberate, say why and cast it to void.
+struct [[nodiscard]] Status {
     bool ok = true;
     SourceLocation where;
     std::string message;
@@ -29,8 +31,8 @@ struct Status {
     std::string to_string() const;
 };
 
-// A warning or note: something the user should know that did not stop the work (an approximated
-// shape, a skipped object). Kept apart from Status so a warning is never mistaken for a failure.
+// Something worth telling the user that does not stop the work (a warning), or an aside to
+// one (a note). Kept apart from Status, which is only ever success or an error.
 struct Diagnostic {
     enum class Severity { Warning, Note };
     Severity severity = Severity::Warning;
@@ -40,10 +42,11 @@ struct Diagnostic {
     static Diagnostic warning(SourceLocation where, std::string message) {
         return Diagnostic{Severity::Warning, std::move(where), std::move(message)};
     }
-    // "file:line:col: message", as Status::to_string.
+    // "file:line:col: message", without the severity: printers add "csgray: warning: ".
     std::string to_string() const;
 };
 
+// Where readers and writers append their diagnostics; a null `Diagnostics*` drops them.
 using Diagnostics = std::vector<Diagnostic>;
 
 }  // namespace csgray

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
 #include "ground_truth/tessellate.h"
@@ -21,6 +22,7 @@ struct EvaluateOptions {
     bool use_cache = true;
     std::string cache_dir;  // empty: default_cache_dir()
     bool progress = false;  // a line on stderr about every second while booleans run
+    Limits limits;          // --max-triangles for the faceted leaves
 };
 
 struct EvaluatedMesh {
@@ -29,7 +31,7 @@ struct EvaluatedMesh {
     std::vector<int32_t> face_leaf;  // per triangle: Primitive::input_index of the leaf it lies on
     double volume = 0;               // computed in the exact kernel, rounded once
     double chord_error = 0;          // the tessellation tolerance actually used (world units)
-    std::vector<Status> warnings;    // e.g. faces that touch after rounding; not cached
+    Diagnostics warnings;            // e.g. faces that touch after rounding; not cached
     bool from_cache = false;
     std::string cache_file;  // where the result was read or written; empty without a cache
 };

@@ -83,7 +83,7 @@ Status facet_tree(const Tree& in, const TessellationOptions& options, Tree& out)
             if (!(r > 0) || !std::isfinite(r)) return Status::error(p.where, "faceting gave no solid");
             const int n = fragments(r, options);
             // As the importer refuses `sphere($fn=1e6)` before a single point exists.
-            if (Status lim = check_mesh_triangles(2 * uint64_t(n) * uint64_t(geometry::openscad_sphere_rings(n)), p.where);
+            if (Status lim = check_mesh_triangles(options.limits, 2 * uint64_t(n) * uint64_t(geometry::openscad_sphere_rings(n)), p.where);
                 !lim.ok)
                 return Status::error(p.where, "faceting: " + lim.message);
             if (Status st = adopt(geometry::openscad_sphere(r, n), p.transform * Affine::scaling({1 / r, 1 / r, 1 / r}), p, out,
@@ -96,7 +96,7 @@ Status facet_tree(const Tree& in, const TessellationOptions& options, Tree& out)
             if (!(r1 >= 0 && r2 >= 0 && (r1 > 0 || r2 > 0)) || !std::isfinite(r1) || !std::isfinite(r2))
                 return Status::error(p.where, "faceting gave no solid");
             const int n = fragments(std::max(r1, r2), options);
-            if (Status lim = check_mesh_triangles(4 * uint64_t(n), p.where); !lim.ok)
+            if (Status lim = check_mesh_triangles(options.limits, 4 * uint64_t(n), p.where); !lim.ok)
                 return Status::error(p.where, "faceting: " + lim.message);
             if (Status st = adopt(geometry::openscad_cylinder(r1, r2, 0, 1, n), p.transform * Affine::scaling({1 / r, 1 / r, 1}), p,
                                   out, node);

@@ -2,6 +2,7 @@
 // evaluation: flat leaves exactly, curved leaves either as OpenSCAD 2021.01 facets them or to a
 // stated chord error.
 #pragma once
+#include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
 
@@ -16,6 +17,7 @@ struct TessellationOptions {
     Tessellation mode = Tessellation::Smooth;
     double chord_error = 1e-3;      // Smooth: world-space distance bound, > 0
     double fn = 0, fa = 12, fs = 2;  // Faceted: OpenSCAD's special variables (its defaults)
+    Limits limits;                   // --max-triangles, checked before a facet is made
 };
 
 // Faceted mode for a tree read without it (.json, .csgb, generated): every Sphere and Cone leaf

@@ -33,6 +33,7 @@ Status create_mesh(const Model& model, const BackendOptions& o, std::unique_ptr<
     // CGAL's exact evaluation, the ground truth: slow the first time, then read from the cache.
     ground_truth::EvaluateOptions eo;
     eo.progress = o.progress;
+    eo.limits = model.limits;
     ground_truth::EvaluatedMesh mesh;
     if (Status st = ground_truth::evaluate(model.tree, eo, mesh); !st.ok) return st;
     out = std::make_unique<MeshRenderer>(model.scene, std::move(mesh.mesh), std::move(mesh.face_leaf), o.renderer);

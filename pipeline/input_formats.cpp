@@ -18,17 +18,11 @@ std::string lower(std::string s) {
     return s;
 }
 
-void keep_warnings(const std::vector<Status>& warnings, Diagnostics& out) {
-    for (const Status& w : warnings) out.push_back(Diagnostic::warning(w.where, w.message));
-}
-
 Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
     openscad::CsgReadOptions csg;
+    csg.limits = o.limits;
     csg.fidelity = o.fidelity;
-    std::vector<Status> warnings;
-    Status st = openscad::read_csg_file(path, out, &warnings, csg);
-    keep_warnings(warnings, diagnostics);
-    return st;
+    return openscad::read_csg_file(path, out, &diagnostics, csg);
 }
 
 Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
@@ -37,30 +31,26 @@ Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagn
     scad.defines = o.openscad.defines;
     scad.timeout_seconds = o.openscad.timeout_seconds;
     scad.fidelity = o.fidelity;
-    std::vector<Status> warnings;
-    Status st = openscad::read_scad_file(path, out, &warnings, scad);
-    keep_warnings(warnings, diagnostics);
-    return st;
+    scad.limits = o.limits;
+    return openscad::read_scad_file(path, out, &diagnostics, scad);
 }
 
-Status read_csgb(const std::string& path, const LoadOptions&, Tree& out, Diagnostics&) {
-    return native::read_csgb_file(path, out);
+Status read_csgb(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics&) {
+    native::CsgbReadOptions csgb;
+    csgb.limits = o.limits;
+    return native::read_csgb_file(path, out, csgb);
 }
 
-Status read_json(const std::string& path, const LoadOptions&, Tree& out, Diagnostics&) {
-    return native::read_json_file(path, out);
+Status read_json(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics&) {
+    native::JsonReadOptions json;
+    json.limits = o.limits;
+    return native::read_json_file(path, out, json);
 }
 
 Status read_fcstd(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
     freecad::FcstdReadOptions fc;
-    fc.archive.max_entry_bytes = o.limits.zip_entry_bytes;
-    fc.archive.max_total_bytes = o.limits.zip_total_bytes;
-    fc.document.max_objects = o.limits.nodes;
-    fc.max_primitives = o.limits.nodes;
-    std::vector<Status> warnings;
-    Status st = freecad::read_fcstd_file(path, out, &warnings, fc);
-    keep_warnings(warnings, diagnostics);
-    return st;
+    fc.limits = o.limits;
+    return freecad::read_fcstd_file(path, out, &diagnostics, fc);
 }
 
 }  // namespace

@@ -36,7 +36,6 @@ Status load_tree(const std::string& path, const LoadOptions& options, Tree& tree
         std::string ext = std::filesystem::path(path).extension().string();
         return Status::error({path}, "unsupported input format '" + ext + "' (supported: " + input_extensions_text() + ")");
     }
-    ScopedLimits in_force(options.limits);
     return format->read(path, options, tree, diagnostics);
 }
 
@@ -44,6 +43,7 @@ Status model_from_tree(Tree tree, const std::string& name, const LoadOptions& op
     out = Model{};
     out.path = name;
     out.format = "memory";
+    out.limits = options.limits;
     out.tree = std::move(tree);
     build_scene(options, out);
     return Status::success();
@@ -52,6 +52,7 @@ Status model_from_tree(Tree tree, const std::string& name, const LoadOptions& op
 Status load(const std::string& path, const LoadOptions& options, Model& out) {
     out = Model{};
     out.path = path;
+    out.limits = options.limits;
     auto t0 = std::chrono::steady_clock::now();
     std::error_code ec;
     PaperSceneName paper;

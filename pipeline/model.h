@@ -45,6 +45,7 @@ struct Model {
     Diagnostics diagnostics;  // warnings and notes of the load, in the order they arose
     scenes::SatelliteSystem satellites;  // the orbits of a generated satellites scene; else empty
     double read_seconds = 0, optimize_seconds = 0;
+    Limits limits;  // what it was loaded under; the mesh backends check their meshes against it too
 
     // The tree as written, binarised, not optimized: what the oracle judges. The scene itself
     // when the model was not optimized; flattened on first use otherwise.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
 
@@ -13,6 +14,7 @@ struct SaveOptions {
     int width = 800, height = 600;  // .pov: the fitted camera's aspect, as `render --size`
     std::string source_name;        // for the header comments of text formats
     std::string format;             // a name from save_formats() to override the extension; empty: by extension
+    Limits limits;                  // mesh formats: --max-triangles for the faceted leaves
 };
 
 // Whether `tree` has spheres, cones or tori, which a mesh of it (a mesh format, openscad's STL)
@@ -48,6 +50,6 @@ Status check_save_format(const std::string& path, const std::string& forced = {}
 // Lossy steps (a torus OpenSCAD can only facet, ...) append a warning naming what was
 // approximated; notes on exact but non-parametric steps go there too. Both may be null.
 Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options = {},
-                  std::vector<Status>* warnings = nullptr);
+                  Diagnostics* warnings = nullptr);
 
 }  // namespace csgray::pipeline
