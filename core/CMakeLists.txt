@@ -21,3 +21,7 @@ add_library(csgray_core STATIC
   tree.cpp
 )
 target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb)
+# The kernel's C++ includes, generated from its one file list (core/shared/kernel_files.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/shared/kernel_files.cmake)
+csgray_write_kernel_includes(${CMAKE_BINARY_DIR}/generated/core/kernel_files.h)
+target_include_directories(csgray_core PUBLIC ${CMAKE_BINARY_DIR}/generated)

@@ -9,7 +9,9 @@
 #include "core/status.h"
 
 namespace csgray::kernel {
-#include "core/shared/csg_layout.glsl.h"
+#define CSG_KERNEL_LAYOUT
+#include "core/kernel_files.h"  // generated from core/shared/kernel_files.cmake
+#undef CSG_KERNEL_LAYOUT
 }  // namespace csgray::kernel
 
 namespace csgray {

@@ -3,10 +3,9 @@
 namespace csgray::kernel {
 // Internal linkage: the shared functions exist once, behind the wrappers below.
 namespace {
-#include "core/shared/csg_table.glsl.h"
-#include "core/shared/csg_primitives.glsl.h"
-#include "core/shared/csg_traversal.glsl.h"
-#include "core/shared/csg_objects.glsl.h"
+#define CSG_KERNEL_FUNCTIONS
+#include "core/kernel_files.h"  // generated from core/shared/kernel_files.cmake
+#undef CSG_KERNEL_FUNCTIONS
 }  // namespace
 
 TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(scene.stack_bound, 1)) {

@@ -6,7 +6,9 @@
 #include "core/flat_scene.h"
 
 namespace csgray::kernel {
-#include "core/shared/csg_actions.glsl.h"
+#define CSG_KERNEL_VOCABULARY
+#include "core/kernel_files.h"  // generated from core/shared/kernel_files.cmake
+#undef CSG_KERNEL_VOCABULARY
 }  // namespace csgray::kernel
 
 namespace csgray::kernel {

@@ -4,25 +4,18 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 # csgray_embed_shader(OUT_HEADER NAME MAIN): assembles the shared kernel plus MAIN into one compute
-# shader (cmake/assemble_glsl.cmake, the same paste the GLSL compile test uses) and embeds it as
+# shader (csgray_assemble_kernel, the same paste the GLSL compile test uses) and embeds it as
 # `csgray::gpu::NAME` in generated/gpu_renderer/NAME.h. Never a hand copy of the traversal.
-set(CSG_SHARED_DIR ${CMAKE_SOURCE_DIR}/core/shared)
-set(CSG_KERNEL_GLSL ${CSG_SHARED_DIR}/glsl_prelude.glsl ${CSG_SHARED_DIR}/csg_layout.glsl.h
-  ${CSG_SHARED_DIR}/glsl_buffers.glsl ${CSG_SHARED_DIR}/csg_actions.glsl.h ${CSG_SHARED_DIR}/csg_table.glsl.h
-  ${CSG_SHARED_DIR}/csg_primitives.glsl.h ${CSG_SHARED_DIR}/csg_traversal.glsl.h ${CSG_SHARED_DIR}/csg_objects.glsl.h)
+include(${CMAKE_SOURCE_DIR}/core/shared/kernel_files.cmake)
 set(CSG_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 function(csgray_embed_shader out_header name main)
   set(comp ${CSG_GENERATED_DIR}/gpu_renderer/${name}.comp)
   set(header ${CSG_GENERATED_DIR}/gpu_renderer/${name}.h)
-  set(inputs ${CSG_KERNEL_GLSL} ${main})
-  # '|' instead of ';' so the list survives the shell; the script splits it again.
-  string(REPLACE ";" "|" input_list "${inputs}")
+  csgray_assemble_kernel(${comp} ${main})
   add_custom_command(OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CSG_GENERATED_DIR}/gpu_renderer
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${comp} -DINPUTS=${input_list} -P ${CMAKE_SOURCE_DIR}/cmake/assemble_glsl.cmake
     COMMAND ${CMAKE_COMMAND} -DINPUT=${comp} -DOUTPUT=${header} -DNAME=${name} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
     VERBATIM
-    DEPENDS ${inputs} ${CMAKE_SOURCE_DIR}/cmake/assemble_glsl.cmake ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake)
+    DEPENDS ${comp} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake)
   set(${out_header} ${header} PARENT_SCOPE)
 endfunction()
 

@@ -21,18 +21,9 @@ include(GoogleTest)
 gtest_discover_tests(csgray_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # The shared kernel assembled as a GLSL compute shader, for the offline compile check.
-set(CSG_SHARED ${CMAKE_SOURCE_DIR}/core/shared)
-set(CSG_GLSL_INPUTS ${CSG_SHARED}/glsl_prelude.glsl ${CSG_SHARED}/csg_layout.glsl.h ${CSG_SHARED}/glsl_buffers.glsl
-  ${CSG_SHARED}/csg_actions.glsl.h ${CSG_SHARED}/csg_table.glsl.h ${CSG_SHARED}/csg_primitives.glsl.h ${CSG_SHARED}/csg_traversal.glsl.h
-  ${CSG_SHARED}/csg_objects.glsl.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/core/glsl_check_main.comp)
+include(${CMAKE_SOURCE_DIR}/core/shared/kernel_files.cmake)
 set(CSG_GLSL_CHECK ${CMAKE_CURRENT_BINARY_DIR}/csg_kernel_check.comp)
-# '|' instead of ';' so the list survives the shell; the script splits it again.
-string(REPLACE ";" "|" CSG_GLSL_INPUT_LIST "${CSG_GLSL_INPUTS}")
-add_custom_command(OUTPUT ${CSG_GLSL_CHECK}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CSG_GLSL_CHECK} -DINPUTS=${CSG_GLSL_INPUT_LIST} -P ${CMAKE_SOURCE_DIR}/cmake/assemble_glsl.cmake
-  VERBATIM
-  DEPENDS ${CSG_GLSL_INPUTS} ${CMAKE_SOURCE_DIR}/cmake/assemble_glsl.cmake)
+csgray_assemble_kernel(${CSG_GLSL_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/core/glsl_check_main.comp)
 add_custom_target(csg_glsl_check DEPENDS ${CSG_GLSL_CHECK})
 add_dependencies(csgray_tests csg_glsl_check)
 target_compile_definitions(csgray_tests PRIVATE CSGRAY_GLSL_CHECK="${CSG_GLSL_CHECK}")

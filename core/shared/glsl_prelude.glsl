@@ -1,8 +1,7 @@
 // GLSL side of the shared kernel's shims (the C++ side is glsl_shim.h): precision, parameter
 // passing, scene access through shader storage buffers, and the fixed-size traversal stack.
-// A shader is assembled as: #version, this file, csg_layout.glsl.h, glsl_buffers.glsl,
-// csg_actions.glsl.h, csg_table.glsl.h, csg_primitives.glsl.h, csg_traversal.glsl.h,
-// csg_objects.glsl.h, then its own main().
+// A shader is assembled as: #version, the files of kernel_files.cmake in its order (this one
+// first), then its own main().
 #define real float
 #define CSG_REAL_EPSILON 1.1920929e-7  // float's machine epsilon: stops the torus root refinement
 #define CSG_INOUT(T) inout T
