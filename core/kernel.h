@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/flat_scene.h"
+#include "core/renderer.h"
 
 namespace csgray::kernel {
 #define CSG_KERNEL_VOCABULARY
@@ -48,3 +49,15 @@ uint decide(uint op, const CsgHit& l, const CsgHit& r);
 uint actions(uint op, uint left_state, uint right_state);  // Table 1 bits (CSG_RET_L ...)
 
 }  // namespace csgray::kernel
+
+namespace csgray {
+
+// The kernel's hit as a renderer reports it: t, the unit normal, the leaf and its input index.
+// `leaf` CSG_NONE (or not a primitive of `scene`) is a miss. The GPU's result records call this
+// with their fields; CPU callers use the CsgHit form.
+RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal);
+inline RayHit to_ray_hit(const FlatScene& scene, const kernel::CsgHit& h) {
+    return to_ray_hit(scene, h.leaf, h.t, {h.n.x, h.n.y, h.n.z});
+}
+
+}  // namespace csgray

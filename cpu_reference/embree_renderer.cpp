@@ -239,15 +239,7 @@ void EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Tr
             local.max_depth = std::max(local.max_depth, ctx.max_depth);
             local.max_steps = std::max(local.max_steps, ctx.max_steps);
             local.aborted += ctx.aborted;
-            RayHit out;
-            if (ctx.best.leaf != CSG_NONE) {
-                out.t = ctx.best.t;
-                Vec3 n{ctx.best.n.x, ctx.best.n.y, ctx.best.n.z};
-                out.normal = normalize(n);
-                out.primitive = ctx.best.leaf;
-                out.id = int32_t(scene_.primitives[ctx.best.leaf].info.y);
-            }
-            hits[i] = out;
+            hits[i] = to_ray_hit(scene_, ctx.best);
         }
     };
     // A task arena caps the threads for --threads without touching TBB's global state.

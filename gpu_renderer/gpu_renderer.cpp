@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/kernel.h"
 #include "gpu_renderer/gl_buffer.h"
 #include "gpu_renderer/gpu_device.h"
 #include "gpu_renderer/scene_buffers.h"
@@ -165,13 +166,7 @@ void GpuRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Trace
             max_steps = std::max(max_steps, g.info.z);
             max_depth = std::max(max_depth, g.info.w);
             aborted += g.info.y;
-            uint32_t leaf = g.info.x;
-            if (leaf == CSG_NONE || leaf >= scene_.primitives.size()) continue;
-            RayHit& h = hits[begin + i];
-            h.t = g.t_normal.x;
-            h.normal = normalize(Vec3{g.t_normal.y, g.t_normal.z, g.t_normal.w});
-            h.primitive = leaf;
-            h.id = int32_t(scene_.primitives[leaf].info.y);
+            hits[begin + i] = to_ray_hit(scene_, g.info.x, g.t_normal.x, {g.t_normal.y, g.t_normal.z, g.t_normal.w});
         }
     }
     glUseProgram(0);  // leaves no state behind for the next renderer sharing the context

@@ -61,11 +61,7 @@ std::vector<RayHit> trace_kernel(const FlatScene& scene, const std::vector<Ray>&
                                          {r.direction.x, r.direction.y, r.direction.z}, r.tmin, 0,
                                          default_iteration_bound(scene), st);
         if (aborted) *aborted += st.aborted;
-        if (h.leaf == CSG_NONE) continue;
-        hits[i].t = h.t;
-        hits[i].primitive = h.leaf;
-        hits[i].normal = normalize(Vec3{h.n.x, h.n.y, h.n.z});
-        hits[i].id = int32_t(scene.primitives[h.leaf].info.y);
+        hits[i] = to_ray_hit(scene, h);
     }
     return hits;
 }

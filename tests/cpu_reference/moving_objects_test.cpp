@@ -108,13 +108,7 @@ TEST(MovingObjects, KernelObjectLevelMatchesOracleAfterTheObjectsMove) {
             kernel::CsgHit h = kernel::trace_objects(ctx.view(), {r.origin.x, r.origin.y, r.origin.z},
                                                      {r.direction.x, r.direction.y, r.direction.z}, r.tmin,
                                                      default_iteration_bound(scene), ks);
-            RayHit got;
-            if (h.leaf != CSG_NONE) {
-                got.t = h.t;
-                got.primitive = h.leaf;
-                got.normal = normalize(Vec3{h.n.x, h.n.y, h.n.z});
-                got.id = int32_t(scene.primitives[h.leaf].info.y);
-            }
+            RayHit got = to_ray_hit(scene, h);
             ++total;
             hits += want[i].hit();
             // Float-stored object maps against a float-stored baked copy (see above).
