@@ -43,4 +43,9 @@ struct FlatScene {
     bool empty() const { return nodes.empty(); }
 };
 
+// A node's stored (float, outward-rounded) box.
+inline Box node_box(const kernel::CsgNode& n) {
+    return {{n.box_min.x, n.box_min.y, n.box_min.z}, {n.box_max.x, n.box_max.y, n.box_max.z}};
+}
+
 }  // namespace csgray

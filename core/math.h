@@ -50,7 +50,11 @@ struct Box {
         return 2 * (e.x * e.y + e.y * e.z + e.z * e.x);
     }
     void expand(Vec3 p) { min = csgray::min(min, p); max = csgray::max(max, p); }
+    // Corner c (0 to 7): bit 0 takes max.x, bit 1 max.y, bit 2 max.z, else the min's.
+    Vec3 corner(int c) const { return {c & 1 ? max.x : min.x, c & 2 ? max.y : min.y, c & 4 ? max.z : min.z}; }
 };
+
+inline constexpr Box kUnitBox{{0, 0, 0}, {1, 1, 1}};
 
 inline Box merge(const Box& a, const Box& b) { return {min(a.min, b.min), max(a.max, b.max)}; }
 inline Box overlap(const Box& a, const Box& b) {
@@ -95,6 +99,13 @@ struct Affine {
         return a;
     }
 };
+
+// The box around b's image under a: the box of its eight corners, mapped.
+inline Box transformed(const Affine& a, const Box& b) {
+    Box out;
+    for (int c = 0; c < 8; ++c) out.expand(a.point(b.corner(c)));
+    return out;
+}
 
 // Whether the map keeps volume: |det| against the product of the row lengths (Hadamard's bound),
 // a scale-free ratio, so a 1e6 x 1e-3 x 1e-3 box counts as solid and a squashed one does not.

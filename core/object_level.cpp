@@ -4,22 +4,29 @@
 
 namespace csgray {
 
-Status build_object_level(const FlatScene& scene, std::span<const Affine> to_world, ObjectLevel& out) {
+Status check_object_transforms(const FlatScene& scene, std::span<const Affine> to_world) {
+    if (scene.objects.empty() && !to_world.empty())
+        return Status::error({}, "set_object_transforms: this scene was loaded without objects");
     if (to_world.size() != scene.objects.size())
-        return Status::error({}, std::to_string(to_world.size()) + " transforms for " +
+        return Status::error({}, "set_object_transforms: " + std::to_string(to_world.size()) + " transforms for " +
                                      std::to_string(scene.objects.size()) + " objects");
+    for (size_t k = 0; k < scene.objects.size(); ++k) {
+        const Affine& m = to_world[k];
+        if (scene.objects[k].root != kNoIndex && (!m.finite() || m.determinant() == 0))
+            return Status::error({}, "set_object_transforms: the transform of object " + std::to_string(k) +
+                                         " is singular or not finite");
+    }
+    return Status::success();
+}
+
+Status build_object_level(const FlatScene& scene, std::span<const Affine> to_world, ObjectLevel& out) {
+    if (Status st = check_object_transforms(scene, to_world); !st.ok) return st;
     std::vector<Box> boxes;
     std::vector<kernel::CsgObject> records;
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         if (scene.objects[k].root == kNoIndex) continue;
         const Affine& m = to_world[k];
-        if (!m.finite() || m.determinant() == 0) return Status::error({}, "object transform is singular or not finite");
-        const kernel::CsgNode& n = scene.nodes[scene.objects[k].root];
-        Box b;
-        for (int c = 0; c < 8; ++c)
-            b.expand(m.point({c & 1 ? n.box_max.x : n.box_min.x, c & 2 ? n.box_max.y : n.box_min.y,
-                              c & 4 ? n.box_max.z : n.box_min.z}));
-        boxes.push_back(b);
+        boxes.push_back(transformed(m, node_box(scene.nodes[scene.objects[k].root])));
         Affine inv = inverse(m);
         kernel::CsgObject o;
         for (int i = 0; i < 3; ++i)

@@ -15,7 +15,11 @@ struct ObjectLevel {
     std::vector<kernel::CsgObject> objects;
 };
 
-// `to_world` has one map per FlatScene::objects entry; empty objects are left out.
+// What every renderer's set_object_transforms accepts: one finite, invertible map per
+// FlatScene::objects entry (empty objects' maps are not looked at); none for a scene without objects.
+Status check_object_transforms(const FlatScene& scene, std::span<const Affine> to_world);
+
+// `to_world` has one map per FlatScene::objects entry (checked as above); empty objects are left out.
 Status build_object_level(const FlatScene& scene, std::span<const Affine> to_world, ObjectLevel& out);
 
 }  // namespace csgray

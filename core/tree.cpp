@@ -62,7 +62,7 @@ Box primitive_bounds(const Tree& tree, const Primitive& p) {
     const Affine& a = p.transform;
     switch (p.kind) {
         case PrimitiveKind::Box:
-            for (int c = 0; c < 8; ++c) box.expand(a.point({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)}));
+            box = transformed(a, kUnitBox);
             break;
         case PrimitiveKind::Sphere: {
             // The image of the unit ball extends |row i of A| along axis i.

@@ -12,6 +12,7 @@
 
 #include "core/kernel.h"
 #include "core/mesh_bvh.h"
+#include "core/object_level.h"
 
 namespace csgray {
 
@@ -41,11 +42,7 @@ void csg_bounds(const RTCBoundsFunctionArguments* args) {
     const kernel::CsgNode& n = data->scene->nodes[(*data->roots)[args->primID]];
     if (data->placements && !(*data->placements)[args->primID].identity) {
         // A moved object: the world box of its object-space box's eight corners.
-        const Affine& m = (*data->placements)[args->primID].to_world;
-        Box b;
-        for (int c = 0; c < 8; ++c)
-            b.expand(m.point({c & 1 ? n.box_max.x : n.box_min.x, c & 2 ? n.box_max.y : n.box_min.y,
-                              c & 4 ? n.box_max.z : n.box_min.z}));
+        Box b = transformed((*data->placements)[args->primID].to_world, node_box(n));
         *args->bounds_o = RTCBounds{round_down(b.min.x), round_down(b.min.y), round_down(b.min.z), 0,
                                     round_up(b.max.x),   round_up(b.max.y),   round_up(b.max.z),   0};
         return;
@@ -167,16 +164,11 @@ EmbreeRenderer::EmbreeRenderer(const FlatScene& scene, RendererOptions options)
 }
 
 Status EmbreeRenderer::set_object_transforms(std::span<const Affine> to_world) {
-    if (scene_.objects.empty())
-        return to_world.empty() ? Status::success()
-                                : Status::error({}, "set_object_transforms: this scene was loaded without objects");
-    if (to_world.size() != scene_.objects.size())
-        return Status::error({}, "set_object_transforms: " + std::to_string(to_world.size()) + " transforms for " +
-                                     std::to_string(scene_.objects.size()) + " objects");
+    if (Status st = check_object_transforms(scene_, to_world); !st.ok) return st;
+    if (scene_.objects.empty()) return Status::success();
     moving_ = false;
     for (size_t i = 0; i < outside_roots_.size(); ++i) {
         const Affine& m = to_world[object_of_root_[i]];
-        if (!m.finite() || m.determinant() == 0) return Status::error({}, "object transform is singular or not finite");
         Placement& p = placements_[i];
         p.to_world = m;
         p.to_object = inverse(m);

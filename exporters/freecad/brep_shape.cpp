@@ -33,7 +33,7 @@ struct Polygons {
 
 Polygons unit_box() {
     Polygons p;
-    for (int i = 0; i < 8; ++i) p.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+    for (int i = 0; i < 8; ++i) p.points.push_back(kUnitBox.corner(i));
     p.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     return p;
 }

@@ -160,7 +160,7 @@ TEST(Primitive, BoxFromInsideExits) {
 TEST(Primitive, MeshCubeMatchesBox) {
     Tree tree;
     TriangleMesh cube;
-    for (int i = 0; i < 8; ++i) cube.vertices.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+    for (int i = 0; i < 8; ++i) cube.vertices.push_back(kUnitBox.corner(i));
     // Two outward counter-clockwise triangles per face.
     cube.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};

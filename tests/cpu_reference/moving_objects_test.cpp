@@ -153,5 +153,44 @@ TEST(MovingObjects, BackendsWithoutMotionSaySo) {
     EXPECT_NE(st.message.find("cpu"), std::string::npos);
 }
 
+TEST(MovingObjects, BadTransformsAreRefusedAlikeByEveryBackend) {
+    std::vector<std::vector<uint32_t>> primitives_of;
+    Tree tree = several_objects(3, 1, primitives_of);
+    FlatScene scene = optimizer::optimize(tree, nullptr, {true});
+    ASSERT_EQ(scene.objects.size(), 3u);
+    EmbreeRenderer cpu(scene);
+    Affine singular = Affine::scaling({1, 0, 1}), nan = Affine::translation({NAN, 0, 0});
+    const std::vector<std::vector<Affine>> bad{{Affine{}, Affine{}}, {Affine{}, singular, Affine{}}, {nan, Affine{}, Affine{}}};
+    for (const auto& motion : bad) {
+        Status checked = check_object_transforms(scene, motion);
+        EXPECT_FALSE(checked.ok);
+        Status embree = cpu.set_object_transforms(motion);
+        ObjectLevel level;
+        Status object_level = build_object_level(scene, motion, level);  // what the GPU uploads
+        EXPECT_EQ(embree.message, checked.message);
+        EXPECT_EQ(object_level.message, checked.message);
+    }
+    EXPECT_TRUE(check_object_transforms(scene, std::vector<Affine>(3)).ok);
+    FlatScene plain = flatten(tree);  // loaded without objects
+    EXPECT_TRUE(check_object_transforms(plain, {}).ok);
+    EXPECT_FALSE(check_object_transforms(plain, std::vector<Affine>(1)).ok);
+}
+
+TEST(MovingObjects, AMovedBoxIsTheBoxOfItsMovedCorners) {
+    Box b{{-1, 0, 2}, {3, 1, 5}};
+    EXPECT_EQ(b.corner(0).x, -1);
+    EXPECT_EQ(b.corner(7).z, 5);
+    EXPECT_EQ(b.corner(2).y, 1);
+    Affine quarter;  // a quarter turn about z, then a shift
+    quarter.m = {{{0, -1, 0, 10}, {1, 0, 0, 0}, {0, 0, 1, 0}}};
+    Box t = transformed(quarter, b);
+    EXPECT_DOUBLE_EQ(t.min.x, 9);
+    EXPECT_DOUBLE_EQ(t.max.x, 10);
+    EXPECT_DOUBLE_EQ(t.min.y, -1);
+    EXPECT_DOUBLE_EQ(t.max.y, 3);
+    EXPECT_DOUBLE_EQ(t.min.z, 2);
+    EXPECT_DOUBLE_EQ(t.max.z, 5);
+}
+
 }  // namespace
 }  // namespace csgray
