@@ -9,7 +9,9 @@
 #include "core/status.h"
 
 namespace csgray::kernel {
-#include "core/shared/csg_layout.glsl.h"
+#define CSG_KERNEL_LAYOUT
+#include "core/kernel_files.h"  // generated from core/shared/kernel_files.cmake
+#undef CSG_KERNEL_LAYOUT
 }  // namespace csgray::kernel
 
 namespace csgray {
@@ -40,5 +42,10 @@ struct FlatScene {
 
     bool empty() const { return nodes.empty(); }
 };
+
+// A node's stored (float, outward-rounded) box.
+inline Box node_box(const kernel::CsgNode& n) {
+    return {{n.box_min.x, n.box_min.y, n.box_min.z}, {n.box_max.x, n.box_max.y, n.box_max.z}};
+}
 
 }  // namespace csgray

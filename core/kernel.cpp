@@ -3,10 +3,9 @@
 namespace csgray::kernel {
 // Internal linkage: the shared functions exist once, behind the wrappers below.
 namespace {
-#include "core/shared/csg_table.glsl.h"
-#include "core/shared/csg_primitives.glsl.h"
-#include "core/shared/csg_traversal.glsl.h"
-#include "core/shared/csg_objects.glsl.h"
+#define CSG_KERNEL_FUNCTIONS
+#include "core/kernel_files.h"  // generated from core/shared/kernel_files.cmake
+#undef CSG_KERNEL_FUNCTIONS
 }  // namespace
 
 TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(scene.stack_bound, 1)) {
@@ -38,3 +37,17 @@ uint decide(uint op, const CsgHit& l, const CsgHit& r) { return csg_decide(op, l
 uint actions(uint op, uint left_state, uint right_state) { return csg_actions(op, left_state, right_state); }
 
 }  // namespace csgray::kernel
+
+namespace csgray {
+
+RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal) {
+    RayHit out;
+    if (leaf == CSG_NONE || leaf >= scene.primitives.size()) return out;
+    out.t = t;
+    out.normal = normalize(normal);
+    out.primitive = leaf;
+    out.id = int32_t(scene.primitives[leaf].info.y);
+    return out;
+}
+
+}  // namespace csgray

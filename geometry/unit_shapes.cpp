@@ -6,7 +6,7 @@ namespace csgray::geometry {
 
 std::array<Vec3, 8> unit_box_corners() {
     std::array<Vec3, 8> c;
-    for (int i = 0; i < 8; ++i) c[i] = {double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)};
+    for (int i = 0; i < 8; ++i) c[size_t(i)] = kUnitBox.corner(i);
     return c;
 }
 
