@@ -13,6 +13,7 @@
 #include "cli/render_command.h"
 #include "cli/scene_command.h"
 #include "cli/view_command.h"
+#include "pipeline/names.h"
 
 #ifndef CSGRAY_VERSION
 #define CSGRAY_VERSION "unknown"
@@ -83,7 +84,7 @@ int run(int argc, char** argv) {
     add_convert_command(app, context);
     add_info_command(app, context);
     add_bench_command(app, context);
-    add_scene_command(app);
+    add_scene_command(app, context);
 
     // A mistyped command would otherwise read as "A subcommand is required".
     for (int i = 1; i < argc; ++i) {
@@ -97,9 +98,7 @@ int run(int argc, char** argv) {
         std::string near = nearest_command(arg);
         std::fprintf(stderr, "csgray: unknown command '%s'%s\n", arg.c_str(),
                      near.empty() ? "" : ("; did you mean '" + near + "'?").c_str());
-        std::string list;
-        for (const std::string& n : command_names()) list += (list.empty() ? "" : ", ") + n;
-        std::fprintf(stderr, "Commands: %s. Run 'csgray --help' for usage.\n", list.c_str());
+        std::fprintf(stderr, "Commands: %s. Run 'csgray --help' for usage.\n", pipeline::joined(command_names()).c_str());
         return kExitUsage;
     }
     try {

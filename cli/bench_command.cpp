@@ -83,10 +83,14 @@ Status bench_one(const BenchArgs& a, const CliContext& context, const std::strin
     pipeline::BackendOptions options;
     options.renderer.threads = a.threads;
     options.openscad = a.load.openscad;
+    Diagnostics backend_diagnostics;
+    options.diagnostics = &backend_diagnostics;
     std::unique_ptr<Renderer> renderer;
-    if (Status st = backend->create(model, options, renderer); !st.ok) return st;
+    Status created = backend->create(model, options, renderer);
+    print_diagnostics(backend_diagnostics);
+    if (!created.ok) return created;
     row.build_s = seconds_since(t1);
-    const FlatScene& scene = backend->traits.as_written ? model.as_written() : model.scene;
+    const FlatScene& scene = pipeline::traced_scene(*backend, model);
 
     Camera base = fit_camera(scene.bounds, w, h);
     FrameRenderer frames;
@@ -128,8 +132,11 @@ Status bench_one(const BenchArgs& a, const CliContext& context, const std::strin
 
 int run_bench(const BenchArgs& a, const CliContext& context) {
     int w = 0, h = 0;
-    if (!parse_size(a.size, w, h)) return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
-    if (a.frames < 1) return fail(Status::error({}, "--frames must be at least 1"));
+    if (!parse_size(a.size, w, h)) return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (a.frames < 1) return usage_error(Status::error({}, "--frames must be at least 1"));
+    // Before anything is loaded or built: a CGAL evaluation can take minutes.
+    if (const pipeline::Backend* b = pipeline::find_backend(a.renderer); a.animate && b && !b->traits.moves_objects)
+        return usage_error(Status::error({}, "--animate needs a renderer that moves objects (cpu or gpu), not " + a.renderer));
     std::vector<Row> rows;
     for (const std::string& path : a.scenes) {
         Row row;

@@ -4,6 +4,7 @@
 
 #include "pipeline/backends.h"
 #include "pipeline/input_formats.h"
+#include "pipeline/names.h"
 #include "pipeline/paper_scenes.h"
 
 namespace csgray::cli {
@@ -22,6 +23,11 @@ const std::vector<ExitCodeRow>& exit_code_table() {
 int fail(const Status& st) {
     std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
     return kExitFailure;
+}
+
+int usage_error(const Status& st) {
+    std::fprintf(stderr, "csgray: %s\n", st.to_string().c_str());
+    return kExitUsage;
 }
 
 void print_diagnostics(const Diagnostics& diagnostics) {
@@ -45,8 +51,7 @@ void add_limits_options(CLI::App& app, Limits& limits) {
 }
 
 CLI::Validator one_of(const std::vector<std::string>& choices) {
-    std::string list;
-    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    const std::string list = pipeline::joined(choices);
     CLI::Validator v(
         [choices, list](std::string& value) -> std::string {
             for (const std::string& c : choices)
@@ -58,7 +63,7 @@ CLI::Validator one_of(const std::vector<std::string>& choices) {
 }
 
 void add_model_options(CLI::App& cmd, pipeline::LoadOptions& load, const std::string& fidelity_help) {
-    auto fidelity = std::make_shared<std::string>(load.fidelity == openscad::Fidelity::Faceted ? "faceted" : "smooth");
+    auto fidelity = std::make_shared<std::string>(openscad::fidelity_name(load.fidelity));
     cmd.add_option("--fidelity", *fidelity,
                    !fidelity_help.empty() ? fidelity_help
                                           : "For .csg/.scad input: smooth (exact spheres and cones) or faceted (OpenSCAD's "
@@ -79,9 +84,9 @@ std::string model_argument_help(bool paper_scenes) {
 }
 
 std::string backends_help() {
-    std::string s;
-    for (const pipeline::Backend& b : pipeline::backends()) s += (s.empty() ? "" : "; ") + b.name + ": " + b.summary;
-    return s;
+    std::vector<std::string> entries;
+    for (const pipeline::Backend& b : pipeline::backends()) entries.push_back(b.name + ": " + b.summary);
+    return pipeline::joined(entries, "; ");
 }
 
 void add_renderer_option(CLI::App& cmd, std::string& name, const std::string& help_lead) {

@@ -21,6 +21,10 @@ struct CliContext {
 // Prints "csgray: file:line:col: message" and gives kExitFailure.
 int fail(const Status& st);
 
+// The same for a fault of the command line itself (a malformed --size, flags that exclude each
+// other): gives kExitUsage.
+int usage_error(const Status& st);
+
 // "csgray: warning: file:line:col: message" for each.
 void print_diagnostics(const Diagnostics& diagnostics);
 

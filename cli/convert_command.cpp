@@ -6,6 +6,7 @@
 
 #include "cli/command_support.h"
 #include "cli/vector_option.h"
+#include "pipeline/input_formats.h"
 #include "pipeline/model.h"
 #include "pipeline/save_model.h"
 #include "pipeline/verified_save.h"
@@ -28,7 +29,7 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
     using pipeline::SaveOptions;
     SaveOptions save;
     if (!parse_size(a.size, save.width, save.height))
-        return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+        return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
     std::error_code ec;
     // Compared as files, not names: "./a.csg" and "a.csg", or a link to it, are the input too.
     if (fs::exists(a.output, ec)) {
@@ -36,9 +37,9 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
             return fail(Status::error({a.output}, "output is the input file; convert never overwrites its input"));
         if (!a.force) return fail(Status::error({a.output}, "output exists; pass --force to replace it"));
     }
-    if (Status st = pipeline::check_save_format(a.output, a.format); !st.ok) return fail(st);
+    if (Status st = pipeline::check_save_format(a.output, a.format); !st.ok) return usage_error(st);
     if (a.verify)
-        if (Status st = pipeline::check_verifiable(a.output, a.format); !st.ok) return fail(st);
+        if (Status st = pipeline::check_verifiable(a.output, a.format); !st.ok) return usage_error(st);
     save.format = a.format;
 
     Tree tree;
@@ -71,8 +72,9 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
 
 void add_convert_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<ConvertArgs>();
-    CLI::App* cmd = app.add_subcommand("convert", "Convert a model between .scad/.csg, .FCStd, .csgb and .json (also to .pov)");
-    cmd->add_option("input", args->input, model_argument_help(false))->required()->check(CLI::ExistingFile);
+    CLI::App* cmd = app.add_subcommand("convert", "Convert a model from any input format (" + pipeline::input_extensions_text() +
+                                                      ") to any output format (" + pipeline::save_extensions_text() + ")");
+    cmd->add_option("input", args->input, model_argument_help(false))->required();
     cmd->add_option("output", args->output, "Output file (" + pipeline::save_extensions_text() + ")")->required();
     cmd->add_option("--to", args->format,
                     "Output format regardless of OUT's extension (" + pipeline::save_formats_help() + ")");

@@ -56,10 +56,17 @@ Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Ca
 
 int run_render(const RenderArgs& a, const CliContext& context) {
     int w = 0, h = 0;
-    if (!parse_size(a.size, w, h)) return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
-    if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return fail(st);
+    if (!parse_size(a.size, w, h)) return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return usage_error(st);
     if (a.output.empty() && a.depth.empty() && a.normals.empty() && a.ids.empty() && !a.stats)
-        return fail(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
+        return usage_error(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
+    const pipeline::Backend* backend = pipeline::find_backend(a.renderer);
+    if (!backend) return usage_error(pipeline::check_backend_name(a.renderer, "--renderer"));
+    // Camera flags are checked before any model is read (an unreadable one is the command line's fault).
+    FlatScene unit;
+    unit.bounds = kUnitBox;
+    Camera probe;
+    if (Status st = make_camera(a, unit, w, h, probe); !st.ok) return usage_error(st);
 
     pipeline::Model model;
     pipeline::LoadOptions load_options = a.load;
@@ -69,20 +76,24 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     print_diagnostics(model.diagnostics);
     if (model.scene.empty()) std::fprintf(stderr, "csgray: warning: %s: the model is empty\n", a.input.c_str());
 
-    Camera cam;
-    if (Status st = make_camera(a, model.scene, w, h, cam); !st.ok) return fail(st);
-
     pipeline::BackendOptions options;
     options.renderer.threads = a.threads;
     options.renderer.max_iterations = a.max_iterations;
     options.openscad = a.load.openscad;
+    Diagnostics backend_diagnostics;
+    options.diagnostics = &backend_diagnostics;
     std::unique_ptr<Renderer> renderer;
-    if (Status st = pipeline::create_backend(a.renderer, model, options, renderer); !st.ok) return fail(st);
+    Status created = backend->create(model, options, renderer);
+    print_diagnostics(backend_diagnostics);
+    if (!created.ok) return fail(created);
+    const FlatScene& scene = pipeline::traced_scene(*backend, model);
 
+    Camera cam;
+    if (Status st = make_camera(a, scene, w, h, cam); !st.ok) return fail(st);
     TraceStats stats;
     Frame frame;
     // A device failure mid-frame leaves misses, not a picture: report it instead of writing one.
-    if (Status st = render_frame(*renderer, model.scene, cam, w, h, stats, frame); !st.ok) return fail(st);
+    if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame); !st.ok) return fail(st);
 
     if (!a.output.empty())
         if (Status st = write_png(a.output, frame); !st.ok) return fail(st);
@@ -100,9 +111,9 @@ int run_render(const RenderArgs& a, const CliContext& context) {
         if (std::string device = renderer->device(); !device.empty())
             std::printf("device          %s\n", device.c_str());
         std::printf("size            %dx%d\n", w, h);
-        std::printf("primitives      %zu\n", model.scene.primitives.size());
-        std::printf("nodes           %zu\n", model.scene.nodes.size());
-        std::printf("tree height     %u%s\n", model.scene.height, a.no_optimize ? "" : " (optimized)");
+        std::printf("primitives      %zu\n", scene.primitives.size());
+        std::printf("nodes           %zu\n", scene.nodes.size());
+        std::printf("tree height     %u%s\n", scene.height, &scene == &model.scene && model.optimized ? " (optimized)" : "");
         std::printf("rays            %llu\n", (unsigned long long)stats.rays);
         std::printf("ms per frame    %.3f\n", ms);
         std::printf("Mrays/s         %.3f\n", stats.seconds > 0 ? stats.rays / stats.seconds / 1e6 : 0.0);

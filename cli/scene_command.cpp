@@ -20,11 +20,12 @@ struct SceneArgs {
     bool stats = false;
 };
 
-int run_scene(const SceneArgs& a) {
+int run_scene(const SceneArgs& a, const CliContext& context) {
     pipeline::SaveOptions save;
+    save.limits = context.limits;
     if (!parse_size(a.size, save.width, save.height))
-        return fail(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
-    if (Status st = pipeline::check_save_format(a.output); !st.ok) return fail(st);
+        return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (Status st = pipeline::check_save_format(a.output); !st.ok) return usage_error(st);
     const auto start = std::chrono::steady_clock::now();
     scenes::GeneratedScene scene;
     if (Status st = scenes::generate_scene(a.family, a.variant[0], a.seed, scene); !st.ok) return fail(st);
@@ -42,7 +43,7 @@ int run_scene(const SceneArgs& a) {
 
 }  // namespace
 
-void add_scene_command(CLI::App& app) {
+void add_scene_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<SceneArgs>();
     CLI::App* cmd = app.add_subcommand("scene", "Generate one of the paper's test scenes (City, Cheese, Satellites)");
     cmd->add_option("scene", args->family, "Scene: city, cheese or satellites")
@@ -51,11 +52,11 @@ void add_scene_command(CLI::App& app) {
     cmd->add_option("--variant", args->variant, "Size variant a, b or c (the paper's Table 2)")
         ->capture_default_str()
         ->check(CLI::IsMember({"a", "b", "c"}));
-    cmd->add_option("-o,--output", args->output, "Output file: .csg, .scad, .pov, .csgb or .json (by extension)")->required();
+    cmd->add_option("-o,--output", args->output, "Output file, its format by extension (" + pipeline::save_extensions_text() + ")")->required();
     cmd->add_option("--seed", args->seed, "Random seed; the same seed gives the same scene")->capture_default_str();
     cmd->add_option("--size", args->size, "Image size WxH the .pov camera is fitted for")->capture_default_str();
     cmd->add_flag("--stats", args->stats, "Also print the binary tree height before optimization");
-    cmd->callback([args] { throw CLI::RuntimeError(run_scene(*args)); });
+    cmd->callback([args, &context] { throw CLI::RuntimeError(run_scene(*args, context)); });
 }
 
 }  // namespace csgray::cli

@@ -3,8 +3,10 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "cli/command_support.h"
+
 namespace csgray::cli {
 
-void add_scene_command(CLI::App& app);
+void add_scene_command(CLI::App& app, const CliContext& context);
 
 }  // namespace csgray::cli

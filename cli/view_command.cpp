@@ -25,17 +25,18 @@ struct ViewArgs {
     pipeline::LoadOptions load;   // --fidelity; .scad input: --openscad PATH, -D name=value
 };
 
-int fail(const std::string& message) { return cli::fail(Status::error({}, message)); }
+// The viewer's flags are checked here, before a window opens; a fault in them is the command line's.
+int usage(const std::string& message) { return usage_error(Status::error({}, message)); }
 
 int run_view(const ViewArgs& a, const CliContext& context) {
     viewer::ViewOptions o;
     o.path = a.input;
-    if (!parse_size(a.size, o.width, o.height)) return fail("--size expects WxH (e.g. 1280x720), got '" + a.size + "'");
-    if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return fail(st.to_string());
+    if (!parse_size(a.size, o.width, o.height)) return usage("--size expects WxH (e.g. 1280x720), got '" + a.size + "'");
+    if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return usage_error(st);
     if (a.openscad.any()) {
         // Flag errors (a malformed --camera, --projection=o) before any window opens.
         Camera probe;
-        if (Status st = openscad_camera(a.openscad, Box{}, o.width, o.height, probe); !st.ok) return fail(st.to_string());
+        if (Status st = openscad_camera(a.openscad, Box{}, o.width, o.height, probe); !st.ok) return usage_error(st);
         o.start_camera = [args = a.openscad](const Box& bounds, int width, int height, Camera& out) {
             return openscad_camera(args, bounds, width, height, out);
         };
@@ -43,26 +44,25 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     o.optimize = !a.no_optimize;
     o.frames = a.frames;
     o.screenshot = a.screenshot;
-    if (!o.screenshot.empty() && o.frames <= 0) return fail("--screenshot needs --frames N (the frame to capture)");
+    if (!o.screenshot.empty() && o.frames <= 0) return usage("--screenshot needs --frames N (the frame to capture)");
     for (const std::string& p : a.picks) {
         int x = 0, y = 0;
         char tail = 0;
         if (std::sscanf(p.c_str(), "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0)
-            return fail("--pick expects X,Y pixel coordinates (row 0 at the top), got '" + p + "'");
+            return usage("--pick expects X,Y pixel coordinates (row 0 at the top), got '" + p + "'");
         o.picks.push_back({x, y});
     }
     pipeline::LoadOptions load = a.load;
     load.limits = context.limits;
     load.flatten.root_operands_as_objects = a.animate;
-    std::error_code ec;
     pipeline::PaperSceneName paper;
-    if (!std::filesystem::exists(a.input, ec) && pipeline::parse_paper_scene(a.input, paper)) {
+    if (pipeline::names_paper_scene(a.input, paper)) {
         // A generated scene: no file to watch, and the satellites' orbits for --animate. Generated
         // once; the optimizer toggle (O) re-flattens the same tree.
         auto generated = std::make_shared<pipeline::Model>();
         load.optimize = false;
         if (Status st = pipeline::load(a.input, load, *generated); !st.ok) return cli::fail(st);
-        if (a.animate && generated->satellites.orbits.empty()) return fail("--animate needs a satellites scene");
+        if (a.animate && generated->satellites.orbits.empty()) return usage("--animate needs a satellites scene");
         viewer::ModelLoader generated_loader = [generated, load](const std::string&, bool optimize, FlatScene& out) {
             pipeline::LoadOptions again = load;
             again.optimize = optimize;
@@ -78,9 +78,9 @@ int run_view(const ViewArgs& a, const CliContext& context) {
                 return Status::success();
             };
         }
-        return viewer::run_viewer(o, generated_loader);
+        return viewer::run_viewer(o, generated_loader) == 0 ? kExitOk : kExitFailure;
     }
-    if (a.animate) return fail("--animate needs a satellites scene by name (satellites-a|b|c)");
+    if (a.animate) return usage("--animate needs a satellites scene by name (satellites-a|b|c)");
     // The viewer reloads through this on every change; warnings are printed each time.
     viewer::ModelLoader loader = [load](const std::string& path, bool optimize, FlatScene& out) {
         pipeline::LoadOptions options = load;
@@ -91,7 +91,7 @@ int run_view(const ViewArgs& a, const CliContext& context) {
         out = std::move(model.scene);
         return Status::success();
     };
-    return viewer::run_viewer(o, loader);
+    return viewer::run_viewer(o, loader) == 0 ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 
 add_library(csgray_compare STATIC
+  comparison.cpp
   edge_mask.cpp
   frame_diff.cpp
   heat_map.cpp
@@ -13,4 +14,4 @@ add_library(csgray_compare STATIC
   report_json.cpp
   tolerance.cpp
 )
-target_link_libraries(csgray_compare PUBLIC csgray_core csgray_openscad PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
+target_link_libraries(csgray_compare PUBLIC csgray_core csgray_pipeline PRIVATE nlohmann_json::nlohmann_json PNG::PNG)

@@ -42,6 +42,10 @@ struct Diagnostic {
     static Diagnostic warning(SourceLocation where, std::string message) {
         return Diagnostic{Severity::Warning, std::move(where), std::move(message)};
     }
+    // Exact, but worth knowing (a shape kept as a fixed BRep instead of its parameters).
+    static Diagnostic note(SourceLocation where, std::string message) {
+        return Diagnostic{Severity::Note, std::move(where), std::move(message)};
+    }
     // "file:line:col: message", without the severity: printers add "csgray: warning: ".
     std::string to_string() const;
 };

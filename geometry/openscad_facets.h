@@ -1,6 +1,6 @@
 // OpenSCAD 2021.01's own faceting of sphere(), cylinder() and a rotate_extrude()d circle, from
 // its primitives.cc and Calc::get_fragments_from_r. It is a reimplementation that must match
-// openscad bit for bit (tests/importers/faceted_fidelity_test.cpp compares with its STL), so it
+// openscad bit for bit (tests/importers/openscad/faceted_fidelity_test.cpp compares with its STL), so it
 // exists once: the .csg importer's --fidelity faceted, the ground truth's faceted trees and
 // anything else that wants "what openscad would have meshed" call these, and none of them goes
 // through OpenSCAD text to get it. Point order, face order and winding follow openscad's, so the

@@ -124,7 +124,9 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     std::string cache_file;
     if (o.use_cache) {
         cache_file = (o.cache_dir.empty() ? default_cache_dir() : o.cache_dir) + "/" + evaluation_key(input, o, chord) + ".mesh";
-        if (read_cached_mesh(cache_file, out)) return Status::success();
+        // A cached mesh is held to this run's --max-triangles, as a fresh one would be.
+        if (read_cached_mesh(cache_file, out))
+            return check_mesh_triangles(o.limits, out.mesh.triangles.size(), {cache_file});
     }
 
     TessellationOptions topt{o.mode, chord, o.fn, o.fa, o.fs, o.limits};
@@ -213,8 +215,6 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         out.warnings.push_back(Diagnostic::warning({}, std::to_string(folded) +
                                                      " pairs of faces intersect once the exact result is rounded to doubles "
                                                      "(thin slivers folded by rounding; harmless for ray casting)"));
-    if (o.progress)
-        for (const Diagnostic& w : out.warnings) std::fprintf(stderr, "csgray: warning: %s\n", w.message.c_str());
     out.volume = final_mesh.volume();
     out.chord_error = chord;
     const auto end = std::chrono::steady_clock::now();

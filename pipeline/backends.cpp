@@ -5,6 +5,7 @@
 #include "ground_truth/ground_truth.h"
 #include "gpu_renderer/gpu_renderer.h"
 #include "oracle/oracle_renderer.h"
+#include "pipeline/names.h"
 #include "pipeline/openscad_backend.h"
 
 namespace csgray::pipeline {
@@ -36,6 +37,7 @@ Status create_mesh(const Model& model, const BackendOptions& o, std::unique_ptr<
     eo.limits = model.limits;
     ground_truth::EvaluatedMesh mesh;
     if (Status st = ground_truth::evaluate(model.tree, eo, mesh); !st.ok) return st;
+    if (o.diagnostics) o.diagnostics->insert(o.diagnostics->end(), mesh.warnings.begin(), mesh.warnings.end());
     out = std::make_unique<MeshRenderer>(model.scene, std::move(mesh.mesh), std::move(mesh.face_leaf), o.renderer);
     return Status::success();
 }
@@ -71,9 +73,13 @@ const Backend* find_backend(const std::string& name) {
 }
 
 std::string backend_names_text() {
-    std::string s;
-    for (const Backend& b : backends()) s += (s.empty() ? "" : ", ") + b.name;
-    return s;
+    std::vector<std::string> names;
+    for (const Backend& b : backends()) names.push_back(b.name);
+    return joined(names);
+}
+
+const FlatScene& traced_scene(const Backend& backend, const Model& model) {
+    return backend.traits.as_written ? model.as_written() : model.scene;
 }
 
 Status check_backend_name(const std::string& name, const std::string& flag) {

@@ -25,8 +25,9 @@ struct BackendTraits {
 
 struct BackendOptions {
     RendererOptions renderer;  // --threads, --max-iterations
-    OpenScadProgram openscad;  // the `openscad` backend: which program, -D, timeout
+    OpenScadProgram openscad;  // the `openscad` backend: which program and -D (its CGAL render may take 15 min)
     bool progress = true;      // slow preparation (CGAL, openscad) reports on stderr
+    Diagnostics* diagnostics = nullptr;  // where a backend's warnings go (CGAL's rounding notes); may be null
 };
 
 struct Backend {
@@ -41,6 +42,10 @@ const std::vector<Backend>& backends();
 
 // Null for an unknown name.
 const Backend* find_backend(const std::string& name);
+
+// The scene the backend's hits index (for shading, fitting the camera, --stats): the model's
+// traced scene, or the tree as written for a backend that judges the optimizer.
+const FlatScene& traced_scene(const Backend& backend, const Model& model);
 
 // "cpu, oracle, gpu, mesh, openscad".
 std::string backend_names_text();

@@ -1,22 +1,15 @@
 #include "pipeline/input_formats.h"
 
-#include <cctype>
-#include <filesystem>
-
 #include "importers/freecad/fcstd_reader.h"
 #include "importers/native/csgb.h"
 #include "importers/native/scene_json.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
+#include "pipeline/names.h"
 
 namespace csgray::pipeline {
 
 namespace {
-
-std::string lower(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
 
 Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
     openscad::CsgReadOptions csg;
@@ -67,16 +60,16 @@ const std::vector<InputFormat>& input_formats() {
 }
 
 const InputFormat* input_format_for(const std::string& path) {
-    std::string ext = lower(std::filesystem::path(path).extension().string());
+    std::string ext = lower_extension(path);
     for (const InputFormat& f : input_formats())
         if (lower(f.extension) == ext) return &f;
     return nullptr;
 }
 
 std::string input_extensions_text() {
-    std::string s;
-    for (const InputFormat& f : input_formats()) s += (s.empty() ? "" : ", ") + f.extension;
-    return s;
+    std::vector<std::string> extensions;
+    for (const InputFormat& f : input_formats()) extensions.push_back(f.extension);
+    return joined(extensions);
 }
 
 }  // namespace csgray::pipeline

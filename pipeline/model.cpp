@@ -56,7 +56,7 @@ Status load(const std::string& path, const LoadOptions& options, Model& out) {
     auto t0 = std::chrono::steady_clock::now();
     std::error_code ec;
     PaperSceneName paper;
-    if (!std::filesystem::exists(path, ec) && parse_paper_scene(path, paper)) {
+    if (names_paper_scene(path, paper)) {
         scenes::GeneratedScene generated;
         if (Status st = scenes::generate_scene(paper.family, paper.variant, options.scene_seed, generated); !st.ok) return st;
         out.format = "paper scene";

@@ -30,11 +30,13 @@ Status create_openscad_backend(const Model& model, const BackendOptions& options
         input = scratch.file(std::filesystem::path(model.path).stem().string() + ".csg");
         SaveOptions so;
         so.source_name = model.path;
+        so.limits = model.limits;
         if (Status st = save_model(input, model.tree, so, nullptr); !st.ok) return st;
     }
     openscad::OpenScadExportOptions eo;
     eo.openscad = options.openscad.program;
     eo.defines = options.openscad.defines;
+    eo.limits = model.limits;
     if (options.progress) std::fprintf(stderr, "csgray: openscad: evaluating %s (CGAL) and exporting STL\n", model.path.c_str());
     TriangleMesh mesh;
     double seconds = 0;

@@ -1,5 +1,7 @@
 #include "pipeline/paper_scenes.h"
 
+#include <filesystem>
+
 namespace csgray::pipeline {
 
 bool parse_paper_scene(const std::string& name, PaperSceneName& out) {
@@ -8,6 +10,11 @@ bool parse_paper_scene(const std::string& name, PaperSceneName& out) {
     out.family = name.substr(0, dash);
     out.variant = name[dash + 1];
     return scenes::paper_primitive_count(out.family, out.variant) > 0;
+}
+
+bool names_paper_scene(const std::string& path, PaperSceneName& out) {
+    std::error_code ec;
+    return !std::filesystem::exists(path, ec) && parse_paper_scene(path, out);
 }
 
 std::string paper_scene_names_text() { return "city-a .. satellites-c"; }

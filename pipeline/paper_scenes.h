@@ -17,6 +17,9 @@ struct PaperSceneName {
 // True for "city-a" .. "satellites-c" (and nothing that is an existing file: callers check that).
 bool parse_paper_scene(const std::string& name, PaperSceneName& out);
 
+// Whether a model argument names a paper scene: no file of that name exists and it parses.
+bool names_paper_scene(const std::string& path, PaperSceneName& out);
+
 // "city-a .. satellites-c", for messages and help.
 std::string paper_scene_names_text();
 

@@ -1,5 +1,7 @@
 #include "pipeline/save_model.h"
 
+#include "pipeline/names.h"
+
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -18,18 +20,6 @@ namespace csgray::pipeline {
 
 namespace {
 
-std::string lower(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-// "a, b, c", each name after `prefix` (".csg, .scad" for the extensions).
-std::string joined(const std::vector<std::string>& names, const std::string& prefix = {}) {
-    std::string s;
-    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + prefix + n;
-    return s;
-}
-
 size_t torus_count(const Tree& tree) {
     size_t n = 0;
     for (const Primitive& p : tree.primitives) n += p.kind == PrimitiveKind::Torus;
@@ -45,7 +35,7 @@ Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& 
         std::string names = joined(report.brep_names);
         if (report.brep_features > report.brep_names.size()) names += ", ...";
         // Exact, but no longer editable by parameters: worth telling, not worth failing.
-        warnings->push_back(Diagnostic::warning({path}, std::to_string(report.brep_features) +
+        warnings->push_back(Diagnostic::note({path}, std::to_string(report.brep_features) +
                                                       " leaves stored as exact but fixed BRep shapes (Part::Feature), since a Placement "
                                                       "cannot hold their shear or unequal scale, or they are polyhedra/meshes: " +
                                                       names));
@@ -63,6 +53,7 @@ Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, con
     o.progress = true;
     ground_truth::EvaluatedMesh evaluated;
     if (Status st = ground_truth::evaluate(tree, o, evaluated); !st.ok) return st;
+    if (warnings) warnings->insert(warnings->end(), evaluated.warnings.begin(), evaluated.warnings.end());
     if (has_curved_primitives(tree) && warnings) {
         char tol[64];
         std::snprintf(tol, sizeof tol, "%.3g", evaluated.chord_error);
@@ -80,8 +71,6 @@ bool has_curved_primitives(const Tree& tree) {
         if (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Torus) return true;
     return false;
 }
-
-std::string lower_extension(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
 
 const std::vector<OutputFormat>& output_formats() {
     static const std::vector<OutputFormat> formats{
@@ -110,16 +99,12 @@ const std::vector<std::string>& save_formats() {
 }
 
 std::string save_extensions_text() {
-    std::string s;
-    for (const OutputFormat& f : output_formats()) s += (s.empty() ? "" : ", ") + f.extension;
-    return s;
+    std::vector<std::string> extensions;
+    for (const OutputFormat& f : output_formats()) extensions.push_back(f.extension);
+    return joined(extensions);
 }
 
-std::string save_formats_help() {
-    std::string s;
-    for (const OutputFormat& f : output_formats()) s += (s.empty() ? "" : ", ") + f.name;
-    return s;
-}
+std::string save_formats_help() { return joined(save_formats()); }
 
 Status save_format(const std::string& path, const std::string& forced, std::string& format) {
     format = forced.empty() ? lower_extension(path) : lower(forced);
@@ -128,7 +113,7 @@ Status save_format(const std::string& path, const std::string& forced, std::stri
         if (f == format) return Status::success();
     if (!forced.empty()) return Status::error({path}, "unsupported output format '" + forced + "' given to --to (supported: " + joined(save_formats()) + ")");
     return Status::error({path}, "unsupported output format '" + lower_extension(path) + "' (supported: " +
-                                     joined(save_formats(), ".") + "; or force one with --to)");
+                                     save_extensions_text() + "; or force one with --to)");
 }
 
 Status check_save_format(const std::string& path, const std::string& forced) {

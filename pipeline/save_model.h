@@ -7,6 +7,7 @@
 #include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
+#include "pipeline/names.h"
 
 namespace csgray::pipeline {
 
@@ -20,9 +21,6 @@ struct SaveOptions {
 // Whether `tree` has spheres, cones or tori, which a mesh of it (a mesh format, openscad's STL)
 // only approximates by a tessellation.
 bool has_curved_primitives(const Tree& tree);
-
-// ".csg" for "x/Y.CSG"; empty without an extension.
-std::string lower_extension(const std::string& path);
 
 struct OutputFormat {
     std::string name;         // "fcstd": what --to takes

@@ -58,6 +58,7 @@ Status save_verified(const std::string& path, const Tree& tree, const SaveOption
         verify::OpenscadCheckOptions o;
         o.openscad = verify.openscad;
         o.timeout_seconds = verify.timeout_seconds;
+        o.limits = options.limits;
         verify::OpenscadReport report;
         if (Status st = verify::check_with_openscad(candidate.string(), path, o, report); !st.ok) return st;
         if (warnings) warnings->insert(warnings->end(), report.warnings.begin(), report.warnings.end());

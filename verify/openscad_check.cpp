@@ -9,6 +9,7 @@ Status check_with_openscad(const std::string& path, const std::string& shown_as,
     openscad::ScadOptions scad;
     scad.openscad = options.openscad;
     scad.timeout_seconds = options.timeout_seconds;
+    scad.limits = options.limits;
     Tree tree;
     report = {};
     Status st = openscad::read_scad_file(path, tree, &report.warnings, scad);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/status.h"
 
 namespace csgray::verify {
@@ -11,6 +12,7 @@ namespace csgray::verify {
 struct OpenscadCheckOptions {
     std::string openscad;  // the program; empty: `openscad` on PATH
     int timeout_seconds = 300;
+    Limits limits;  // reading back what openscad exported: the limits the model was loaded under
 };
 
 struct OpenscadReport {

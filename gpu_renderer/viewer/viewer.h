@@ -16,7 +16,7 @@
 
 namespace csgray::viewer {
 
-// Reads and flattens a model (the CLI passes its load_model, so the viewer reads every format
+// Reads and flattens a model (the CLI passes pipeline::load, so the viewer reads every format
 // the CLI does without depending on it); warnings are the loader's to print.
 using ModelLoader = std::function<Status(const std::string& path, bool optimize, FlatScene& out)>;
 

@@ -93,6 +93,8 @@ Status read_csg_file(const std::string& path, Tree& out, Diagnostics* warnings,
     return parse_csg(data, path, out, warnings, options);
 }
 
+const char* fidelity_name(Fidelity fidelity) { return fidelity == Fidelity::Faceted ? "faceted" : "smooth"; }
+
 bool parse_fidelity(std::string_view text, Fidelity& out) {
     if (text == "smooth") out = Fidelity::Smooth;
     else if (text == "faceted") out = Fidelity::Faceted;

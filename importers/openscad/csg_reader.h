@@ -27,6 +27,8 @@ enum class Fidelity { Smooth, Faceted };
 
 // "smooth" / "faceted"; false for anything else.
 bool parse_fidelity(std::string_view text, Fidelity& out);
+// The name parse_fidelity reads back.
+const char* fidelity_name(Fidelity fidelity);
 
 struct CsgReadOptions {
     // The input's size (--max-file-bytes), node count (--max-nodes), nesting (--max-depth) and

@@ -59,7 +59,10 @@ Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& 
         return Status::error({input}, "openscad could not export the model to STL (exit " + std::to_string(code) +
                                           "): " + openscad_complaint(err));
     out = {};
-    if (Status st = openscad::read_stl_file(stl, out); !st.ok) return st;
+    StlReadOptions read;
+    read.limits = o.limits;
+    // Named as the model openscad exported: the STL is a temporary file the user never sees.
+    if (Status st = openscad::read_stl_file(stl, out, read); !st.ok) return Status::error({input}, "openscad's STL export: " + st.message);
     if (out.triangles.empty())
         return Status::error({input}, "openscad exported no 3D geometry (a 2D-only or empty model)");
     return Status::success();

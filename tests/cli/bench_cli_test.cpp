@@ -22,7 +22,7 @@ TEST(BenchCli, EveryCsgBackendTimesFramesOfTheModel) {
     test::write_file(dir.file("m.csg"), "difference() { cube(size = [2, 2, 2], center = true); "
                                         "cylinder(h = 4, r1 = 0.5, r2 = 0.5, center = true); }\n");
     double cpu_hits = -1;
-    for (const std::string& renderer : {"cpu", "oracle", "mesh"}) {
+    for (const char* renderer : {"cpu", "oracle", "mesh"}) {
         std::string out;
         ASSERT_EQ(test::run_command(test::csgray_binary() + " bench " + dir.file("m.csg") + " --renderer " + renderer +
                                         " --size 32x24 --frames 2 --warmup 0 --json 2>/dev/null",

@@ -76,9 +76,10 @@ TEST(CompareCli, BadArgumentsExitTwoAndWriteNoReport) {
     test::TempDir dir;
     write_file(dir.file("a.csg"), plate(20));
     std::string out;
-    EXPECT_EQ(compare(dir.file("a.csg") + " --renderers cpu,nonesuch --report " + dir.file("r"), &out), 2) << out;
+    // A wrong --renderers is the command line's fault (exit 3); a broken model is a failure (2).
+    EXPECT_EQ(compare(dir.file("a.csg") + " --renderers cpu,nonesuch --report " + dir.file("r"), &out), 3) << out;
     EXPECT_NE(out.find("nonesuch"), std::string::npos) << out;
-    EXPECT_EQ(compare(dir.file("a.csg") + " --renderers cpu --report " + dir.file("r"), &out), 2) << out;
+    EXPECT_EQ(compare(dir.file("a.csg") + " --renderers cpu --report " + dir.file("r"), &out), 3) << out;
     write_file(dir.file("broken.csg"), "difference() {\n  cube(size = [1, 1, 1]);\n");
     EXPECT_EQ(compare(dir.file("broken.csg") + " --report " + dir.file("r"), &out), 2) << out;
     EXPECT_NE(out.find("broken.csg:"), std::string::npos) << out;

@@ -29,7 +29,7 @@ void expect_plain_choices(const std::string& help, const std::string& command) {
 }
 
 TEST(CliHelp, EveryCommandListsEveryInputFormat) {
-    for (const std::string& command : {"render", "view", "compare", "convert", "info", "bench"}) {
+    for (const std::string command : {"render", "view", "compare", "convert", "info", "bench"}) {
         const std::string help = help_of(command);
         for (const pipeline::InputFormat& f : pipeline::input_formats())
             EXPECT_NE(help.find(f.extension), std::string::npos) << command << " --help lacks " << f.extension << ":\n" << help;
@@ -39,7 +39,7 @@ TEST(CliHelp, EveryCommandListsEveryInputFormat) {
 }
 
 TEST(CliHelp, RendererFlagsListEveryBackend) {
-    for (const std::string& command : {"render", "bench", "compare"}) {
+    for (const std::string command : {"render", "bench", "compare"}) {
         const std::string help = help_of(command);
         for (const pipeline::Backend& b : pipeline::backends())
             EXPECT_NE(help.find(b.name + ": " + b.summary.substr(0, 20)), std::string::npos)
@@ -47,12 +47,16 @@ TEST(CliHelp, RendererFlagsListEveryBackend) {
     }
 }
 
-TEST(CliHelp, ConvertListsEveryOutputFormat) {
-    const std::string help = help_of("convert");
-    for (const pipeline::OutputFormat& f : pipeline::output_formats()) {
-        EXPECT_NE(help.find(f.extension), std::string::npos) << f.extension << ":\n" << help;
-        EXPECT_NE(help.find(f.name), std::string::npos) << f.name << ":\n" << help;
+TEST(CliHelp, WritersListEveryOutputFormat) {
+    for (const std::string command : {"convert", "scene"}) {
+        const std::string help = help_of(command);
+        for (const pipeline::OutputFormat& f : pipeline::output_formats())
+            EXPECT_NE(help.find(f.extension), std::string::npos) << command << " lacks " << f.extension << ":\n" << help;
+        expect_plain_choices(help, command);
     }
+    const std::string help = help_of("convert");
+    for (const pipeline::OutputFormat& f : pipeline::output_formats())
+        EXPECT_NE(help.find(f.name), std::string::npos) << f.name << ":\n" << help;
 }
 
 TEST(CliHelp, TopLevelHelpListsCommandsAndExitCodes) {
@@ -101,6 +105,15 @@ TEST(CliExitCodes, UsageErrorsAndFailuresAreToldApart) {
               cli::kExitUsage)
         << out;
     EXPECT_NE(out.find("one of: cpu, oracle, gpu, mesh, openscad"), std::string::npos) << out;
+    // Checked by the command rather than CLI11, still the command line's fault.
+    EXPECT_EQ(test::run_command(bin + " render " + dir.file("broken.csg") + " --size 10 -o x.png 2>&1", &out), cli::kExitUsage) << out;
+    EXPECT_EQ(test::run_command(bin + " compare " + dir.file("broken.csg") + " --renderers cpu,nonesuch 2>&1", &out),
+              cli::kExitUsage)
+        << out;
+    EXPECT_EQ(test::run_command(bin + " bench " + dir.file("broken.csg") + " --renderer mesh --animate 2>&1", &out),
+              cli::kExitUsage)
+        << out;
+    EXPECT_NE(out.find("moves objects"), std::string::npos) << out;
     EXPECT_EQ(test::run_command(bin + " render " + dir.file("broken.csg") + " -o " + dir.file("x.png") + " 2>&1", &out),
               cli::kExitFailure)
         << out;

@@ -282,7 +282,7 @@ TEST(GpuViewer, ReportsAMissingDisplayInsteadOfCrashing) {
     int rc = test::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + test::csgray_binary() + " view " +
                                    test::source_path("examples/openscad/CSG.csg") + " --frames 1",
                                &out);
-    EXPECT_EQ(rc, 1) << out;
+    EXPECT_EQ(rc, 2) << out;  // README's exit codes: the work could not be done
     EXPECT_NE(out.find("cannot open a window"), std::string::npos) << out;
 }
 

@@ -35,8 +35,8 @@ inline std::string expect_clean_failure(const TempDir& dir, const std::string& a
     std::string out;
     int rc = run_command(env + (env.empty() ? "" : " ") + csgray_binary() + " " + args, &out);
     // A signal (crash, abort, sanitizer) is not a clean failure: run_command gives -1 for it, or
-    // 128 + the signal when a shell was in between; csgray's own errors exit with 1, CLI11's
-    // flag errors with 1xx.
+    // 128 + the signal when a shell was in between; csgray's own errors exit with 2, command-line
+    // errors with 3 (cli/exit_codes.h).
     EXPECT_GT(rc, 0) << args << "\n" << out;
     EXPECT_LT(rc, 128) << "not a clean exit: " << args << "\n" << out;
     for (const auto& m : messages) EXPECT_NE(out.find(m), std::string::npos) << "'" << m << "' missing from:\n" << out;
