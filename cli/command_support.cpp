@@ -71,7 +71,7 @@ void add_model_options(CLI::App& cmd, pipeline::LoadOptions& load, const std::st
         ->check(one_of({"smooth", "faceted"}))
         ->capture_default_str()
         ->each([&load, fidelity](const std::string& v) { (void)openscad::parse_fidelity(v, load.fidelity); });
-    cmd.add_option("--openscad", load.openscad.program, "The openscad program for .scad input (default: openscad on PATH)");
+    cmd.add_option("--openscad", load.openscad.openscad, "The openscad program for .scad input (default: openscad on PATH)");
     // One value per -D (repeat the flag for more), so `-D a=1 model.scad` keeps the positional.
     cmd.add_option("-D", load.openscad.defines, "For .scad input: set a variable, name=value (passed to openscad as -D)")
         ->allow_extra_args(false);

@@ -56,7 +56,7 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
     if (a.verify) {
         pipeline::VerifyOptions v;
         v.freecadcmd = a.freecadcmd;
-        v.openscad = a.load.openscad.program;
+        v.openscad = a.load.openscad.openscad;
         v.timeout_seconds = a.verify_timeout;
         st = pipeline::save_verified(a.output, tree, save, v, &warnings, verified);
     } else {

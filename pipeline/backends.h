@@ -25,7 +25,8 @@ struct BackendTraits {
 
 struct BackendOptions {
     RendererOptions renderer;  // --threads, --max-iterations
-    OpenScadProgram openscad;  // the `openscad` backend: which program and -D (its CGAL render may take 15 min)
+    OpenScadProgram openscad;  // the `openscad` backend: which program and -D; its run is allowed
+                               // at least openscad::kRenderTimeoutSeconds
     bool progress = true;      // slow preparation (CGAL, openscad) reports on stderr
     Diagnostics* diagnostics = nullptr;  // where a backend's warnings go (CGAL's rounding notes); may be null
 };

@@ -20,9 +20,7 @@ Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagno
 
 Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
     openscad::ScadOptions scad;
-    scad.openscad = o.openscad.program;
-    scad.defines = o.openscad.defines;
-    scad.timeout_seconds = o.openscad.timeout_seconds;
+    static_cast<openscad::OpenScadProgram&>(scad) = o.openscad;
     scad.fidelity = o.fidelity;
     scad.limits = o.limits;
     return openscad::read_scad_file(path, out, &diagnostics, scad);

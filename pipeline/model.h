@@ -12,17 +12,14 @@
 #include "core/status.h"
 #include "core/tree.h"
 #include "importers/openscad/csg_reader.h"
+#include "importers/openscad/openscad_program.h"
 #include "optimizer/optimize.h"
 #include "scenes/scenes.h"
 
 namespace csgray::pipeline {
 
 // How .scad input reaches the real openscad; also what the `openscad` backend runs.
-struct OpenScadProgram {
-    std::string program;               // empty: `openscad` found on PATH (--openscad)
-    std::vector<std::string> defines;  // "name=value", each passed as -D
-    int timeout_seconds = 120;         // per openscad run; the child is killed after it
-};
+using OpenScadProgram = openscad::OpenScadProgram;
 
 struct LoadOptions {
     Limits limits;  // --max-file-bytes, --max-nodes, ... (core/limits.h)

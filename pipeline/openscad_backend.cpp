@@ -1,5 +1,6 @@
 #include "pipeline/openscad_backend.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -34,8 +35,8 @@ Status create_openscad_backend(const Model& model, const BackendOptions& options
         if (Status st = save_model(input, model.tree, so, nullptr); !st.ok) return st;
     }
     openscad::OpenScadExportOptions eo;
-    eo.openscad = options.openscad.program;
-    eo.defines = options.openscad.defines;
+    static_cast<openscad::OpenScadProgram&>(eo) = options.openscad;
+    eo.timeout_seconds = std::max(eo.timeout_seconds, openscad::kRenderTimeoutSeconds);
     eo.limits = model.limits;
     if (options.progress) std::fprintf(stderr, "csgray: openscad: evaluating %s (CGAL) and exporting STL\n", model.path.c_str());
     TriangleMesh mesh;

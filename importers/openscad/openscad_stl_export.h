@@ -8,14 +8,13 @@
 #include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
+#include "importers/openscad/openscad_program.h"
 
 namespace csgray::openscad {
 
-struct OpenScadExportOptions {
-    std::string openscad;              // the program; empty: `openscad` on PATH
-    std::vector<std::string> defines;  // "name=value", each passed as -D
-    int timeout_seconds = 900;         // CGAL on a large model takes minutes
-    Limits limits;                     // the exported mesh: --max-file-bytes, --max-triangles
+struct OpenScadExportOptions : OpenScadProgram {
+    OpenScadExportOptions() { timeout_seconds = kRenderTimeoutSeconds; }
+    Limits limits;  // the exported mesh: --max-file-bytes, --max-triangles
 };
 
 // `seconds` is openscad's wall time (parse, CGAL evaluation, export). An empty result (a 2D-only

@@ -9,13 +9,11 @@
 #include "core/status.h"
 #include "core/tree.h"
 #include "importers/openscad/csg_reader.h"
+#include "importers/openscad/openscad_program.h"
 
 namespace csgray::openscad {
 
-struct ScadOptions {
-    std::string openscad;              // the program; empty: `openscad` found on PATH
-    std::vector<std::string> defines;  // "name=value", each passed as `-D name=value`
-    int timeout_seconds = 120;         // per openscad run; the child is killed after it
+struct ScadOptions : OpenScadProgram {
     Fidelity fidelity = Fidelity::Smooth;  // of the exported .csg's spheres and cylinders
     Limits limits;  // for the exported .csg (as CsgReadOptions::limits) and each subtree's STL
 };
