@@ -72,9 +72,8 @@ Status bench_one(const BenchArgs& a, const CliContext& context, const std::strin
     const bool animate = a.animate;
     if (animate && model.satellites.orbits.empty())
         return Status::error({path}, "--animate needs a satellites scene (satellites-a|b|c)");
-    // The flat scene carries all a CSG tracer needs: don't count the tree's memory twice. The
-    // mesh backends evaluate the tree, and the oracle traces it as written.
-    if (!backend->traits.mesh && !backend->traits.as_written) model.tree = {};
+    // The flat scene carries all a CSG tracer needs: don't count the tree's memory twice.
+    if (!backend->traits.needs_tree()) model.tree = {};
     row.primitives = model.scene.primitives.size();
     row.height = model.scene.height;
 

@@ -37,17 +37,3 @@ uint decide(uint op, const CsgHit& l, const CsgHit& r) { return csg_decide(op, l
 uint actions(uint op, uint left_state, uint right_state) { return csg_actions(op, left_state, right_state); }
 
 }  // namespace csgray::kernel
-
-namespace csgray {
-
-RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal) {
-    RayHit out;
-    if (leaf == CSG_NONE || leaf >= scene.primitives.size()) return out;
-    out.t = t;
-    out.normal = normalize(normal);
-    out.primitive = leaf;
-    out.id = int32_t(scene.primitives[leaf].info.y);
-    return out;
-}
-
-}  // namespace csgray

@@ -55,7 +55,16 @@ namespace csgray {
 // The kernel's hit as a renderer reports it: t, the unit normal, the leaf and its input index.
 // `leaf` CSG_NONE (or not a primitive of `scene`) is a miss. The GPU's result records call this
 // with their fields; CPU callers use the CsgHit form.
-RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal);
+// Inline: it runs once per ray on the CPU tracer's hot path.
+inline RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal) {
+    RayHit out;
+    if (leaf == CSG_NONE || leaf >= scene.primitives.size()) return out;
+    out.t = t;
+    out.normal = normalize(normal);
+    out.primitive = leaf;
+    out.id = int32_t(scene.primitives[leaf].info.y);
+    return out;
+}
 inline RayHit to_ray_hit(const FlatScene& scene, const kernel::CsgHit& h) {
     return to_ray_hit(scene, h.leaf, h.t, {h.n.x, h.n.y, h.n.z});
 }

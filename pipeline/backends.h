@@ -21,6 +21,10 @@ struct BackendTraits {
     bool as_written = false;  // traces the tree as written, ignoring the optimizer (the oracle)
     bool runs_openscad = false;  // needs the openscad program
     bool moves_objects = true;   // Renderer::set_object_transforms works (--animate)
+
+    // Whether the backend reads Model::tree (a mesh is evaluated from it, or it is traced as
+    // written), so a caller may drop the tree once the flat scene exists otherwise.
+    bool needs_tree() const { return mesh || as_written; }
 };
 
 struct BackendOptions {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -74,6 +75,18 @@ std::vector<RayHit> trace_with(Renderer& renderer, const std::vector<Ray>& rays)
     TraceStats stats;
     EXPECT_TRUE(renderer.trace(rays, hits, stats).ok);
     return hits;
+}
+
+bool have_openscad() {
+    static const bool have = run_command("openscad --version") == 0;
+    return have;
+}
+
+std::string parameter_name(const std::string& text) {
+    std::string n = text;
+    for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return n;
 }
 
 Frame traced_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,

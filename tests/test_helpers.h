@@ -90,6 +90,17 @@ std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
 
 std::string source_path(const std::string& relative);  // a path in the repository
+
+// Whether the real openscad runs here (asked once per process).
+bool have_openscad();
+
+// A gtest parameter name from a file name or path: every character that is not a letter or a
+// digit becomes '_'.
+std::string parameter_name(const std::string& text);
 std::string csgray_binary();
 
 }  // namespace csgray::test
+
+// Skips the test, saying how to install openscad, when it does not run here.
+#define CSGRAY_REQUIRE_OPENSCAD() \
+    if (!::csgray::test::have_openscad()) GTEST_SKIP() << "openscad is not installed (apt-get install openscad)"

@@ -42,12 +42,7 @@ std::vector<std::string> bundled_examples() {
 }
 
 INSTANTIATE_TEST_SUITE_P(OpenScadExamples, ExampleModel, testing::ValuesIn(bundled_examples()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+                         [](const testing::TestParamInfo<std::string>& info) { return test::parameter_name(info.param); });
 
 }  // namespace
 }  // namespace csgray

@@ -28,18 +28,9 @@ using namespace csgray::openscad;
 
 namespace {
 
-bool have_openscad() {
-    static const bool have = test::run_command("openscad --version") == 0;
-    return have;
-}
+#define REQUIRE_OPENSCAD() CSGRAY_REQUIRE_OPENSCAD()
 
-#define REQUIRE_OPENSCAD() \
-    if (!have_openscad()) GTEST_SKIP() << "openscad is not installed (apt-get install openscad)"
-
-void write(const std::string& path, const std::string& text) {
-    std::ofstream f(path, std::ios::binary);
-    f << text;
-}
+void write(const std::string& path, const std::string& text) { test::write_file(path, text); }
 
 Status read_faceted(const std::string& path, Tree& t) {
     ScadOptions options;
@@ -294,12 +285,7 @@ TEST_P(FacetedExampleTest, TracesToOpenscadsMesh) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedExamples, FacetedExampleTest, testing::ValuesIn(faceted_examples()),
-                         [](const testing::TestParamInfo<FacetedExample>& info) {
-                             std::string n = info.param.name;
-                             for (char& c : n)
-                                 if (!isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+                         [](const testing::TestParamInfo<FacetedExample>& info) { return test::parameter_name(info.param.name); });
 
 // The CLI: render/info/bench take --fidelity; the faceted render of a bundled export agrees
 // with the oracle on every pixel and differs from the smooth one.

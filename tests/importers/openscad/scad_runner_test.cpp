@@ -31,18 +31,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool have_openscad() {
-    static const bool have = test::run_command("openscad --version") == 0;
-    return have;
-}
+#define REQUIRE_OPENSCAD() CSGRAY_REQUIRE_OPENSCAD()
 
-#define REQUIRE_OPENSCAD() \
-    if (!have_openscad()) GTEST_SKIP() << "openscad is not installed (apt-get install openscad)"
-
-void write(const std::string& path, const std::string& text) {
-    std::ofstream f(path, std::ios::binary);
-    f << text;
-}
+void write(const std::string& path, const std::string& text) { test::write_file(path, text); }
 
 // The oracle's first hits of both trees agree on rays through their common bounds, within
 // rel_tol of the model's size: meshes come from binary STL, whose float corners are rounded
@@ -454,11 +445,6 @@ TEST_P(ScadExample, RendersThroughTheCli) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ScadExamples, ScadExample, testing::ValuesIn(shipped_examples()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+                         [](const testing::TestParamInfo<std::string>& info) { return test::parameter_name(info.param); });
 
 }  // namespace
