@@ -7,6 +7,7 @@
 
 #include "core/limits.h"
 #include "importers/openscad/color_names.h"
+#include "importers/openscad/csg_reader.h"
 
 namespace csgray::openscad {
 
@@ -116,8 +117,8 @@ Status read_sphere(const Statement& s, const ReadContext& diag, Solid& out, bool
     }
     out.local = Affine::scaling({r, r, r});
     out.empty = false;
-    if (faceted) {
-        Resolution res = read_resolution(a);
+    const Resolution res = read_resolution(a);
+    if (faceted || is_explicit_polygon(res.fn)) {
         const int fragments = openscad_fragments(r, res.fn, res.fs, res.fa);
         const int rings = geometry::openscad_sphere_rings(fragments);
         // Checked before a single point exists: `sphere($fn=1e6)` alone would be 5e11 quads.
@@ -154,10 +155,10 @@ Status read_cylinder(const Statement& s, const ReadContext& diag, Solid& out, bo
     out.cone_r0 = lo / rmax;
     out.cone_r1 = hi / rmax;
     out.empty = false;
-    if (faceted) {
+    const Resolution res = read_resolution(a);
+    if (faceted || is_explicit_polygon(res.fn)) {
         // primitives.cc: circles of r1 at z1 and r2 at z2, fragments from max(r1, r2); a zero
         // radius is one apex point.
-        Resolution res = read_resolution(a);
         const int fragments = openscad_fragments(rmax, res.fn, res.fs, res.fa);
         if (Status lim = check_mesh_triangles(diag.limits, 4 * uint64_t(fragments), diag.at(s)); !lim.ok) return lim;
         const double z1 = a.flag("center") ? -h / 2 : 0, z2 = a.flag("center") ? h / 2 : h;

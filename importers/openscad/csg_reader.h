@@ -25,6 +25,15 @@ using SubtreeEvaluator =
 // openscad's own meshes (an STL export). Cubes and polyhedra are the same either way.
 enum class Fidelity { Smooth, Faceted };
 
+// The fidelity rule's exception: OpenSCAD users write a small `$fn` when they want the polygon
+// (a hex nut is cylinder($fn = 6), a pyramid cylinder(r1 = 1, r2 = 0, $fn = 4)), so a sphere,
+// cylinder, circle or rotate_extrude whose own $fn is at most this is drawn as OpenSCAD's facets
+// in the smooth fidelity too. Larger $fn, and fragment counts from $fa/$fs ($fn = 0), stay exact
+// quadrics: there the facets only approximate a round shape.
+inline constexpr double kPolygonMaxFn = 8;
+// True for 0 < fn <= kPolygonMaxFn ($fn below 3 still makes OpenSCAD's 3 fragments).
+inline bool is_explicit_polygon(double fn) { return fn > 0 && fn <= kPolygonMaxFn; }
+
 // "smooth" / "faceted"; false for anything else.
 bool parse_fidelity(std::string_view text, Fidelity& out);
 // The name parse_fidelity reads back.

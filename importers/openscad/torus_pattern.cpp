@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "importers/openscad/csg_nodes.h"
+#include "importers/openscad/csg_reader.h"
 
 namespace csgray::openscad {
 namespace {
@@ -11,6 +12,7 @@ bool is_full_turn(const Statement& extrude, const ReadContext& diag) {
     // OpenSCAD 2021.01's rotate_extrude parameters; `file` means a DXF profile, not a circle.
     Arguments args(extrude, {}, {"file", "layer", "origin", "scale", "convexity", "angle"}, diag);
     if (args.get("file")) return false;
+    if (is_explicit_polygon(args.number("$fn").value_or(0))) return false;  // a polygonal ring
     const Value* angle = args.get("angle");
     if (!angle) return true;  // the default is 360
     // OpenSCAD clamps the angle to [-360, 360]; either end is the whole turn.
@@ -19,6 +21,7 @@ bool is_full_turn(const Statement& extrude, const ReadContext& diag) {
 
 std::optional<double> circle_radius(const Statement& circle, const ReadContext& diag) {
     Arguments args(circle, {"r"}, {"d"}, diag);
+    if (is_explicit_polygon(args.number("$fn").value_or(0))) return std::nullopt;  // a polygonal tube
     std::optional<double> r = lookup_radius(args, diag, circle, "r", "d");
     if (!r || !std::isfinite(*r) || *r <= 0) return std::nullopt;
     return r;
