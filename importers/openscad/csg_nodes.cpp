@@ -192,22 +192,48 @@ Status read_polyhedron(const Statement& s, const ReadContext& diag, Solid& out) 
         return Status::error(diag.at(*faces), "polyhedron faces must be a vector of faces");
     geometry::PolyhedronFaces pf;
     pf.starts.push_back(0);
+    // A malformed face is OpenSCAD 2021.01's warning, not an error (PolyhedronNode::createGeometry):
+    // an index out of range is dropped from its face ("Point index 9 is out of bounds (from
+    // faces[3][2])"), and a face left with fewer than 3 points is dropped with the polygon. Checked
+    // with openscad -o x.stl: the model goes on with the remaining faces, open if they do not close.
+    size_t dropped_faces = 0;
     for (size_t f = 0; f < faces->items.size(); ++f) {
         const Value& face = faces->items[f];
         const std::string which = "polyhedron face " + std::to_string(f);
-        if (face.kind != Value::Kind::Vector)
-            return Status::error(diag.at(face), which + " is not a vector of point indices");
-        if (face.items.size() < 3)
-            return Status::error(diag.at(face), which + " has fewer than 3 points");
-        for (const Value& idx : face.items) {
-            if (idx.kind != Value::Kind::Number || !std::isfinite(idx.number) || idx.number != std::floor(idx.number))
-                return Status::error(diag.at(idx), which + " has a point index that is not an integer");
-            if (!(idx.number >= 0 && idx.number < double(points.size())))
-                return Status::error(diag.at(idx), which + " refers to point " + format_number(idx.number) +
-                                                       ", but there are " + std::to_string(points.size()) + " points");
+        if (face.kind != Value::Kind::Vector) {
+            diag.warn(diag.at(face), which + " is not a vector of point indices; dropped");
+            ++dropped_faces;
+            continue;
+        }
+        const size_t start = pf.indices.size();
+        for (size_t k = 0; k < face.items.size(); ++k) {
+            const Value& idx = face.items[k];
+            const std::string from = " (from faces[" + std::to_string(f) + "][" + std::to_string(k) + "]); dropped, as OpenSCAD does";
+            if (idx.kind != Value::Kind::Number || !std::isfinite(idx.number) || idx.number != std::floor(idx.number)) {
+                diag.warn(diag.at(idx), "point index is not an integer" + from);
+                continue;
+            }
+            if (!(idx.number >= 0 && idx.number < double(points.size()))) {
+                diag.warn(diag.at(idx), "point index " + format_number(idx.number) + " is out of bounds (0 to " +
+                                            std::to_string(points.size()) + ")" + from);
+                continue;
+            }
             pf.indices.push_back(uint32_t(idx.number));
         }
+        if (pf.indices.size() - start < 3) {
+            pf.indices.resize(start);
+            ++dropped_faces;
+            continue;
+        }
         pf.starts.push_back(uint32_t(pf.indices.size()));
+    }
+    if (dropped_faces > 0)
+        diag.warn(diag.at(s), std::to_string(dropped_faces) + " polyhedron face(s) with fewer than 3 valid points dropped "
+                                                             "(OpenSCAD: \"PolySet has degenerate polygons\")");
+    if (pf.starts.size() < 2) {
+        diag.warn(diag.at(s), faces->items.empty() ? "polyhedron has no faces; it is empty"
+                                                   : "polyhedron has no valid faces; it is empty");
+        return Status::success();
     }
     out.polyhedron = geometry::make_polyhedron(points, pf);
     for (std::string& w : out.polyhedron.warnings) diag.warn(diag.at(s), std::move(w));

@@ -647,28 +647,36 @@ TEST(CsgReader, OpenOrFlatPolyhedraWarn) {
 }
 
 TEST(CsgReader, PolyhedronErrorsAreLocated) {
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]],\n  faces = [[0, 1, 3]]);"),
-              "in.csg:2:19: polyhedron face 0 refers to point 3, but there are 3 points");
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, -1]]);"),
-              "in.csg:1:72: polyhedron face 0 refers to point -1, but there are 3 points");
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, 2], [0, 1]]);"),
-              "in.csg:1:76: polyhedron face 1 has fewer than 3 points");
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1.5, 2]]);"),
-              "in.csg:1:69: polyhedron face 0 has a point index that is not an integer");
     EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [nan, 0, 0], [0, 1, 0]], faces = [[0, 1, 2]]);"),
               "in.csg:1:33: polyhedron point 1 is not finite");
     EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0], [0, 1, 0]], faces = [[0, 1, 2]]);"),
               "in.csg:1:33: polyhedron point 1 is not a vector of 3 numbers");
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, 1e300]]);"),
-              "in.csg:1:72: polyhedron face 0 refers to point 1e+300, but there are 3 points");
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, inf]]);"),
-              "in.csg:1:72: polyhedron face 0 has a point index that is not an integer");
     EXPECT_EQ(error_of("polyhedron(faces = [[0, 1, 2]]);"),
               "in.csg:1:1: polyhedron points must be a vector of [x, y, z] points");
     EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0]], faces = 3);"),
               "in.csg:1:42: polyhedron faces must be a vector of faces");
-    EXPECT_EQ(error_of("polyhedron(points = [[0, 0, 0]], faces = [7]);"),
-              "in.csg:1:43: polyhedron face 0 is not a vector of point indices");
+}
+
+// OpenSCAD 2021.01 drops a bad index from its face and a face left with fewer than 3 points, with
+// a warning, and goes on: `openscad -o x.stl` of this polyhedron writes exactly the first three
+// faces (an open surface) after "Point index 9 is out of bounds (from faces[3][2])".
+TEST(CsgReader, MalformedPolyhedronFacesAreDroppedWithAWarning) {
+    Diagnostics w;
+    Tree t = parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],\n"
+                      "  faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 9], [1, 2], 7, [0, 1.5, 2, inf]]);",
+                      &w);
+    const Primitive& p = only_primitive(t);
+    ASSERT_EQ(p.kind, PrimitiveKind::Mesh);
+    EXPECT_EQ(t.meshes.at(p.shape).triangles.size(), 3u);
+    EXPECT_TRUE(has_warning(w, "in.csg:2:52: point index 9 is out of bounds (0 to 4) (from faces[3][2])"));
+    EXPECT_TRUE(has_warning(w, "in.csg:2:64: polyhedron face 5 is not a vector of point indices; dropped"));
+    EXPECT_TRUE(has_warning(w, "in.csg:2:71: point index is not an integer (from faces[6][1])"));
+    EXPECT_TRUE(has_warning(w, "4 polyhedron face(s) with fewer than 3 valid points dropped"));
+    EXPECT_TRUE(has_warning(w, "not closed"));
+
+    Diagnostics none;
+    EXPECT_TRUE(parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, 7]]);", &none).empty());
+    EXPECT_TRUE(has_warning(none, "no valid faces"));
 }
 
 // ---------------------------------------------------------------- errors
