@@ -10,6 +10,7 @@ add_library(csgray_openscad STATIC
   openscad_stl_export.cpp
   scad_runner.cpp
   stl_reader.cpp
+  subtree.cpp
   torus_pattern.cpp
 )
 target_link_libraries(csgray_openscad PUBLIC csgray_core csgray_geometry)
