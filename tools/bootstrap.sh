@@ -21,6 +21,8 @@ packages=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
                              # importers/freecad: PartShapeN.brp BReps read and tessellated by OpenCASCADE
   freecad-python3            # tests: freecadcmd builds the .FCStd fixtures and opens converted files
+  libpolyclipping-dev        # geometry: OpenSCAD's 2D operations (Clipper 6.4)
+  libglu1-mesa-dev           # geometry: GLU's tessellator fills the extrusions' caps
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # ground_truth: exact CGAL booleans
   libvtk9-dev                # ground_truth: .vtp mesh export through VTK's IOXML
   clang libclang-rt-14-dev   # fuzz/: libFuzzer targets
