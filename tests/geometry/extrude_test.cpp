@@ -92,6 +92,24 @@ TEST(LinearExtrude, TwistAndScaleEqualOpenscad) {
     }
 }
 
+// A hull's outline reaches the extrusion unsanitized (OpenSCAD marks it so and extrudes it as it
+// stands, its points unrounded by Clipper's grid).
+TEST(LinearExtrude, UnsanitizedHullEqualsOpenscad) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    Polygon2d far = circle_2d(0.5, 7);
+    for (auto& v : far.outlines[0].points) v.x += 2;
+    const Polygon2d hull = hull_2d({circle_2d(1, 9), far});
+    ASSERT_FALSE(hull.sanitized);
+    LinearExtrude p;
+    p.height = 2;
+    p.twist = 60;
+    p.scale = {0.7, 0.7};
+    TriangleMesh m;
+    ASSERT_TRUE(linear_extrude_mesh(hull, p, m).ok);
+    expect_matches_openscad(dir, m, linear_scad(p, "hull() { circle(1, $fn = 9); translate([2, 0]) circle(0.5, $fn = 7); }"));
+}
+
 // OpenSCAD's slice rules, counted on its own output: the distinct heights are slices + 1.
 TEST(LinearExtrude, DefaultSlicesAreOpenscads) {
     CSGRAY_REQUIRE_OPENSCAD();
