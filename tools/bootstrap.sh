@@ -27,6 +27,7 @@ packages=(
   chromium                   # tests: compare's HTML report opened headless
   povray                     # tests: the .pov writer's output rendered by the real POV-Ray
   python3                    # tools/check_skips.py: CI's check that no test skipped
+  libfreetype-dev libharfbuzz-dev libfontconfig-dev  # geometry/text_2d: text() outlines as openscad shapes them
 )
 missing=()
 for p in "${packages[@]}"; do
