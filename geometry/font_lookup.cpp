@@ -207,7 +207,8 @@ struct ThreadFaces {
 thread_local ThreadFaces thread_faces;
 
 // FT_New_Face, then FontCache's charmap choice: Unicode, else the first of its list that sets.
-bool open_face(ThreadFaces& t, const std::string& file, int index, FontFace& out, std::vector<std::string>* messages) {
+bool open_face(ThreadFaces& t, const std::string& font, const std::string& file, int index, FontFace& out,
+               std::vector<std::string>* messages) {
     FT_Face face = nullptr;
     if (FT_New_Face(t.library, file.c_str(), index, &face) != 0) {
         if (messages) messages->push_back("Can't open font file '" + file + "'");
@@ -228,7 +229,7 @@ bool open_face(ThreadFaces& t, const std::string& file, int index, FontFace& out
     }
     // FreetypeRenderer::render: FT_Set_Char_Size(face, 0, scale = 1e5, 100, 100).
     if (FT_Set_Char_Size(face, 0, 100000, 100, 100) != 0) {
-        if (messages) messages->push_back("Can't set font size for font " + file);
+        if (messages) messages->push_back("Can't set font size for font " + font);
         FT_Done_Face(face);
         return false;
     }
@@ -260,7 +261,7 @@ bool font_face(const std::string& font, FontFace& out, std::vector<std::string>*
         }
     }
     FontFace opened;
-    if (!open_face(t, file, index, opened, messages)) return false;
+    if (!open_face(t, font, file, index, opened, messages)) return false;
     if (t.entries.size() >= static_cast<size_t>(kThreadFaces)) {
         ThreadFaces::close(t.entries.front().face);
         t.entries.erase(t.entries.begin());

@@ -30,8 +30,10 @@ constexpr int kThreadFaces = 8;
 // Whitespace is trimmed; an empty string means FontCache::DEFAULT_FONT, "Liberation Sans:
 // style=Regular". A family that is not installed gets fontconfig's best match, silently, as in
 // openscad 2021.01. Returns false (face null) where OpenSCAD renders nothing: fontconfig or
-// FreeType fails to start, no font matches, or the file does not open; the reason is appended to
-// `messages` when given (OpenSCAD prints the first two; the others it drops silently).
+// FreeType fails to start, no font matches, the file does not open or cannot be sized. Messages go
+// to `messages` when given, in openscad's words where it prints one (it prints none when nothing
+// matches, which fontconfig only does with no fonts at all, and none for a file that fails to
+// open, where we say so); a face without a usable charmap is returned with openscad's warning.
 bool font_face(const std::string& font, FontFace& out, std::vector<std::string>* messages = nullptr);
 
 // The folders FontCache adds to fontconfig's own configuration, as found on this machine: the

@@ -3,12 +3,15 @@
 // ours truncated to that grid, less the points CleanPolygon drops as (nearly) collinear. Each case
 // is exported twice: linear_extrude(1) as binary STL, whose float corners at z = 0 carry the
 // union's points to ~4e-6 (the 2D formats print 6 digits), and as 2D SVG, the path itself.
-// Areas: the union's, against our outlines' signed-area sum (glyphs here do not overlap).
+// Areas: the union's, integrated on the same scanlines from its triangles or loops and from our
+// outlines with non-zero fill, and exactly our signed-area sum where nothing overlaps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -563,9 +566,31 @@ TEST(Text2d, ThreadsGetTheSameOutlines) {
 }
 
 TEST(Text2d, FontFoldersAreOpenscadsOnThisMachine) {
-    // /usr/share/openscad has no fonts folder here; $HOME/.fonts and $OPENSCAD_FONT_PATH count
-    // only when they exist, so every folder listed exists.
-    for (const std::string& f : openscad_font_folders()) EXPECT_TRUE(std::filesystem::is_directory(f)) << f;
+    // FontCache adds the resource folder's fonts/ (next to the binary: ../share/openscad), then
+    // $HOME/.fonts, then $OPENSCAD_FONT_PATH's folders, each only where it is a folder.
+    namespace fs = std::filesystem;
+    test::TempDir dir;
+    const char* old_env = std::getenv("OPENSCAD_FONT_PATH");
+    const std::string saved = old_env ? old_env : "";
+    setenv("OPENSCAD_FONT_PATH", (dir.path() + ":/no/such/folder").c_str(), 1);
+    const std::vector<std::string> folders = openscad_font_folders();
+    if (old_env)
+        setenv("OPENSCAD_FONT_PATH", saved.c_str(), 1);
+    else
+        unsetenv("OPENSCAD_FONT_PATH");
+    std::vector<std::string> expected;
+    std::string which;
+    if (test::run_command("command -v openscad", &which) == 0) {
+        while (!which.empty() && std::isspace(static_cast<unsigned char>(which.back()))) which.pop_back();
+        std::error_code ec;
+        const fs::path share = fs::canonical(which, ec).parent_path() / "../share/openscad";
+        if (fs::is_directory(share / "color-schemes") && fs::is_directory(share / "fonts"))
+            expected.push_back(fs::canonical(share / "fonts").generic_string());
+    }
+    if (const char* home = std::getenv("HOME"); home && fs::is_directory(std::string(home) + "/.fonts"))
+        expected.push_back(std::string(home) + "/.fonts");
+    expected.push_back(dir.path());
+    EXPECT_EQ(folders, expected);
 }
 
 }  // namespace
