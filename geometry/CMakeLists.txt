@@ -1,10 +1,13 @@
 # geometry: the shapes every consumer must build alike, as plain functions over core's types:
 # OpenSCAD 2021.01's faceting, tessellation to a chord error, the unit shapes, and facets turned
-# into exact convex polyhedra or meshes; its 2D shapes, 2D operations (Clipper) and extrusions.
-# Depends on core/, Clipper (libpolyclipping) and GLU's tessellator.
+# into exact convex polyhedra or meshes; its 2D shapes, 2D operations (Clipper) and extrusions,
+# text() outlines, 3D hulls and Minkowski sums, surface() heightmaps. Depends on core/, Clipper
+# (libpolyclipping), GLU's tessellator, FreeType/HarfBuzz/fontconfig (the libraries openscad
+# itself shapes text with) and qhull.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
+pkg_check_modules(CSGRAY_TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 add_library(csgray_geometry STATIC
   openscad_facets.cpp
   polyhedron.cpp
@@ -14,5 +17,7 @@ add_library(csgray_geometry STATIC
   clipper_2d.cpp
   tessellate_2d.cpp
   extrude.cpp
+  font_lookup.cpp
+  text_2d.cpp
 )
-target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU)
+target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT)
