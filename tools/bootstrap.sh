@@ -21,6 +21,7 @@ packages=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
                              # importers/freecad: PartShapeN.brp BReps read and tessellated by OpenCASCADE
   freecad-python3            # tests: freecadcmd builds the .FCStd fixtures and opens converted files
+  libqhull-dev               # geometry: hull() and minkowski() convex hulls (qhull's reentrant libqhull_r)
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # ground_truth: exact CGAL booleans
   libvtk9-dev                # ground_truth: .vtp mesh export through VTK's IOXML
   clang libclang-rt-14-dev   # fuzz/: libFuzzer targets

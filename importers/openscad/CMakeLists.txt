@@ -7,6 +7,7 @@ add_library(csgray_openscad STATIC
   csg_nodes.cpp
   csg_parser.cpp
   csg_reader.cpp
+  off_reader.cpp
   openscad_stl_export.cpp
   scad_runner.cpp
   stl_reader.cpp
