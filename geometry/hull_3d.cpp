@@ -91,6 +91,12 @@ Status hull_3d(const std::vector<Vec3>& points, TriangleMesh& out) {
     if (points.size() <= 3) return Status::success();
     if (points.size() > size_t(1) << 30) return Status::error({}, "hull: too many points (" + std::to_string(points.size()) + ")");
 
+    // Flat along an axis (all points coincident included, where qhull reports an internal error
+    // rather than a singular input): OpenSCAD's empty hull, without asking qhull.
+    Box box;
+    for (const Vec3& p : points) box.expand(p);
+    if (box.min.x == box.max.x || box.min.y == box.max.y || box.min.z == box.max.z) return Status::success();
+
     std::vector<coordT> coords(points.size() * 3);
     for (size_t i = 0; i < points.size(); ++i) {
         coords[3 * i] = points[i].x;

@@ -163,6 +163,10 @@ Status parse_heightmap_dat(std::string_view text, const std::string& display_nam
     out.lines = int(rows.size());
     out.columns = int(columns);
     out.z.assign(rows.size() * columns, 0.0);  // missing cells read as 0, as from OpenSCAD's map
+    double base = 0;
+    for (const auto& row : rows)
+        for (double v : row) base = std::min(v - 1, base);
+    out.base = base;
     for (size_t i = 0; i < rows.size(); ++i) std::copy(rows[i].begin(), rows[i].end(), out.z.begin() + i * columns);
     return Status::success();
 }
@@ -204,7 +208,9 @@ Status surface_mesh(const Heightmap& map, bool center, TriangleMesh& out, const 
     if (Status st = check_grid(uint64_t(L), uint64_t(C), limits, where); !st.ok) return st;
 
     double min_val = 0;
-    for (double v : map.z) min_val = std::min(v - 1, min_val);
+    if (map.base) min_val = *map.base;
+    else
+        for (double v : map.z) min_val = std::min(v - 1, min_val);
     const double ox = center ? -(C - 1) / 2.0 : 0;
     const double oy = center ? -(L - 1) / 2.0 : 0;
 

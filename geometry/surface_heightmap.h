@@ -5,6 +5,7 @@
 // are OpenSCAD's quads split in two, and its base (one polygon in OpenSCAD, tessellated later by
 // its exporter) is triangulated here over the same boundary points.
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,10 @@ namespace csgray::geometry {
 struct Heightmap {
     int lines = 0, columns = 0;
     std::vector<double> z;  // lines * columns, line-major
+    // The base's height. Unset: min(0, lowest z - 1). The .dat parser sets it from the values the
+    // file gave, leaving out the cells a short line lacks: OpenSCAD computes it before it fills
+    // those with 0, so with only heights >= 1 such a cell touches the base.
+    std::optional<double> base;
     double at(int line, int column) const { return z[size_t(line) * columns + column]; }
 };
 

@@ -141,8 +141,9 @@ bool triangulate_face(const std::vector<Vec3>& points, const std::vector<uint32_
 
 }  // namespace
 
-Status parse_off(std::string_view data, const std::string& display_name, TriangleMesh& out, const OffReadOptions& options) {
-    out = TriangleMesh{};
+namespace {
+
+Status parse_off_into(std::string_view data, const std::string& display_name, TriangleMesh& out, const OffReadOptions& options) {
     auto at = [&](int line) { return SourceLocation{display_name, line, 0, {}}; };
     if (Status lim = check_file_bytes(options.limits, data.size(), at(0)); !lim.ok) return lim;
     Scanner in(data);
@@ -259,6 +260,15 @@ Status parse_off(std::string_view data, const std::string& display_name, Triangl
     if (six_volume < 0)
         for (auto& t : out.triangles) std::swap(t[1], t[2]);
     return Status::success();
+}
+
+}  // namespace
+
+Status parse_off(std::string_view data, const std::string& display_name, TriangleMesh& out, const OffReadOptions& options) {
+    out = TriangleMesh{};
+    Status st = parse_off_into(data, display_name, out, options);
+    if (!st.ok) out = TriangleMesh{};  // no half-read mesh on error
+    return st;
 }
 
 Status read_off_file(const std::string& path, TriangleMesh& out, const OffReadOptions& options) {
