@@ -150,9 +150,10 @@ Status parse_off_into(std::string_view data, const std::string& display_name, Tr
     std::string_view tok;
     if (!in.next(tok)) return Status::error(at(in.line()), "empty OFF file");
 
-    // [ST][C][N][4][n]OFF, or no keyword at all (CGAL reads the counts straight away).
+    // [ST][C][N][4][n]OFF. CGAL refuses a file without it ("Missing header"), so OpenSCAD's
+    // import of one is empty: an error here.
     bool homogeneous = false;
-    if (!is_number(tok)) {
+    {
         std::string_view k = tok;
         if (k.substr(0, 2) == "ST") k.remove_prefix(2);
         if (k.substr(0, 1) == "C") k.remove_prefix(1);
@@ -160,7 +161,9 @@ Status parse_off_into(std::string_view data, const std::string& display_name, Tr
         if (k.substr(0, 1) == "4") k.remove_prefix(1), homogeneous = true;
         if (k.substr(0, 1) == "n")
             return Status::error(at(in.token_line()), "nOFF (points of another dimension) is not supported");
-        if (k != "OFF") return Status::error(at(in.token_line()), "not an OFF file: it starts with '" + std::string(tok.substr(0, 40)) + "'");
+        if (k != "OFF")
+            return Status::error(at(in.token_line()), is_number(tok) ? std::string("missing OFF header (OpenSCAD's import reads nothing without one)")
+                                                                     : "not an OFF file: it starts with '" + std::string(tok.substr(0, 40)) + "'");
         const int header_line = in.token_line();
         if (!in.next(tok)) return Status::error(at(in.line()), "missing vertex, face and edge counts");
         if (tok == "BINARY") return Status::error(at(header_line), "binary OFF is not supported");

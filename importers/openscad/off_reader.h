@@ -10,8 +10,9 @@
 
 namespace csgray::openscad {
 
-// The text form CGAL's scanner reads: an optional header keyword (OFF with the ST, C, N and 4
-// prefixes; 4 = homogeneous coordinates, divided by w), then "vertices faces edges", then each
+// The text form CGAL's scanner reads: the header keyword (OFF with the ST, C, N and 4 prefixes;
+// 4 = homogeneous coordinates, divided by w; CGAL refuses a file without one, and so does this),
+// then "vertices faces edges", then each
 // vertex's x y z and each face's "n i0 ... i(n-1)". As in CGAL, whatever follows those numbers on
 // their line (colours, normals, texture coordinates) is skipped, and '#' starts a comment.
 // Binary OFF and nOFF are refused with a message.
@@ -19,9 +20,10 @@ namespace csgray::openscad {
 // Faces keep their order and winding; a polygon face is split into triangles the way OpenSCAD's
 // tessellator covers it: a convex face as a fan from its first corner, any other by ear clipping
 // in the face's own plane (Newell normal). Vertices no face uses are dropped (CGAL's builder
-// removes them). The result must be a closed, consistently oriented surface, as CGAL's builder
-// requires (it makes OpenSCAD's import empty otherwise): anything else is an error here; an
-// inward-facing one is turned outward. Errors are located at `display_name`:line.
+// removes them). The result must be a closed, consistently oriented surface, or it is an error:
+// CGAL's builder refuses non-manifold faces (OpenSCAD's import is then empty) but takes a
+// surface with holes, which OpenSCAD imports as an open mesh and csgray cannot trace as a solid.
+// An inward-facing surface is turned outward. Errors are located at `display_name`:line.
 struct OffReadOptions {
     // The file's size (--max-file-bytes) and the declared face count and resulting triangles
     // (--max-triangles) are checked before anything is allocated for them.

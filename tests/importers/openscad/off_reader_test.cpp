@@ -89,9 +89,7 @@ TEST(OffReader, PolygonFacesAndHeaderForms) {
     std::string inward = "OFF 4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n";
     ASSERT_TRUE(parse_off(inward, "t.off", m).ok);
     EXPECT_NEAR(volume(m), 1.0 / 6, 1e-15);
-    // No header keyword; homogeneous 4OFF (w divides); colour COFF vertices.
-    ASSERT_TRUE(parse_off(inward.substr(4), "t.off", m).ok);
-    EXPECT_NEAR(volume(m), 1.0 / 6, 1e-15);
+    // Homogeneous 4OFF (w divides); colour COFF vertices.
     ASSERT_TRUE(parse_off("4OFF 4 4 6\n0 0 0 2\n2 0 0 2\n0 2 0 2\n0 0 2 2\n3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n", "t.off", m).ok);
     EXPECT_NEAR(volume(m), 1.0 / 6, 1e-15);
     ASSERT_TRUE(parse_off("COFF 4 4 6\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n0 0 1 1 1 1 1\n3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n", "t.off", m).ok);
@@ -114,6 +112,16 @@ TEST(OffReader, NonConvexFacesAreEarClipped) {
     ASSERT_TRUE(st.ok) << st.to_string();
     expect_closed(m);
     EXPECT_NEAR(volume(m), 6.0, 1e-12);
+    if (test::have_openscad()) {
+        // openscad's import() of the same file: the same solid.
+        test::TempDir dir;
+        test::write_file(dir.file("l.off"), off);
+        test::write_file(dir.file("l.scad"), "import(\"" + dir.file("l.off") + "\");\n");
+        ASSERT_EQ(test::run_command("openscad --export-format binstl -o " + dir.file("l.stl") + " " + dir.file("l.scad") + " 2>/dev/null"), 0);
+        TriangleMesh theirs;
+        ASSERT_TRUE(read_stl_file(dir.file("l.stl"), theirs).ok);
+        expect_same_solid(m, theirs, 1e-6, 1e-9);
+    }
     // Every triangle faces outward: the bottom's down, the top's up.
     for (const auto& t : m.triangles) {
         const Vec3 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
@@ -142,6 +150,8 @@ TEST(OffReader, MalformedFilesAreLocatedErrors) {
         {head + "2 0 1\n", 7, "at least 3"},
         {head + "3 0 1 1\n", 7, "twice"},
         {"PLY\n", 1, "not an OFF file"},
+        {"4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n", 1, "missing OFF header"},  // CGAL: "Missing header"
+
         {"OFF BINARY\n", 1, "binary OFF"},
         {"OFF\n4\n", 3, "missing"},
         {"OFF\n4000000000 1 0\n", 2, "vertices but has only"},
