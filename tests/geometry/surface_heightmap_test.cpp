@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <png.h>
+
 #include "core/frame.h"
 #include "core/frame_io.h"
 #include "geometry/polyhedron.h"
@@ -177,6 +179,56 @@ TEST(SurfaceHeightmap, PngMatchesOpenscad) {
         if (!test::have_openscad()) continue;
         expect_same_vertices(ours, openscad_surface(dir, png, invert ? ", invert = true, center = true" : "",
                                                     invert ? "pi" : "pn"));
+    }
+}
+
+// A PNG written with libpng's classic API: `depth`-bit samples of `color_type`, rows top first.
+std::string encode_png(int width, int height, int depth, int color_type, const std::vector<uint8_t>& samples,
+                       const std::vector<png_color>& palette = {}) {
+    std::string out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return "";
+    }
+    png_set_write_fn(png, &out, [](png_structp p, png_bytep d, png_size_t n) {
+        static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(d), n);
+    }, nullptr);
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), depth, color_type, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (!palette.empty()) png_set_PLTE(png, info, palette.data(), int(palette.size()));
+    png_write_info(png, info);
+    const size_t row = samples.size() / size_t(height);
+    for (int y = 0; y < height; ++y) png_write_row(png, samples.data() + size_t(y) * row);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return out;
+}
+
+TEST(SurfaceHeightmap, GreyAndPalettePngsDecodeAsOpenscads) {
+    test::TempDir dir;
+    // 16-bit grey (big-endian samples): lodepng keeps the high byte, in R, G and B alike.
+    const std::vector<uint8_t> grey = {0x12, 0xff, 0xa0, 0x01, 0x00, 0x80, 0xff, 0xff, 0x33, 0x44, 0x7f, 0x00};
+    const std::string grey_png = dir.file("g.png"), pal_png = dir.file("p.png");
+    test::write_file(grey_png, encode_png(3, 2, 16, PNG_COLOR_TYPE_GRAY, grey));
+    Heightmap map;
+    ASSERT_TRUE(parse_heightmap_png(test::read_file(grey_png), grey_png, false, map).ok);
+    ASSERT_EQ(map.lines, 2);
+    ASSERT_EQ(map.columns, 3);
+    EXPECT_DOUBLE_EQ(map.at(1, 0), 100.0 / 255 * (0.2126 * 0x12 + 0.7152 * 0x12 + 0.0722 * 0x12));
+    // 2-bit palette.
+    const std::vector<png_color> palette = {{0, 0, 0}, {255, 0, 0}, {10, 250, 40}, {90, 90, 200}};
+    test::write_file(pal_png, encode_png(4, 2, 2, PNG_COLOR_TYPE_PALETTE, {0x1b, 0xe4}, palette));
+    ASSERT_TRUE(parse_heightmap_png(test::read_file(pal_png), pal_png, false, map).ok);
+    EXPECT_DOUBLE_EQ(map.at(1, 2), 100.0 / 255 * (0.2126 * 10 + 0.7152 * 250 + 0.0722 * 40));  // index 2 of 0b00011011
+    CSGRAY_REQUIRE_OPENSCAD();
+    for (const std::string& file : {grey_png, pal_png}) {
+        SCOPED_TRACE(file);
+        TriangleMesh ours;
+        ASSERT_TRUE(read_surface_file(file, {}, ours).ok);
+        expect_closed_outward(ours);
+        expect_same_vertices(ours, openscad_surface(dir, file, "", file == grey_png ? "g" : "p"));
     }
 }
 
