@@ -9,9 +9,12 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 pkg_check_modules(CSGRAY_TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 add_library(csgray_geometry STATIC
+  hull_3d.cpp
+  minkowski_3d.cpp
   openscad_facets.cpp
   polyhedron.cpp
   smooth_tessellation.cpp
+  surface_heightmap.cpp
   unit_shapes.cpp
   shapes_2d.cpp
   clipper_2d.cpp
@@ -20,4 +23,6 @@ add_library(csgray_geometry STATIC
   font_lookup.cpp
   text_2d.cpp
 )
-target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT)
+find_package(Qhull REQUIRED CONFIG)
+target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT
+  Qhull::qhull_r)
