@@ -15,6 +15,9 @@ Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagno
     openscad::CsgReadOptions csg;
     csg.limits = o.limits;
     csg.fidelity = o.fidelity;
+    // What csgray cannot evaluate itself (projection(), a DXF import) goes to openscad, as for .scad.
+    csg.subtrees.openscad_fallback = true;
+    csg.subtrees.openscad = o.openscad;
     return openscad::read_csg_file(path, out, &diagnostics, csg);
 }
 

@@ -12,6 +12,9 @@ add_library(csgray_openscad STATIC
   scad_runner.cpp
   stl_reader.cpp
   subtree.cpp
+  subtree_eval.cpp
+  subtree_evaluation.cpp
+  openscad_run.cpp
   torus_pattern.cpp
 )
 target_link_libraries(csgray_openscad PUBLIC csgray_core csgray_geometry)

@@ -8,6 +8,7 @@
 #include "core/limits.h"
 #include "importers/openscad/csg_nodes.h"
 #include "importers/openscad/csg_parser.h"
+#include "geometry/polyhedron.h"
 #include "importers/openscad/torus_pattern.h"
 
 namespace csgray::openscad {
@@ -342,19 +343,31 @@ Status Builder::finish_external(size_t end) {
     pending_ = Pending::None;
     const Statement& s = pending_statement_;
     const SourceLocation where = diag_.at(s);
-    TriangleMesh mesh;
-    Status st = (*evaluate_)(text_.substr(s.begin, end - s.begin), where, mesh);
+    EvaluatedSubtree result;
+    Status st = (*evaluate_)(text_.substr(s.begin, end - s.begin), where, result);
     if (!st.ok) return st;
-    if (mesh.triangles.empty()) {
+    if (result.kind != EvaluatedSubtree::Kind::Solid || result.parts.empty()) {
         frames_.back().children.push_back(Child{});
         return Status::success();
     }
-    Primitive p;
-    p.kind = PrimitiveKind::Mesh;
-    p.transform = transforms_[frames_.back().transform];
-    p.shape = uint32_t(tree_.meshes.size());
-    tree_.meshes.push_back(std::move(mesh));
-    add_leaf_child(std::move(p), where, pending_input_index_);
+    // Several parts (a Minkowski sum of convex pieces) are their union, traced as CSG.
+    const bool several = result.parts.size() > 1;
+    if (several) push(Op::Union);
+    for (TriangleMesh& mesh : result.parts) {
+        // Meshes from openscad or an import may be open: said, as for csgray's own polyhedra.
+        const geometry::EdgeReport edges = geometry::check_edges(mesh.triangles);
+        if (!edges.closed())
+            diag_.warn(where, "the mesh of '" + std::string(s.name) + "' is not closed (" + std::to_string(edges.boundary) +
+                                  " boundary and " + std::to_string(edges.nonmanifold) +
+                                  " non-manifold edges); inside and outside may be wrong where it is open");
+        Primitive p;
+        p.kind = PrimitiveKind::Mesh;
+        p.transform = transforms_[frames_.back().transform];
+        p.shape = uint32_t(tree_.meshes.size());
+        tree_.meshes.push_back(std::move(mesh));
+        add_leaf_child(std::move(p), where, pending_input_index_);
+    }
+    if (several) finish_top();
     return Status::success();
 }
 

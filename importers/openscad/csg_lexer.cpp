@@ -106,7 +106,7 @@ std::string describe(const Token& t) {
     return "?";
 }
 
-Lexer::Lexer(std::string_view src) : src_(src) {
+Lexer::Lexer(std::string_view src, int line, int col) : src_(src), line_(line), col_(col) {
     if (src_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // a UTF-8 byte order mark is not content
 }
 

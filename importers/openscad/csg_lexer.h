@@ -31,7 +31,8 @@ std::string describe(const Token& t);
 
 class Lexer {
 public:
-    explicit Lexer(std::string_view src);
+    // `line`, `col`: where src starts in the file its locations are reported in.
+    explicit Lexer(std::string_view src, int line = 1, int col = 1);
     Token next();
 
 private:

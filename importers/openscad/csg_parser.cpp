@@ -23,8 +23,8 @@ std::string where(int line, int col) { return std::to_string(line) + ":" + std::
 class Parser {
 public:
     Parser(std::string_view text, const std::string& file, int max_depth, StatementSink& sink,
-           Diagnostics* warnings)
-        : text_(text), lex_(text), file_(file), max_depth_(max_depth), sink_(sink), warnings_(warnings) {}
+           Diagnostics* warnings, TextOrigin origin)
+        : text_(text), lex_(text, origin.line, origin.col), file_(file), max_depth_(max_depth), sink_(sink), warnings_(warnings) {}
 
     Status run();
 
@@ -320,8 +320,8 @@ Status Parser::signed_number(Value& v) {
 }  // namespace
 
 Status parse_statements(std::string_view text, const std::string& file, int max_value_depth,
-                        StatementSink& sink, Diagnostics* warnings) {
-    Parser p(text, file, max_value_depth, sink, warnings);
+                        StatementSink& sink, Diagnostics* warnings, TextOrigin origin) {
+    Parser p(text, file, max_value_depth, sink, warnings, origin);
     return p.run();
 }
 

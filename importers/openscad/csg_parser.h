@@ -53,10 +53,16 @@ public:
     virtual Status close(size_t end) = 0;
 };
 
+// Where a text starts in its file: a statement cut out of a .csg is parsed on its own, yet its
+// locations stay those of the file.
+struct TextOrigin {
+    int line = 1, col = 1;
+};
+
 // Parses `text` (which the Statements view into), reporting the first syntax error located at
 // its token; opens and closes are balanced when it succeeds. Ignored constructs (assignments)
 // are reported in `warnings` when given.
 Status parse_statements(std::string_view text, const std::string& file, int max_value_depth,
-                        StatementSink& sink, Diagnostics* warnings);
+                        StatementSink& sink, Diagnostics* warnings, TextOrigin origin = {});
 
 }  // namespace csgray::openscad

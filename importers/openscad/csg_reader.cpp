@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include "core/limits.h"
@@ -61,8 +62,43 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
     if (Status lim = check_file_bytes(options.limits, text.size(), {display_name, 0, 0, {}}); !lim.ok) return lim;
     Diagnostics local;
     ReadContext diag{display_name, &local, options.limits};
-    Status s = build_tree(text, options.max_value_depth, diag, out, &options.evaluate_subtree,
-                          options.fidelity == Fidelity::Faceted);
+    Status s;
+    if (!options.evaluate_subtrees) {
+        s = build_tree(text, options.max_value_depth, diag, out, nullptr, options.fidelity == Fidelity::Faceted);
+    } else {
+        // First pass: which subtrees the model holds (each recorded, none evaluated), so they
+        // can be evaluated all at once, in parallel, and a 2D-only model refused before any is.
+        std::vector<PendingSubtree> pending;
+        const SubtreeEvaluator record = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
+            pending.push_back({source, where});
+            r = EvaluatedSubtree{};
+            return Status::success();
+        };
+        Diagnostics ignored;  // the second pass says it all again
+        ReadContext quiet{display_name, &ignored, options.limits};
+        s = build_tree(text, options.max_value_depth, quiet, out, &record, options.fidelity == Fidelity::Faceted);
+        if (!s.ok) return s;
+        SubtreeEvaluationOptions sub = options.subtrees;
+        sub.limits = options.limits;  // one set of limits for the file and everything it makes
+        SubtreeEvaluation evaluation(std::move(sub), display_name, options.max_value_depth);
+        if (!pending.empty()) s = evaluation.prepare(pending, !out.empty());
+        if (!s.ok) return s;
+        const SubtreeEvaluator evaluate = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
+            return evaluation.evaluate(source, where, &local, r);
+        };
+        s = build_tree(text, options.max_value_depth, diag, out, &evaluate, options.fidelity == Fidelity::Faceted);
+        const SubtreeEvaluationStats& stats = evaluation.stats();
+        if (options.subtree_stats) *options.subtree_stats = stats;
+        if (s.ok && stats.in_process + stats.by_openscad > 0) {
+            std::string note = std::to_string(stats.in_process + stats.by_openscad) +
+                               " subtree(s) that are not plain CSG: " + std::to_string(stats.in_process) +
+                               " evaluated by csgray, " + std::to_string(stats.by_openscad) + " by openscad (" +
+                               std::to_string(stats.openscad_runs) + " process(es) run";
+            if (!stats.first_fallback.empty()) note += "; the first for " + stats.first_fallback;
+            note += ")";
+            local.push_back(Diagnostic::note({display_name, 0, 0, {}}, note));
+        }
+    }
     if (s.ok) drop_unreachable(out);
     if (warnings) {
         size_t keep = std::min(local.size(), kMaxWarnings);
@@ -90,6 +126,12 @@ Status read_csg_file(const std::string& path, Tree& out, Diagnostics* warnings,
         data.append(buf, got);
     }
     if (std::ferror(f.get())) return Status::error(where, std::string("cannot read: ") + std::strerror(errno));
+    // OpenSCAD resolves a .csg's import() and surface() paths from the file's own folder.
+    if (options.subtrees.base_dir.empty()) {
+        CsgReadOptions located = options;
+        located.subtrees.base_dir = std::filesystem::absolute(path).parent_path().string();
+        return parse_csg(data, path, out, warnings, located);
+    }
     return parse_csg(data, path, out, warnings, options);
 }
 

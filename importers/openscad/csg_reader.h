@@ -10,15 +10,9 @@
 #include "core/limits.h"
 #include "core/status.h"
 #include "core/tree.h"
+#include "importers/openscad/subtree_evaluation.h"
 
 namespace csgray::openscad {
-
-// Evaluates a subtree csgray has no exact shape for (hull, minkowski, linear_extrude, import,
-// ...). `source` is the statement with its body exactly as in the .csg text; `where` is the
-// statement's location. On success `mesh` holds the solid in the statement's parent frame (closed,
-// outward), or no triangles when the geometry is empty.
-using SubtreeEvaluator =
-    std::function<Status(std::string_view source, const SourceLocation& where, TriangleMesh& mesh)>;
 
 // How sphere() and cylinder() become leaves. Smooth: the exact ball / cone. Faceted: the convex
 // polyhedron OpenSCAD 2021.01 itself would tessellate from $fn/$fa/$fs, so renders match
@@ -44,8 +38,13 @@ struct CsgReadOptions {
     // faceted tessellations (--max-triangles) are checked against these.
     Limits limits;
     int max_value_depth = 64;  // nesting of [ ] in one argument; values are parsed recursively
-    // Unset: such subtrees are an error ("'hull' is not supported yet"), as for a plain .csg.
-    SubtreeEvaluator evaluate_subtree;
+    // Subtrees that are not plain CSG (hull, minkowski, extrusions, 2D shapes, text, import, ...)
+    // are evaluated before the tree is built (subtree_evaluation.h): in csgray, by openscad where
+    // subtrees.openscad_fallback allows. False: they are errors ("'hull' is not supported").
+    bool evaluate_subtrees = true;
+    SubtreeEvaluationOptions subtrees;
+    // How this load's subtrees were evaluated, when given.
+    SubtreeEvaluationStats* subtree_stats = nullptr;
     Fidelity fidelity = Fidelity::Smooth;
 };
 

@@ -11,6 +11,8 @@ struct OpenScadProgram {
     std::string openscad;              // the program; empty: `openscad` found on PATH
     std::vector<std::string> defines;  // "name=value", each passed as `-D name=value`
     int timeout_seconds = 120;         // per openscad run; the child is killed after it
+
+    std::string program() const { return openscad.empty() ? "openscad" : openscad; }
 };
 
 // A whole model's CGAL render and STL export (the `openscad` backend) takes minutes where the

@@ -1,7 +1,8 @@
-// Reading OpenSCAD `.scad` programs by running the real openscad: it exports the program as
-// .csg, which csg_reader parses; subtrees csgray has no exact shape for (hull, minkowski,
-// linear_extrude, import, ...) are handed back to openscad one at a time and come back as STL
-// meshes. csgray never interprets the OpenSCAD language itself.
+// Reading OpenSCAD `.scad` programs by running the real openscad once: it exports the program as
+// .csg (evaluating the language, which csgray never interprets itself), csg_reader parses it, and
+// subtrees that are not plain CSG (hull, minkowski, extrusions, 2D, text, import, ...) are
+// evaluated in csgray (subtree_evaluation.h); only those it cannot evaluate go back to openscad,
+// in parallel.
 #pragma once
 #include <string>
 #include <vector>
@@ -10,12 +11,14 @@
 #include "core/tree.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/openscad_program.h"
+#include "importers/openscad/subtree_evaluation.h"
 
 namespace csgray::openscad {
 
 struct ScadOptions : OpenScadProgram {
     Fidelity fidelity = Fidelity::Smooth;  // of the exported .csg's spheres and cylinders
     Limits limits;  // for the exported .csg (as CsgReadOptions::limits) and each subtree's STL
+    SubtreeEvaluationStats* subtree_stats = nullptr;  // how the subtrees were evaluated, when given
 };
 
 // Runs `openscad -o TMP.csg path` in a private temporary folder (removed afterwards) and reads
@@ -27,20 +30,13 @@ struct ScadOptions : OpenScadProgram {
 // .scad line of the call when the .scad text has exactly one call of that 2D module (else the
 // candidate lines). A model whose objects are all 2D is an error saying so.
 //
-// Subtrees evaluated by openscad are cached in the process by their text and by the size,
-// modification time and content hash of every file they read (import(), surface()).
+// Evaluated subtrees are cached in the process by their text and by the size, modification time
+// and content hash of every file they read (import(), surface()).
 //
 // Provenance: the .csg export carries no .scad line numbers (modules and loops are already
 // expanded), so primitives cannot be traced back to a .scad line. Their `where` names the .scad
 // with the suffix " (exported .csg)" and keeps the line:column in the exported .csg text.
 Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings = nullptr,
                       const ScadOptions& options = {});
-
-// How many subtree evaluations ran openscad / were served from the in-process cache (tests).
-struct ScadCacheStats {
-    size_t evaluated = 0;
-    size_t reused = 0;
-};
-ScadCacheStats scad_cache_stats();
 
 }  // namespace csgray::openscad

@@ -65,11 +65,11 @@ Dimension own_dimension(const Statement& s) {
 
 }  // namespace
 
-Status parse_subtree(std::string_view text, const std::string& file, int max_value_depth, const Limits& limits,
-                     Subtree& out) {
+Status parse_subtree(std::string_view text, const std::string& file, TextOrigin origin, int max_value_depth,
+                     const Limits& limits, Subtree& out) {
     out = Subtree{};
     SubtreeSink sink(out, file, limits);
-    Status st = parse_statements(text, file, max_value_depth, sink, nullptr);
+    Status st = parse_statements(text, file, max_value_depth, sink, nullptr, origin);
     if (!st.ok) return st;
     if (out.nodes.empty()) return Status::error({file}, "no statement to evaluate");
     return Status::success();

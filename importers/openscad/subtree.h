@@ -4,12 +4,14 @@
 // is built, walked and freed without recursion.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/limits.h"
 #include "core/status.h"
+#include "core/tree.h"
 #include "importers/openscad/csg_parser.h"
 
 namespace csgray::openscad {
@@ -26,15 +28,30 @@ struct Subtree {
     std::vector<SubtreeNode> nodes;
 };
 
-// Parses `text` (exactly one statement with its body). Node count and nesting are checked
-// against `limits`, locations name `file`.
-Status parse_subtree(std::string_view text, const std::string& file, int max_value_depth, const Limits& limits,
-                     Subtree& out);
+// Parses `text` (exactly one statement with its body) that starts at `origin` in `file`, which
+// every location names. Node count and nesting are checked against `limits`.
+Status parse_subtree(std::string_view text, const std::string& file, TextOrigin origin, int max_value_depth,
+                     const Limits& limits, Subtree& out);
 
 // Whether a subtree makes 2D geometry, 3D geometry or cannot be told without evaluating it,
 // read from node names alone (OpenSCAD's rule: an operation has the dimension of its first
 // child that has one). This is what lets a 2D-only model be refused before anything is meshed.
 enum class Dimension { Unknown, Two, Three };
 Dimension subtree_dimension(const Subtree& tree);
+
+// What a subtree makes, as the streaming builder takes it.
+struct EvaluatedSubtree {
+    enum class Kind { Empty, TwoD, Solid };
+    Kind kind = Kind::Empty;
+    // Solid: closed, outward meshes in the statement's parent frame whose union is the geometry
+    // (a Minkowski sum of non-convex children is a union of hulls; csgray traces the union as CSG
+    // instead of computing it). Each may be convex (hull, minkowski) or not.
+    std::vector<TriangleMesh> parts;
+};
+
+// How the .csg builder turns such a subtree into geometry: `source` is the statement with its body
+// exactly as in the .csg text, `where` its location (subtree_evaluation.h is csgray's).
+using SubtreeEvaluator =
+    std::function<Status(std::string_view source, const SourceLocation& where, EvaluatedSubtree& out)>;
 
 }  // namespace csgray::openscad

@@ -437,7 +437,8 @@ TEST(CsgReader, ModifiersFollowOpenScad) {
     EXPECT_EQ(shape_of("%#cube(2);"), "empty");
     EXPECT_EQ(shape_of("#cube(2);"), "B0");
     // Nothing inside a skipped subtree is checked: OpenSCAD never makes it geometry.
-    EXPECT_EQ(shape_of("*hull() { cube(); } %linear_extrude(height = 1) square(); sphere();"), "S1");
+    // (Ids count every statement that could be geometry, skipped or not: 4 before the sphere.)
+    EXPECT_EQ(shape_of("*hull() { cube(); } %linear_extrude(height = 1) square(); sphere();"), "S4");
     // `!`: the first root in file order, outside `*`, is the whole model, without its
     // ancestors' transforms and its own `%`.
     EXPECT_EQ(shape_of("cube(3); !cube(1);"), "B1");
@@ -456,7 +457,7 @@ TEST(CsgReader, ModifiersFollowOpenScad) {
     expect_affine(only_primitive(moved).transform, Affine{});
     EXPECT_FALSE(moved.primitives[0].has_color);
     // Statements outside the root still count for input_index, and are not checked.
-    EXPECT_EQ(shape_of("hull() { cube(); } sphere(); !cylinder();"), "C2");
+    EXPECT_EQ(shape_of("hull() { cube(); } sphere(); !cylinder();"), "C3");
 }
 
 TEST(CsgReader, InputIndexCountsEveryPrimitiveStatement) {
@@ -681,7 +682,12 @@ TEST(CsgReader, MalformedPolyhedronFacesAreDroppedWithAWarning) {
 
 // ---------------------------------------------------------------- errors
 
+// With subtree evaluation off (CsgReadOptions::evaluate_subtrees), every node that is not plain CSG
+// is an error naming it.
 TEST(CsgReader, UnsupportedNodesNameThemselves) {
+    CsgReadOptions o;
+    o.evaluate_subtrees = false;
+    auto error_of = [&](const std::string& text) { return ::error_of(text, o); };
     EXPECT_EQ(error_of("hull() {\n\tcube(size = [1, 1, 1], center = false);\n}\n"), "in.csg:1:1: 'hull' is not supported yet");
     EXPECT_EQ(error_of("union() {\n  linear_extrude(height = 1, center = false) {\n    square(size = [1, 1]);\n  }\n}"),
               "in.csg:2:3: 'linear_extrude' is not supported yet");
@@ -802,7 +808,8 @@ TEST(CsgReader, TruncatedInputNeverCrashes) {
     EXPECT_GT(ok, 1u);  // the empty prefix and the prefixes ending after a whole statement
     EXPECT_GT(failed, text.size() / 2);
     Tree whole;
-    EXPECT_EQ(parse(text, whole).to_string(), "in.csg:11:2: 'text' is not supported yet");
+    // The text() is 2D inside a 3D difference: ignored with a warning, as OpenSCAD does.
+    EXPECT_EQ(parse(text, whole).to_string(), "ok");
 }
 
 TEST(CsgReader, RandomInputNeverCrashes) {
@@ -835,9 +842,11 @@ TEST(CsgReader, FileErrorsNameThePath) {
     std::filesystem::create_directories(dir);
     std::string path = (dir / "m.csg").string();
     {
-        std::ofstream(path) << "multmatrix([[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, 2, 0], [0, 0, 0, 1]]) {\n  hull();\n}\n";
+        std::ofstream(path) << "multmatrix([[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, 2, 0], [0, 0, 0, 1]]) {\n  import(file = \"part.amf\");\n}\n";
     }
-    EXPECT_EQ(read_csg_file(path, t).to_string(), path + ":2:3: 'hull' is not supported yet");
+    EXPECT_EQ(read_csg_file(path, t).to_string(),
+              path + ":2:3: csgray cannot evaluate 'import' at 2:3 (import of .amf) itself, and no openscad is set to "
+                     "evaluate it");
     {
         std::ofstream(path) << "sphere(r = 2);\n";
     }

@@ -254,11 +254,11 @@ TEST(ScadRunner, TwoDimensionalModelsGiveAClearMessage) {
     Status st = read_scad_file(dir.file("flat.scad"), t);
     ASSERT_FALSE(st.ok);
     EXPECT_NE(st.message.find("2D"), std::string::npos) << st.to_string();
-    // A plain .csg keeps the old answer: csgray does not run openscad for it.
+    // A plain .csg is evaluated the same way, in csgray: hull() of a cube is the cube.
     Tree c;
     st = parse_csg("hull() { cube(1); }", "h.csg", c);
-    ASSERT_FALSE(st.ok);
-    EXPECT_NE(st.message.find("'hull' is not supported yet"), std::string::npos);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_NEAR(flatten(c).bounds.max.x, 1.0, 1e-12);
 }
 
 TEST(ScadRunner, TwoDimensionalBesideThreeDIsIgnoredWithAWarning) {
@@ -330,14 +330,14 @@ TEST(ScadRunner, AChangedImportedFileIsEvaluatedAgain) {
     EXPECT_NEAR(apex_x(), 1.0, 1e-3);
     const ScadCacheStats loaded = scad_cache_stats();
     EXPECT_NEAR(apex_x(), 1.0, 1e-3);  // unchanged: served from the cache
-    EXPECT_EQ(scad_cache_stats().evaluated, loaded.evaluated);
+    EXPECT_EQ(scad_cache_stats().in_process, loaded.in_process);
     // Same size, and the modification time put back: openscad's own `timestamp` argument (whole
     // seconds of the time) cannot tell, only the content can.
     const auto when = fs::last_write_time(dir.file("part.stl"));
     write(dir.file("part.stl"), tetrahedron_stl(3));
     fs::last_write_time(dir.file("part.stl"), when);
     EXPECT_NEAR(apex_x(), 3.0, 1e-3);
-    EXPECT_EQ(scad_cache_stats().evaluated, loaded.evaluated + 1);
+    EXPECT_EQ(scad_cache_stats().in_process, loaded.in_process + 1);  // import() of an STL: csgray's own
 }
 
 // info and view take --openscad and -D like render (one shared option helper).
