@@ -16,6 +16,7 @@ struct InfoArgs {
     std::string input;
     bool no_optimize = false;
     bool type1_only = false;
+    std::string reload;  // an edited version, loaded after the model in the same process
     pipeline::LoadOptions load;  // --openscad, -D, --fidelity; the optimizer runs here, not in the loader
 };
 
@@ -34,6 +35,14 @@ int run_info(const InfoArgs& a, const CliContext& context) {
     if (Status st = pipeline::load(a.input, options, model); !st.ok) return fail(st);
     print_diagnostics(model.diagnostics);
     std::printf("%s\n", a.input.c_str());
+    std::printf("load: %.3f s\n", model.read_seconds);
+    if (!a.reload.empty()) {
+        // As the viewer reloads a saved edit: the same process, so unchanged subtrees are cached.
+        pipeline::Model edited;
+        if (Status st = pipeline::load(a.reload, options, edited); !st.ok) return fail(st);
+        print_diagnostics(edited.diagnostics);
+        std::printf("reload %s: %.3f s\n", a.reload.c_str(), edited.read_seconds);
+    }
     std::printf("%-10s %12s %12s %8s %12s %12s %12s\n", "tree", "primitives", "nodes", "height", "SAH cost",
                 "stack bound", "optimize s");
     print_row("input", model.scene, -1);
@@ -61,6 +70,9 @@ void add_info_command(CLI::App& app, const CliContext& context) {
     cmd->add_flag("--type1-only", args->type1_only,
                   "Lower the height with associative (type 1) rotations only, to compare with the default, which "
                   "adds type 2 (docs/optimizer.md)");
+    cmd->add_option("--reload", args->reload,
+                    "Then load this file (an edited version of the model) in the same process, as the viewer reloads "
+                    "a save, and print its load time: unchanged subtrees come from the cache");
     add_model_options(*cmd, args->load);
     cmd->callback([args, &context] { throw CLI::RuntimeError(run_info(*args, context)); });
 }

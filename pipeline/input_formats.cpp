@@ -51,7 +51,7 @@ Status read_fcstd(const std::string& path, const LoadOptions& o, Tree& out, Diag
 
 const std::vector<InputFormat>& input_formats() {
     static const std::vector<InputFormat> formats{
-        {"scad", ".scad", "OpenSCAD program, evaluated by the real openscad", read_scad},
+        {"scad", ".scad", "OpenSCAD program: the real openscad's .csg export, evaluated in csgray", read_scad},
         {"csg", ".csg", "OpenSCAD CSG tree (openscad's .csg export)", read_csg},
         {"fcstd", ".FCStd", "FreeCAD document (Part and PartDesign), read without FreeCAD", read_fcstd},
         {"csgb", ".csgb", "csgray's binary scene (docs/native_format.md)", read_csgb},

@@ -26,4 +26,9 @@ bool FileWatch::changed(std::chrono::milliseconds interval) {
     return true;
 }
 
+std::chrono::system_clock::time_point FileWatch::saved_at() const {
+    return std::chrono::time_point_cast<std::chrono::system_clock::duration>(
+        std::chrono::file_clock::to_sys(last_.time));
+}
+
 }  // namespace csgray::viewer

@@ -13,6 +13,9 @@ public:
     explicit FileWatch(std::string path);
     // True once per change, at most every `interval` (a stat per frame would be wasted work).
     bool changed(std::chrono::milliseconds interval = std::chrono::milliseconds(250));
+    // The file's modification time at the last change seen, on the system clock: a reload
+    // measures from the user's save, not from when the change was noticed.
+    std::chrono::system_clock::time_point saved_at() const;
 
 private:
     struct Stamp {

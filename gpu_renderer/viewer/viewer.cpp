@@ -203,7 +203,13 @@ int ViewerApp::run() {
     const double start_seconds = glfwGetTime();
     for (int frame = 0; !glfwWindowShouldClose(w); ++frame) {
         glfwPollEvents();  // input callbacks run here
-        if (watch_.changed()) load(optimized_);  // the camera stays; a broken file keeps the last model
+        bool reloaded = false;
+        double load_seconds = 0;
+        if (watch_.changed()) {  // the camera stays; a broken file keeps the last model
+            const auto t0 = std::chrono::steady_clock::now();
+            reloaded = load(optimized_);
+            load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
         glfwGetFramebufferSize(w, &width, &height);
         if (width <= 0 || height <= 0) {  // minimised
             glfwWaitEvents();
@@ -235,6 +241,14 @@ int ViewerApp::run() {
             }
         }
         glfwSwapBuffers(w);  // shows the frame
+        if (reloaded) {
+            // What an editing user waits for: from the save to the new model on screen.
+            const double since_save =
+                std::chrono::duration<double>(std::chrono::system_clock::now() - watch_.saved_at()).count();
+            std::printf("csgray view: reloaded in %.3f s from the save to the first frame (loading %.3f s)\n", since_save,
+                        load_seconds);
+            std::fflush(stdout);
+        }
         ++counted;
         double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
         if (secs >= 0.5 || last) {

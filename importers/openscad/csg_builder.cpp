@@ -173,8 +173,10 @@ Status Builder::open(const Statement& s) {
     const uint32_t ordinal = ordinal_++;
     const uint32_t input_index = next_input_index_;
     // Ids stay stable whatever is skipped; an evaluated subtree's mesh gets its own id, since
-    // it may contain no primitive at all (linear_extrude() { square(); }).
-    if (is_primitive(s.name) || (evaluate_ && !is_operation(s.name))) ++next_input_index_;
+    // it may contain no primitive at all (linear_extrude() { square(); }), and the statements
+    // inside it none: it is one leaf, whether csgray or openscad evaluates it.
+    const bool inside_one_leaf = skip_depth_ > 0 && pending_ != Pending::None;
+    if (!inside_one_leaf && (is_primitive(s.name) || (evaluate_ && !is_operation(s.name)))) ++next_input_index_;
     ++depth_;
     // Statements bound the nodes built (one each at most); both checked before building.
     if (Status lim = check_nodes(diag_.limits, uint64_t(ordinal) + 1, diag_.at(s)); !lim.ok) return lim;

@@ -238,7 +238,7 @@ TEST(GpuViewer, ReloadsOnChangeAndKeepsTheLastGoodModelOnABrokenSave) {
         << "printf 'cube(size = [1, 1, 1]);\\nsphere(r = ;\\n' > \"$model\"\n"
         << "wait_for 'live.csg:2'\n"
         << "printf 'cube(size = [1, 1, 1]);\\nsphere(r = 2);\\n' > \"$model\"\n"
-        << "wait_for '2 primitives'\n"
+        << "wait_for 'reloaded in'\n"
         << "kill \"$(cat " << dir.file("pid") << ")\"; wait $job\n"
         << "cat \"$log\"\n";
     std::string out;
@@ -248,6 +248,14 @@ TEST(GpuViewer, ReloadsOnChangeAndKeepsTheLastGoodModelOnABrokenSave) {
     // The broken save was reported with its location, and the good one loaded after it.
     EXPECT_NE(out.find("live.csg:2"), std::string::npos) << out;
     EXPECT_LT(out.find("live.csg:2"), out.find("2 primitives")) << out;
+    // Once the good save is on screen the viewer says how long that took since the save (the
+    // broken one is never "reloaded").
+    const size_t reloaded = out.find("reloaded in ");
+    ASSERT_NE(reloaded, std::string::npos) << out;
+    EXPECT_GT(reloaded, out.find("2 primitives")) << out;
+    const double seconds = std::atof(out.c_str() + reloaded + 12);
+    EXPECT_GE(seconds, 0.0) << out;
+    EXPECT_LT(seconds, 30.0) << out;
 }
 
 TEST(GpuViewer, SatellitesMoveWhenAnimatedAndThePlanetStays) {

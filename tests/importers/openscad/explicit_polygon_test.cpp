@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/tree.h"
+#include "geometry/openscad_facets.h"
 #include "importers/openscad/csg_reader.h"
 
 using namespace csgray;
@@ -78,13 +79,15 @@ TEST(ExplicitPolygon, SmallFnRotateExtrudeIsNoTorus) {
         t.replace(t.find("CN"), 2, cn);
         return t;
     };
-    // Without an evaluator a non-torus rotate_extrude is an error, which is what shows the
-    // pattern was refused.
+    // Evaluated, the torus is a Torus leaf and the polygonal ring a mesh of OpenSCAD's facets.
     Tree t;
-    EXPECT_TRUE(parse_csg(with("0", "0"), "in.csg", t).ok);
-    EXPECT_EQ(only_leaf(t).kind, PrimitiveKind::Torus);
-    EXPECT_TRUE(parse_csg(with("32", "12"), "in.csg", t).ok);
-    EXPECT_EQ(only_leaf(t).kind, PrimitiveKind::Torus);
-    EXPECT_FALSE(parse_csg(with("3", "0"), "in.csg", t).ok);  // a triangular ring
-    EXPECT_FALSE(parse_csg(with("0", "6"), "in.csg", t).ok);  // a hexagonal tube
+    EXPECT_EQ(only_leaf(read(with("0", "0"), Fidelity::Smooth)).kind, PrimitiveKind::Torus);
+    EXPECT_EQ(only_leaf(read(with("32", "12"), Fidelity::Smooth)).kind, PrimitiveKind::Torus);
+    const Tree ring = read(with("3", "0"), Fidelity::Smooth);  // a triangular ring
+    ASSERT_EQ(only_leaf(ring).kind, PrimitiveKind::Mesh);
+    const Tree tube = read(with("0", "6"), Fidelity::Smooth);  // a hexagonal tube
+    ASSERT_EQ(only_leaf(tube).kind, PrimitiveKind::Mesh);
+    // 3 sweep fragments of a circle from $fa/$fs (5 points at r = 1): 15 vertices; 30 of a hexagon.
+    EXPECT_EQ(ring.meshes.at(0).vertices.size(), 3u * 5u);
+    EXPECT_EQ(tube.meshes.at(0).vertices.size(), size_t(geometry::openscad_fragments(6, 0, 2, 12)) * 6u);
 }

@@ -117,7 +117,7 @@ TEST(FacetedFidelity, VerticesEqualOpenscadsStl) {
 
 TEST(FacetedFidelity, SmoothIsTheDefaultAndCubesStay) {
     Tree smooth, faceted;
-    const char* text = "sphere($fn = 0, $fa = 12, $fs = 2, r = 1);\ncylinder($fn = 6, h = 1, r1 = 1, r2 = 0);\ncube(1);\n";
+    const char* text = "sphere($fn = 0, $fa = 12, $fs = 2, r = 1);\ncylinder($fn = 9, h = 1, r1 = 1, r2 = 0);\ncube(1);\n";
     ASSERT_TRUE(parse_csg(text, "t.csg", smooth).ok);
     CsgReadOptions options;
     options.fidelity = Fidelity::Faceted;
@@ -129,7 +129,7 @@ TEST(FacetedFidelity, SmoothIsTheDefaultAndCubesStay) {
     EXPECT_EQ(faceted.primitives[0].kind, PrimitiveKind::ConvexPolyhedron);
     EXPECT_EQ(faceted.primitives[1].kind, PrimitiveKind::ConvexPolyhedron);
     EXPECT_EQ(faceted.polyhedra[faceted.primitives[0].shape].vertices.size(), 5u * 3u);  // 5 fragments, 3 rings
-    EXPECT_EQ(faceted.polyhedra[faceted.primitives[1].shape].vertices.size(), 7u);       // 6 + the apex
+    EXPECT_EQ(faceted.polyhedra[faceted.primitives[1].shape].vertices.size(), 10u);      // 9 + the apex
     EXPECT_EQ(faceted.primitives[2].kind, PrimitiveKind::Box);
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(faceted.primitives[i].input_index, smooth.primitives[i].input_index);
@@ -337,3 +337,85 @@ TEST(FacetedFidelity, CliRendersFacetedDepth) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- in-process node kinds
+
+// Each node kind csgray evaluates itself (subtree_eval.h), in a small model, against openscad's
+// own STL of the same model, faceted trace per pixel; and none of them may have needed openscad
+// beyond the .csg export.
+struct NodeCase {
+    const char* name;
+    const char* scad;
+};
+
+const NodeCase kNodeCases[] = {
+    {"linear_extrude_twist_scale",
+     "linear_extrude(height = 6, twist = 75, slices = 9, scale = [0.4, 0.9]) difference() {\n"
+     "  square([6, 4], center = true); translate([1, 0]) circle(1.2, $fn = 14); }"},
+    {"linear_extrude_center_default_slices", "linear_extrude(height = 3, center = true, twist = -40) square([5, 2]);"},
+    {"rotate_extrude_partial", "rotate_extrude(angle = 215, $fn = 40) translate([4, 0]) polygon([[0, 0], [2, 0], [1, 3]]);"},
+    {"rotate_extrude_full_hole",
+     "rotate_extrude($fn = 30) difference() { translate([3, -1]) square([2, 4]); translate([4, 1]) circle(0.5, $fn = 10); }"},
+    {"hull_3d", "hull() { sphere(2, $fn = 16); translate([6, 1, 2]) cylinder(r1 = 1, r2 = 0.3, h = 3, $fn = 12); "
+                "translate([0, 5, -1]) cube([1, 2, 3]); }"},
+    {"hull_2d_extruded", "linear_extrude(2) hull() { circle(1, $fn = 9); translate([5, 2]) square(1); }"},
+    {"minkowski_3d", "minkowski() { cube([6, 4, 1]); cylinder(r = 1.5, h = 1, $fn = 10); }"},
+    {"minkowski_union_child", "minkowski() { union() { cube([3, 1, 1]); translate([0, 2, 0]) cube([1, 3, 1]); } "
+                              "sphere(0.6, $fn = 8); }"},
+    {"minkowski_2d_extruded", "linear_extrude(1.5) minkowski() { square([4, 2]); circle(0.8, $fn = 12); }"},
+    {"resize_auto", "resize([10, 0, 0], auto = true) sphere(2, $fn = 20);"},
+    {"resize_2d", "linear_extrude(1) resize([8, 3]) circle(1, $fn = 24);"},
+    {"offset_round", "linear_extrude(2) offset(r = 1, $fn = 16) difference() { square(5); translate([1, 1]) square(2); }"},
+    {"offset_chamfer", "linear_extrude(2) offset(delta = -0.5, chamfer = true) polygon([[0, 0], [6, 0], [3, 5]]);"},
+    {"booleans_2d", "linear_extrude(1) intersection() { circle(3, $fn = 20); square([4, 8], center = true); }\n"
+                    "translate([8, 0, 0]) linear_extrude(1) union() { square(2); translate([1, 1]) square(2); }"},
+    {"polygon_paths", "linear_extrude(2) polygon(points = [[0, 0], [8, 0], [8, 8], [0, 8], [2, 2], [6, 2], [4, 6]], "
+                      "paths = [[0, 1, 2, 3], [4, 5, 6]]);"},
+    {"text", "linear_extrude(1) text(\"Ab&9\", size = 6, halign = \"center\", $fn = 12);"},
+    {"mirrored_2d", "linear_extrude(1) mirror([1, 0]) polygon([[0, 0], [4, 0], [1, 3]]);"},
+    {"scaled_to_3d_primitives_in_hull", "hull() { scale([2, 1, 1]) sphere(1, $fn = 10); translate([0, 0, 4]) cube(1, center = true); }"},
+};
+
+class InProcessNodeTest : public testing::TestWithParam<NodeCase> {};
+
+TEST_P(InProcessNodeTest, TracesToOpenscadsMeshWithoutOpenscadSubprocesses) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string path = dir.file(std::string(GetParam().name) + ".scad");
+    std::ofstream(path) << GetParam().scad << "\n";
+    SubtreeEvaluationStats stats;
+    ScadOptions options;
+    options.fidelity = Fidelity::Faceted;
+    options.subtree_stats = &stats;
+    Tree t;
+    Status st = read_scad_file(path, t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_GT(stats.in_process + stats.reused, 0u);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    expect_faceted_depths_match(path, 96, false, 16);
+}
+
+INSTANTIATE_TEST_SUITE_P(NodeKinds, InProcessNodeTest, testing::ValuesIn(kNodeCases),
+                         [](const testing::TestParamInfo<NodeCase>& info) { return std::string(info.param.name); });
+
+// import() of an STL and of an OFF, and surface() of a .dat, resolved from the .scad's folder.
+TEST(InProcessNodes, ImportAndSurfaceTraceToOpenscadsMesh) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    std::ofstream(dir.file("part.scad")) << "difference() { cube(4); translate([1, 1, -1]) cylinder(r = 1, h = 6, $fn = 9); }\n";
+    ASSERT_EQ(test::run_command("openscad -o " + dir.file("part.stl") + " " + dir.file("part.scad") + " 2>/dev/null"), 0);
+    ASSERT_EQ(test::run_command("openscad -o " + dir.file("part.off") + " " + dir.file("part.scad") + " 2>/dev/null"), 0);
+    std::ofstream(dir.file("h.dat")) << "# heights\n1 2 3 2\n0 1 4 1\n2 2 2 0\n";
+    const std::string path = dir.file("files.scad");
+    std::ofstream(path) << "import(\"part.stl\");\ntranslate([6, 0, 0]) import(\"part.off\");\n"
+                           "translate([0, 8, 0]) surface(file = \"h.dat\", center = true);\n";
+    SubtreeEvaluationStats stats;
+    ScadOptions options;
+    options.fidelity = Fidelity::Faceted;
+    options.subtree_stats = &stats;
+    Tree t;
+    Status st = read_scad_file(path, t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    expect_faceted_depths_match(path, 96, false, 16);
+}

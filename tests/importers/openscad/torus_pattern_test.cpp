@@ -11,8 +11,11 @@
 namespace csgray {
 namespace {
 
+// Without subtree evaluation, so that what the pattern refuses shows as an error.
 Status read_text(const std::string& text, Tree& tree) {
-    return openscad::parse_csg(text, "t.csg", tree);
+    openscad::CsgReadOptions options;
+    options.evaluate_subtrees = false;
+    return openscad::parse_csg(text, "t.csg", tree, nullptr, options);
 }
 
 TEST(TorusPattern, TranslatedCircleSweptAFullTurnIsTheExactTorus) {
@@ -78,6 +81,7 @@ TEST(TorusPattern, EverythingElseIsRefusedWithoutOpenscadNamingTheLine) {
 TEST(TorusPattern, FacetedFidelityLeavesTheSweepToOpenscad) {
     Tree tree;
     openscad::CsgReadOptions options;
+    options.evaluate_subtrees = false;
     options.fidelity = openscad::Fidelity::Faceted;
     Status st = openscad::parse_csg("rotate_extrude() multmatrix([[1,0,0,4],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) circle(r = 1);",
                                     "t.csg", tree, nullptr, options);
