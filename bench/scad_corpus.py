@@ -2,7 +2,7 @@
 """The .scad corpus bench (issue 16): per model, openscad's own times beside csgray's.
 
     bench/scad_corpus.py [--csgray PATH] [--out DIR] [--only SUBSTRING ...] [--heavy]
-                         [--stl-timeout S] [--agree-max-stl S] [--no-agree] [--table-only]
+                         [--stl-timeout S] [--agree-max-stl S] [--no-agree] [--table-only] [--resume]
 
 Models: OpenSCAD's examples (/usr/share/openscad/examples/*/*.scad; the 2D-only and empty ones are
 listed under the table, not in it) and the public corpus tests/corpus/scad/MODELS.txt (library files are
@@ -54,7 +54,7 @@ OPS = ["hull", "minkowski", "linear_extrude", "rotate_extrude", "offset", "text"
 def models(heavy):
     out = []
     for f in sorted(glob.glob(os.path.join(EXAMPLES, "*", "*.scad"))):
-        out.append(("examples/" + os.path.relpath(f, EXAMPLES), f))
+        out.append(("examples/" + os.path.relpath(f, EXAMPLES), f, False))
     listing = os.path.join(CORPUS, "MODELS.txt")
     for line in open(listing):
         line = line.split("#", 1)[0].split()
@@ -62,7 +62,7 @@ def models(heavy):
             continue
         if "heavy" in line[1:] and not heavy:
             continue
-        out.append(("corpus/" + line[0], os.path.join(CORPUS, line[0])))
+        out.append(("corpus/" + line[0], os.path.join(CORPUS, line[0]), "preview" in line[1:]))
     return out
 
 
@@ -122,18 +122,23 @@ def counter_wrapper(work, real_openscad):
     return path, log
 
 
-def run_model(name, path, a, real_openscad):
+def run_model(name, path, preview_only, a, real_openscad):
     work = tempfile.mkdtemp(prefix="scad-corpus-")
     cwd = os.path.dirname(path)
     r = {"model": name, "path": path}
+    # NopSCADlib's tests draw only `if($preview)`: openscad's .csg export and preview see the
+    # model, its STL export (CGAL) an empty one. With `preview` in MODELS.txt every command
+    # gets -D $preview=true, so all of them show the same solid.
+    defs = ["-D", "$preview=true"] if preview_only else []
+    r["defines"] = defs[1:]
     try:
         env = fresh_env(work, CORPUS)
-        s, rc, _, err = timed(["openscad", "-o", os.path.join(work, "x.csg"), path], cwd, env)
+        s, rc, _, err = timed(["openscad"] + defs + ["-o", os.path.join(work, "x.csg"), path], cwd, env)
         r["csg_s"] = s if rc == 0 else None
         r["csg_error"] = None if rc == 0 else "%s: %s" % (rc, first_error(err))
         r["ops"] = op_counts(os.path.join(work, "x.csg"))
 
-        s, rc, _, err = timed(["openscad", "-o", os.path.join(work, "x.stl"), path], cwd, env, a.stl_timeout)
+        s, rc, _, err = timed(["openscad"] + defs + ["-o", os.path.join(work, "x.stl"), path], cwd, env, a.stl_timeout)
         r["stl_s"] = s if rc == 0 else None
         r["stl_status"] = "ok" if rc == 0 else ("timeout" if rc == "timeout" else "error")
         r["stl_error"] = None if rc == 0 else ("stopped after %d s" % a.stl_timeout if rc == "timeout" else first_error(err))
@@ -142,7 +147,7 @@ def run_model(name, path, a, real_openscad):
         if r["two_d"] or r["empty"]:
             return r
 
-        s, rc, _, err = timed(["xvfb-run", "-a", "openscad", "--preview", "-o", os.path.join(work, "p.png"),
+        s, rc, _, err = timed(["xvfb-run", "-a", "openscad"] + defs + ["--preview", "-o", os.path.join(work, "p.png"),
                                "--imgsize", "640,480", path], cwd, env, 600)
         r["preview_s"] = s if rc == 0 else None
         r["preview_error"] = None if rc == 0 else "%s: %s" % (rc, first_error(err))
@@ -150,7 +155,7 @@ def run_model(name, path, a, real_openscad):
         env = fresh_env(os.path.join(work, "cold"), CORPUS)
         wrapper, log = counter_wrapper(work, real_openscad)
         s, rc, out, err = timed([a.csgray, "render", path, "-o", os.path.join(work, "c.png"), "--size", "640x480",
-                                 "--stats", "--openscad", wrapper], cwd, env, 1800)
+                                 "--stats", "--openscad", wrapper] + defs, cwd, env, 1800)
         r["cold_s"] = s if rc == 0 else None
         r["cold_error"] = None if rc == 0 else "%s: %s" % (rc, first_error(err))
         m = re.search(r"ms per frame\s+([0-9.]+)", out)
@@ -167,7 +172,7 @@ def run_model(name, path, a, real_openscad):
             env = fresh_env(os.path.join(work, "cmp"), CORPUS)
             rep = os.path.join(work, "cmp", "report")
             s, rc, out, err = timed([a.csgray, "compare", path, "--renderers", "cpu,openscad", "--size", "320x240",
-                                     "--report", rep], cwd, env, 1800)
+                                     "--report", rep] + defs, cwd, env, 1800)
             r["compare_s"] = s
             try:
                 j = json.load(open(os.path.join(rep, "report.json")))
@@ -204,7 +209,7 @@ def table(rows, xvfb_s):
             sub += " / %d" % r["subprocesses_reported"]
         agree = r.get("agree") or r.get("agree_note") or "–"
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["model"], ops or "none", fmt(r.get("csg_s")), fmt(r.get("preview_s")), stl, cold, fmt(r.get("warm_s")),
+            r["model"] + (" (-D $preview=true)" if r.get("defines") else ""), ops or "none", fmt(r.get("csg_s")), fmt(r.get("preview_s")), stl, cold, fmt(r.get("warm_s")),
             fmt(r.get("trace_ms"), 1), sub, agree.replace("|", "/")))
         for k in ("csg_error", "preview_error", "stl_error", "cold_error"):
             if r.get(k):
@@ -232,6 +237,7 @@ def main():
                     help="compare (which reruns openscad's CGAL export) only when the export took at most this")
     ap.add_argument("--no-agree", action="store_true")
     ap.add_argument("--table-only", action="store_true")
+    ap.add_argument("--resume", action="store_true", help="skip the models results.jsonl already has")
     a = ap.parse_args()
     a.csgray = os.path.abspath(a.csgray)
     os.makedirs(a.out, exist_ok=True)
@@ -245,11 +251,16 @@ def main():
         xvfb_s, _, _, _ = timed(["xvfb-run", "-a", "true"], ROOT)
         with open(os.path.join(a.out, "xvfb.json"), "w") as f:
             json.dump({"xvfb_s": xvfb_s}, f)
-        for name, path in models(a.heavy):
+        done = set()
+        if a.resume and os.path.exists(results):
+            done = {json.loads(l)["model"] for l in open(results)}
+        for name, path, preview_only in models(a.heavy):
             if a.only and not any(s in name for s in a.only):
                 continue
+            if name in done:
+                continue
             start = time.monotonic()
-            r = run_model(name, path, a, real_openscad)
+            r = run_model(name, path, preview_only, a, real_openscad)
             with open(results, "a") as f:
                 f.write(json.dumps(r) + "\n")
             print("%s: %.0f s" % (name, time.monotonic() - start), file=sys.stderr, flush=True)
