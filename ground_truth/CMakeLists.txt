@@ -5,6 +5,7 @@ find_package(CGAL REQUIRED)
 add_library(csgray_ground_truth STATIC
   evaluate.cpp
   exact_mesh.cpp
+  mesh_boolean.cpp
   mesh_cache.cpp
   tessellate.cpp
 )

@@ -3,6 +3,7 @@
 #include "importers/freecad/fcstd_reader.h"
 #include "importers/native/csgb.h"
 #include "importers/native/scene_json.h"
+#include "ground_truth/mesh_boolean.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
 #include "pipeline/names.h"
@@ -18,6 +19,7 @@ Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagno
     // What csgray cannot evaluate itself (projection(), a DXF import) goes to openscad, as for .scad.
     csg.subtrees.openscad_fallback = true;
     csg.subtrees.openscad = o.openscad;
+    csg.subtrees.mesh_boolean = ground_truth::mesh_boolean;
     return openscad::read_csg_file(path, out, &diagnostics, csg);
 }
 
@@ -26,6 +28,7 @@ Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagn
     static_cast<openscad::OpenScadProgram&>(scad) = o.openscad;
     scad.fidelity = o.fidelity;
     scad.limits = o.limits;
+    scad.mesh_boolean = ground_truth::mesh_boolean;
     return openscad::read_scad_file(path, out, &diagnostics, scad);
 }
 

@@ -57,6 +57,7 @@ Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
     sub.scad_path = path;
     sub.openscad_fallback = true;
     sub.openscad = options;
+    sub.mesh_boolean = options.mesh_boolean;
     return parse_csg(data, path + " (exported .csg)", out, warnings, csg_options);
 }
 

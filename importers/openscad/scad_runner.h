@@ -19,6 +19,7 @@ struct ScadOptions : OpenScadProgram {
     Fidelity fidelity = Fidelity::Smooth;  // of the exported .csg's spheres and cylinders
     Limits limits;  // for the exported .csg (as CsgReadOptions::limits) and each subtree's STL
     SubtreeEvaluationStats* subtree_stats = nullptr;  // how the subtrees were evaluated, when given
+    MeshBoolean mesh_boolean;  // SubtreeEvaluationOptions::mesh_boolean
 };
 
 // Runs `openscad -o TMP.csg path` in a private temporary folder (removed afterwards) and reads

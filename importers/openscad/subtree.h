@@ -49,6 +49,12 @@ struct EvaluatedSubtree {
     std::vector<TriangleMesh> parts;
 };
 
+// Booleans of closed meshes (ground_truth's CGAL corefinement, handed in by the pipeline): what a
+// 3D difference or intersection below a mesh-making node needs. `children[i]` is the union of its
+// parts; the result is closed and outward, or empty.
+using MeshBoolean =
+    std::function<Status(NodeKind op, const std::vector<std::vector<TriangleMesh>>& children, TriangleMesh& out)>;
+
 // How the .csg builder turns such a subtree into geometry: `source` is the statement with its body
 // exactly as in the .csg text, `where` its location (subtree_evaluation.h is csgray's).
 using SubtreeEvaluator =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <unordered_map>
 #include <utility>
 
 #include "core/limits.h"
@@ -167,6 +168,7 @@ private:
     Status rotate_extrude(uint32_t i, const Statement& s);
     Status import_file(uint32_t i, const Statement& s);
     Status surface(uint32_t i, const Statement& s);
+    Status projection(uint32_t i, const Statement& s);
     std::string resolve(const std::string& file) const {
         fs::path p(file);
         return p.is_absolute() || ctx_.base_dir.empty() ? file : (fs::path(ctx_.base_dir) / p).lexically_normal().string();
@@ -243,6 +245,7 @@ Status Evaluator::node(uint32_t i) {
     if (n == "rotate_extrude") return rotate_extrude(i, s);
     if (n == "import") return import_file(i, s);
     if (n == "surface") return surface(i, s);
+    if (n == "projection") return projection(i, s);
     return unsupported(s, "");
 }
 
@@ -362,8 +365,26 @@ Status Evaluator::transform(uint32_t i, const Statement& s) {
 
 Status Evaluator::boolean(uint32_t i, const Statement& s, geometry::BooleanOp op) {
     const Geometry::Dim dim = children_dim(i);
-    if (dim == Geometry::Dim::Three)
-        return unsupported(s, "a 3D " + std::string(s.name) + " below a node that needs its mesh");
+    if (dim == Geometry::Dim::Three) {
+        if (!ctx_.mesh_boolean) return unsupported(s, "a 3D " + std::string(s.name) + " below a node that needs its mesh");
+        // An empty child still counts (it empties a difference it starts, an intersection).
+        std::vector<std::vector<TriangleMesh>> operands;
+        for (uint32_t c : tree_.nodes[i].children) {
+            Geometry& g = results_[c];
+            if (g.dim == Geometry::Dim::Two) continue;
+            std::vector<TriangleMesh> parts;
+            for (Part& p : g.parts) parts.push_back(std::move(p.mesh));
+            g = Geometry{};
+            operands.push_back(std::move(parts));
+        }
+        TriangleMesh mesh;
+        Status st = ctx_.mesh_boolean(op == geometry::BooleanOp::Difference ? NodeKind::Difference : NodeKind::Intersection,
+                                      operands, mesh);
+        // What CGAL's corefinement refuses (operands touching along an edge) openscad's Nef
+        // polyhedra may still do.
+        if (!st.ok) return unsupported(s, "CGAL corefinement: " + st.message);
+        return add_solid(i, s, std::move(mesh), false);
+    }
     if (dim == Geometry::Dim::Empty) {
         results_[i] = Geometry{};
         return Status::success();
@@ -632,6 +653,109 @@ Status Evaluator::surface(uint32_t i, const Statement& s) {
     for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
     if (!st.ok) return Status::error(diag_.at(s), "surface: " + st.to_string());
     return add_solid(i, s, std::move(mesh), false);
+}
+
+// The outlines where the plane z = 0 cuts a closed mesh, as loops of the points where its edges
+// cross the plane (a vertex on the plane counts as below it). Each triangle the plane crosses adds
+// one segment between two edge crossings; chained by the edges, the segments close into loops.
+std::vector<geometry::Outline2d> slice_at_zero(const TriangleMesh& mesh) {
+    auto edge_key = [](uint32_t a, uint32_t b) { return a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a; };
+    std::unordered_map<uint64_t, uint64_t> next;  // segment: the crossing edge it starts at -> the one it ends at
+    std::unordered_map<uint64_t, Vec2> point;
+    for (const auto& t : mesh.triangles) {
+        uint64_t from = 0, to = 0;
+        int found = 0;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = t[k], b = t[(k + 1) % 3];
+            const Vec3 &pa = mesh.vertices[a], &pb = mesh.vertices[b];
+            const bool above_a = pa.z > 0, above_b = pb.z > 0;
+            if (above_a == above_b) continue;
+            const uint64_t key = edge_key(a, b);
+            if (!point.count(key)) {
+                const double u = pa.z / (pa.z - pb.z);
+                point[key] = Vec2{pa.x + (pb.x - pa.x) * u, pa.y + (pb.y - pa.y) * u};
+            }
+            // Around the triangle, the edge going up starts the segment, the one going down ends it.
+            if (!above_a) from = key;
+            else to = key;
+            ++found;
+        }
+        if (found == 2) next[from] = to;
+    }
+    std::vector<geometry::Outline2d> loops;
+    while (!next.empty()) {
+        geometry::Outline2d loop;
+        const uint64_t start = next.begin()->first;
+        uint64_t at = start;
+        bool closed = false;
+        while (true) {
+            auto it = next.find(at);
+            if (it == next.end()) break;
+            loop.points.push_back(point[at]);
+            at = it->second;
+            next.erase(it);
+            if (at == start) {
+                closed = true;
+                break;
+            }
+        }
+        if (closed && loop.points.size() >= 3) loops.push_back(std::move(loop));
+    }
+    return loops;
+}
+
+// projection(): OpenSCAD's projectionNoCut unions every face of the child's mesh projected onto
+// z = 0, each turned counter-clockwise (its fromPolygon2d turns unsanitized outlines up), with
+// the non-zero rule; projectionCut is the section at z = 0. The child here is a union of parts:
+// the projection of a union is the union of the parts' projections, and so is the section, so
+// neither needs the union itself.
+Status Evaluator::projection(uint32_t i, const Statement& s) {
+    Arguments a(s, {}, {"cut", "convexity"}, diag_);
+    const bool cut = a.flag("cut");
+    const Geometry::Dim dim = children_dim(i);
+    if (dim != Geometry::Dim::Three) {
+        results_[i] = Geometry{};
+        if (dim == Geometry::Dim::Two) diag_.warn(diag_.at(s), "projection() of 2D geometry makes nothing, as in OpenSCAD");
+        return Status::success();
+    }
+    std::vector<Polygon2d> pieces;
+    Diagnostics local;
+    for (const Part& part : take_parts(i)) {
+        Polygon2d piece;
+        if (cut) {
+            // OpenSCAD's section is exact (a Nef polyhedron cut by the plane), never on Clipper's
+            // grid: a closed mesh's loops do not cross and wind one way round the solid and the
+            // other round its holes, so they only need turning so that the outermost runs
+            // counter-clockwise.
+            piece.outlines = slice_at_zero(part.mesh);
+            double largest = 0;
+            for (const auto& o : piece.outlines) {
+                const double area = geometry::signed_area_2d(Polygon2d{{o}, false});
+                if (std::fabs(area) > std::fabs(largest)) largest = area;
+            }
+            if (largest < 0)
+                for (auto& o : piece.outlines) std::reverse(o.points.begin(), o.points.end());
+            piece.sanitized = true;
+        } else {
+            for (const auto& t : part.mesh.triangles) {
+                geometry::Outline2d o;
+                for (int k = 0; k < 3; ++k) o.points.push_back({part.mesh.vertices[t[k]].x, part.mesh.vertices[t[k]].y});
+                const double area = (o.points[1].x - o.points[0].x) * (o.points[2].y - o.points[0].y) -
+                                    (o.points[2].x - o.points[0].x) * (o.points[1].y - o.points[0].y);
+                if (area == 0) continue;
+                if (area < 0) std::swap(o.points[1], o.points[2]);
+                piece.outlines.push_back(std::move(o));
+            }
+            piece.sanitized = true;  // all counter-clockwise: the non-zero union fills each
+        }
+        if (!piece.empty()) pieces.push_back(std::move(piece));
+    }
+    // Faces projected always go through the union (OpenSCAD's), a single section does not.
+    if (pieces.size() == 1 && !cut) pieces.push_back(Polygon2d{{}, true});
+    Polygon2d result = geometry::boolean_2d(geometry::BooleanOp::Union, pieces, &local);
+    relay(s, local);
+    set_polygon(i, std::move(result));
+    return Status::success();
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ namespace csgray::openscad {
 struct InProcessContext {
     const ReadContext& diag;    // file for locations, warnings, limits
     std::string base_dir;       // import() and surface() paths are relative to this folder
+    MeshBoolean mesh_boolean;   // unset: a 3D boolean below a mesh-making node is unsupported
 };
 
 // Evaluates `tree`. On success `handled` says whether it could: false with `unsupported` naming

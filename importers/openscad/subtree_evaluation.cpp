@@ -261,7 +261,7 @@ Status SubtreeEvaluation::Impl::evaluate_now(const Keyed& k, const SourceLocatio
         return Status::success();
     }
     ReadContext diag{display_file, &out.warnings, options.limits};
-    InProcessContext context{diag, options.base_dir};
+    InProcessContext context{diag, options.base_dir, options.mesh_boolean};
     bool handled = false;
     std::string unsupported;
     st = evaluate_in_process(tree, context, out.result, handled, unsupported);

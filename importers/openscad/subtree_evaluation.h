@@ -24,6 +24,7 @@ struct SubtreeEvaluationOptions {
     bool openscad_fallback = false;
     OpenScadProgram openscad;
     unsigned threads = 0;  // 0: one per core
+    MeshBoolean mesh_boolean;  // 3D booleans below a hull, resize, projection...; unset: openscad's
 };
 
 // How one load's subtrees were evaluated (also printed as a note).

@@ -16,6 +16,7 @@
 #include "core/flatten.h"
 #include "core/frame_io.h"
 #include "core/tree.h"
+#include "ground_truth/mesh_boolean.h"
 #include "importers/openscad/csg_nodes.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
@@ -419,3 +420,62 @@ TEST(InProcessNodes, ImportAndSurfaceTraceToOpenscadsMesh) {
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     expect_faceted_depths_match(path, 96, false, 16);
 }
+
+// projection(), with and without cut, of parts and of a 3D difference (CGAL's corefinement, as
+// the pipeline hands it in), and a 3D intersection below a hull.
+const NodeCase kBooleanCases[] = {
+    {"projection_union", "linear_extrude(1) projection() { sphere(3, $fn = 12); translate([4, 0, -5]) cube([2, 6, 2]); }"},
+    {"projection_cut_difference",
+     "linear_extrude(1) projection(cut = true) translate([0, 0, -0.5]) difference() { cube(6, center = true); "
+     "cylinder(r = 2, h = 8, center = true, $fn = 10); }"},
+    {"hull_of_intersection", "hull() intersection() { sphere(3, $fn = 14); translate([2, 0, 0]) cube(4, center = true); }"},
+};
+
+class InProcessBooleanTest : public testing::TestWithParam<NodeCase> {};
+
+TEST_P(InProcessBooleanTest, TracesToOpenscadsMeshWithoutOpenscadSubprocesses) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string path = dir.file(std::string(GetParam().name) + ".scad");
+    std::ofstream(path) << GetParam().scad << "\n";
+    SubtreeEvaluationStats stats;
+    ScadOptions options;
+    options.fidelity = Fidelity::Faceted;
+    options.subtree_stats = &stats;
+    options.mesh_boolean = ground_truth::mesh_boolean;
+    Tree t;
+    Status st = read_scad_file(path, t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    // The comparison reads the model again, with the same evaluation as the pipeline's.
+    test::TempDir d2;
+    Tree whole;
+    whole.meshes.push_back(openscad_mesh(d2, path, "whole"));
+    ASSERT_FALSE(whole.meshes[0].triangles.empty());
+    Primitive p;
+    p.kind = PrimitiveKind::Mesh;
+    p.shape = 0;
+    whole.root = whole.add_leaf(p);
+    FlatScene a = flatten(t), b = flatten(whole);
+    const double tol = 2e-6 * a.bounds.diagonal();
+    int compared = 0, mismatched = 0;
+    for (Vec3 direction : {Vec3{-1, -0.7, -0.5}, Vec3{0.3, 1, -0.8}}) {
+        const std::vector<Ray> rays = grid_rays(b.bounds, direction, 96);
+        for (const Ray& r : rays) {
+            RayHit ha = oracle_trace(a, r), hb = oracle_trace(b, r);
+            if (ha.hit() != hb.hit()) {
+                ++mismatched;
+                continue;
+            }
+            if (!ha.hit()) continue;
+            ++compared;
+            if (std::fabs(ha.t - hb.t) > tol) ++mismatched;
+        }
+    }
+    EXPECT_GT(compared, 500);
+    // Silhouette pixels may go either way by a float ulp of openscad's STL corners.
+    EXPECT_LE(mismatched, compared / 200) << "of " << compared;
+}
+
+INSTANTIATE_TEST_SUITE_P(Booleans, InProcessBooleanTest, testing::ValuesIn(kBooleanCases),
+                         [](const testing::TestParamInfo<NodeCase>& info) { return std::string(info.param.name); });
