@@ -15,7 +15,7 @@
 #include "geometry/extrude.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/shapes_2d.h"
-#include "scad_oracle.h"
+#include "openscad_oracle.h"
 #include "test_helpers.h"
 
 using namespace csgray;

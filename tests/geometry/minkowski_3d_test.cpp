@@ -12,40 +12,17 @@
 #include "geometry/minkowski_3d.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/polyhedron.h"
-#include "importers/openscad/stl_reader.h"
+#include "openscad_oracle.h"
 #include "test_helpers.h"
 
 using namespace csgray;
 using namespace csgray::geometry;
+namespace scad = csgray::test::scad;
 
 namespace {
 
-double volume(const TriangleMesh& m) {
-    double v6 = 0;
-    for (const auto& t : m.triangles) v6 += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
-    return v6 / 6;
-}
-
-bool has_near(const std::vector<Vec3>& set, const Vec3& p, double tol) {
-    return std::any_of(set.begin(), set.end(), [&](const Vec3& q) { return length(p - q) <= tol; });
-}
-
-std::vector<Vec3> distinct(const std::vector<Vec3>& points, double tol) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : points)
-        if (!has_near(out, p, tol)) out.push_back(p);
-    return out;
-}
-
-TriangleMesh openscad_mesh(const test::TempDir& dir, const std::string& scad, const std::string& name) {
-    const std::string in = dir.file(name + ".scad"), stl = dir.file(name + ".stl");
-    test::write_file(in, scad + "\n");
-    EXPECT_EQ(test::run_command("openscad --export-format binstl -o " + stl + " " + in + " 2>/dev/null"), 0) << scad;
-    TriangleMesh m;
-    Status st = openscad::read_stl_file(stl, m);
-    EXPECT_TRUE(st.ok) << st.to_string();
-    return m;
-}
+using scad::openscad_mesh;
+using scad::volume;
 
 // A convex part as the hull of its points (openscad's primitives are convex PolySets).
 TriangleMesh part(const std::vector<Vec3>& points, Vec3 at = {}) {
@@ -67,14 +44,7 @@ void expect_like_openscad(const std::vector<TriangleMesh>& parts, const Triangle
     ASSERT_EQ(parts.size(), 1u);
     const TriangleMesh& ours = parts[0];
     EXPECT_TRUE(is_convex(ours));
-    double scale = 0;
-    for (const Vec3& v : theirs.vertices) scale = std::max({scale, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-    const double tol = 1e-6 * scale;
-    const std::vector<Vec3> a = distinct(ours.vertices, tol), b = distinct(theirs.vertices, tol);
-    EXPECT_EQ(a.size(), ours.vertices.size());
-    EXPECT_EQ(a.size(), b.size());
-    for (const Vec3& v : a) EXPECT_TRUE(has_near(b, v, tol)) << "ours only: " << v.x << " " << v.y << " " << v.z;
-    for (const Vec3& v : b) EXPECT_TRUE(has_near(a, v, tol)) << "openscad's only: " << v.x << " " << v.y << " " << v.z;
+    scad::expect_same_vertices(ours.vertices, theirs.vertices, 1e-6 * scad::coordinate_scale(theirs.vertices));
     EXPECT_NEAR(volume(ours), volume(theirs), 1e-6 * volume(ours));
 }
 

@@ -9,7 +9,7 @@
 #include "geometry/clipper_2d.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/shapes_2d.h"
-#include "scad_oracle.h"
+#include "openscad_oracle.h"
 #include "test_helpers.h"
 
 using namespace csgray;

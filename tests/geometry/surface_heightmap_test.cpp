@@ -14,41 +14,21 @@
 #include "core/frame_io.h"
 #include "geometry/polyhedron.h"
 #include "geometry/surface_heightmap.h"
-#include "importers/openscad/stl_reader.h"
+#include "openscad_oracle.h"
 #include "test_helpers.h"
 
 using namespace csgray;
 using namespace csgray::geometry;
+namespace scad = csgray::test::scad;
 
 namespace {
 
-double volume(const TriangleMesh& m) {
-    double v6 = 0;
-    for (const auto& t : m.triangles) v6 += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
-    return v6 / 6;
-}
-
-bool has_near(const std::vector<Vec3>& set, const Vec3& p, double tol) {
-    return std::any_of(set.begin(), set.end(), [&](const Vec3& q) { return length(p - q) <= tol; });
-}
-
-std::vector<Vec3> distinct(const std::vector<Vec3>& points, double tol) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : points)
-        if (!has_near(out, p, tol)) out.push_back(p);
-    return out;
-}
+using scad::volume;
 
 // openscad's mesh of surface(file, ...) with `args` after the file name.
 TriangleMesh openscad_surface(const test::TempDir& dir, const std::string& file, const std::string& args,
                               const std::string& name) {
-    const std::string in = dir.file(name + ".scad"), stl = dir.file(name + ".stl");
-    test::write_file(in, "surface(file = \"" + file + "\"" + args + ");\n");
-    EXPECT_EQ(test::run_command("openscad --export-format binstl -o " + stl + " " + in + " 2>/dev/null"), 0);
-    TriangleMesh m;
-    Status st = openscad::read_stl_file(stl, m);
-    EXPECT_TRUE(st.ok) << st.to_string();
-    return m;
+    return scad::openscad_mesh(dir, "surface(file = \"" + file + "\"" + args + ");", name);
 }
 
 void expect_closed_outward(const TriangleMesh& m) {
@@ -63,14 +43,7 @@ void expect_closed_outward(const TriangleMesh& m) {
 }
 
 void expect_same_vertices(const TriangleMesh& ours, const TriangleMesh& theirs) {
-    double scale = 1;
-    for (const Vec3& v : theirs.vertices) scale = std::max({scale, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-    const double tol = 1e-6 * scale;
-    const std::vector<Vec3> a = distinct(ours.vertices, tol), b = distinct(theirs.vertices, tol);
-    EXPECT_EQ(a.size(), ours.vertices.size());
-    EXPECT_EQ(a.size(), b.size());
-    for (const Vec3& v : a) EXPECT_TRUE(has_near(b, v, tol)) << "ours only: " << v.x << " " << v.y << " " << v.z;
-    for (const Vec3& v : b) EXPECT_TRUE(has_near(a, v, tol)) << "openscad's only: " << v.x << " " << v.y << " " << v.z;
+    scad::expect_same_vertices(ours.vertices, theirs.vertices, 1e-6 * scad::coordinate_scale(theirs.vertices, 1));
     EXPECT_NEAR(volume(ours), volume(theirs), 1e-6 * std::fabs(volume(ours)));
 }
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/flatten.h"
@@ -20,12 +21,13 @@
 #include "importers/openscad/csg_nodes.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
-#include "importers/openscad/stl_reader.h"
+#include "openscad_oracle.h"
 #include "oracle/oracle.h"
 #include "test_helpers.h"
 
 using namespace csgray;
 using namespace csgray::openscad;
+namespace scad = csgray::test::scad;
 
 namespace {
 
@@ -39,26 +41,16 @@ Status read_faceted(const std::string& path, Tree& t) {
     return read_scad_file(path, t, nullptr, options);
 }
 
-// Binary STL: float corners, rounded to about 6e-8 of the coordinates.
-TriangleMesh openscad_mesh(const test::TempDir& dir, const std::string& scad, const std::string& name) {
-    TriangleMesh m;
-    const std::string stl = dir.file(name + ".stl");
-    EXPECT_EQ(test::run_command("openscad --export-format binstl -o " + stl + " " + scad + " 2>/dev/null"), 0);
-    Status st = read_stl_file(stl, m);
-    EXPECT_TRUE(st.ok) << st.to_string();
-    return m;
-}
-
-// Points closer than tol are one point.
-std::vector<Vec3> distinct(const std::vector<Vec3>& points, double tol) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : points)
-        if (std::none_of(out.begin(), out.end(), [&](const Vec3& q) { return length(p - q) <= tol; })) out.push_back(p);
-    return out;
-}
-
-bool has_near(const std::vector<Vec3>& set, const Vec3& p, double tol) {
-    return std::any_of(set.begin(), set.end(), [&](const Vec3& q) { return length(p - q) <= tol; });
+// openscad's own mesh of the whole model (binary STL: float corners, rounded to about 6e-8 of the
+// coordinates) as a tree of one mesh leaf.
+Tree mesh_tree(TriangleMesh m) {
+    Tree whole;
+    whole.meshes.push_back(std::move(m));
+    Primitive p;
+    p.kind = PrimitiveKind::Mesh;
+    p.shape = 0;
+    whole.root = whole.add_leaf(p);
+    return whole;
 }
 
 TEST(FacetedFidelity, FragmentsFollowOpenscad) {
@@ -104,15 +96,8 @@ TEST(FacetedFidelity, VerticesEqualOpenscadsStl) {
         std::vector<Vec3> ours;
         for (const Vec3& v : t.polyhedra[p.shape].vertices) ours.push_back(p.transform.point(v));
 
-        const TriangleMesh m = openscad_mesh(dir, scad, "m" + std::to_string(i));
-        double scale = 0;
-        for (const Vec3& v : m.vertices) scale = std::max({scale, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-        const double tol = 1e-6 * scale;
-        const std::vector<Vec3> theirs = distinct(m.vertices, tol);
-        EXPECT_EQ(distinct(ours, tol).size(), ours.size());
-        EXPECT_EQ(ours.size(), theirs.size());
-        for (const Vec3& v : ours) EXPECT_TRUE(has_near(theirs, v, tol)) << v.x << " " << v.y << " " << v.z;
-        for (const Vec3& v : theirs) EXPECT_TRUE(has_near(ours, v, tol)) << v.x << " " << v.y << " " << v.z;
+        const TriangleMesh m = scad::openscad_file_mesh(dir, scad, "m" + std::to_string(i));
+        scad::expect_same_vertices(ours, m.vertices, 1e-6 * scad::coordinate_scale(m.vertices));
     }
 }
 
@@ -169,13 +154,9 @@ void expect_faceted_depths_match(const std::string& example, int width, bool cur
     ASSERT_TRUE(st.ok) << st.to_string();
     st = read_scad_file(example, smooth);
     ASSERT_TRUE(st.ok) << st.to_string();
-    Tree whole;
-    whole.meshes.push_back(openscad_mesh(dir, example, "whole"));
-    ASSERT_FALSE(whole.meshes[0].triangles.empty());
-    Primitive p;
-    p.kind = PrimitiveKind::Mesh;
-    p.shape = 0;
-    whole.root = whole.add_leaf(p);
+    TriangleMesh theirs = scad::openscad_file_mesh(dir, example, "whole");
+    ASSERT_FALSE(theirs.triangles.empty());
+    const Tree whole = mesh_tree(std::move(theirs));
     FlatScene a = flatten(faceted), b = flatten(whole), c = flatten(smooth);
     const double size = a.bounds.diagonal();
     const double tol = 2e-6 * size;  // 10x the worst seen (1.9e-7), from float corners at grazing facets
@@ -377,20 +358,39 @@ const NodeCase kNodeCases[] = {
     {"scaled_to_3d_primitives_in_hull", "hull() { scale([2, 1, 1]) sphere(1, $fn = 10); translate([0, 0, 4]) cube(1, center = true); }"},
 };
 
+namespace {
+
+// A case's model, written to dir/<name>.scad; its path.
+std::string write_case(const test::TempDir& dir, const NodeCase& c) {
+    const std::string path = dir.file(std::string(c.name) + ".scad");
+    std::ofstream(path) << c.scad << "\n";
+    return path;
+}
+
+// The model read faceted, as the pipeline reads it (with CGAL's corefinement for 3D booleans
+// when `with_mesh_boolean`), counting in `stats` how each subtree was evaluated.
+::testing::AssertionResult read_in_process(const std::string& path, bool with_mesh_boolean, Tree& t,
+                                           SubtreeEvaluationStats& stats) {
+    ScadOptions options;
+    options.fidelity = Fidelity::Faceted;
+    options.subtree_stats = &stats;
+    if (with_mesh_boolean) options.mesh_boolean = ground_truth::mesh_boolean;
+    const Status st = read_scad_file(path, t, nullptr, options);
+    if (!st.ok) return ::testing::AssertionFailure() << st.to_string();
+    return ::testing::AssertionSuccess();
+}
+
+}  // namespace
+
 class InProcessNodeTest : public testing::TestWithParam<NodeCase> {};
 
 TEST_P(InProcessNodeTest, TracesToOpenscadsMeshWithoutOpenscadSubprocesses) {
     REQUIRE_OPENSCAD();
     test::TempDir dir;
-    const std::string path = dir.file(std::string(GetParam().name) + ".scad");
-    std::ofstream(path) << GetParam().scad << "\n";
+    const std::string path = write_case(dir, GetParam());
     SubtreeEvaluationStats stats;
-    ScadOptions options;
-    options.fidelity = Fidelity::Faceted;
-    options.subtree_stats = &stats;
     Tree t;
-    Status st = read_scad_file(path, t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_TRUE(read_in_process(path, false, t, stats));
     EXPECT_GT(stats.in_process + stats.reused, 0u);
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     expect_faceted_depths_match(path, 96, false, 16);
@@ -404,19 +404,15 @@ TEST(InProcessNodes, ImportAndSurfaceTraceToOpenscadsMesh) {
     REQUIRE_OPENSCAD();
     test::TempDir dir;
     std::ofstream(dir.file("part.scad")) << "difference() { cube(4); translate([1, 1, -1]) cylinder(r = 1, h = 6, $fn = 9); }\n";
-    ASSERT_EQ(test::run_command("openscad -o " + dir.file("part.stl") + " " + dir.file("part.scad") + " 2>/dev/null"), 0);
-    ASSERT_EQ(test::run_command("openscad -o " + dir.file("part.off") + " " + dir.file("part.scad") + " 2>/dev/null"), 0);
+    ASSERT_TRUE(scad::openscad_export(dir.file("part.scad"), dir.file("part.stl")));  // ASCII, as -o writes it
+    ASSERT_TRUE(scad::openscad_export(dir.file("part.scad"), dir.file("part.off")));
     std::ofstream(dir.file("h.dat")) << "# heights\n1 2 3 2\n0 1 4 1\n2 2 2 0\n";
     const std::string path = dir.file("files.scad");
     std::ofstream(path) << "import(\"part.stl\");\ntranslate([6, 0, 0]) import(\"part.off\");\n"
                            "translate([0, 8, 0]) surface(file = \"h.dat\", center = true);\n";
     SubtreeEvaluationStats stats;
-    ScadOptions options;
-    options.fidelity = Fidelity::Faceted;
-    options.subtree_stats = &stats;
     Tree t;
-    Status st = read_scad_file(path, t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_TRUE(read_in_process(path, false, t, stats));
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     expect_faceted_depths_match(path, 96, false, 16);
 }
@@ -436,26 +432,16 @@ class InProcessBooleanTest : public testing::TestWithParam<NodeCase> {};
 TEST_P(InProcessBooleanTest, TracesToOpenscadsMeshWithoutOpenscadSubprocesses) {
     REQUIRE_OPENSCAD();
     test::TempDir dir;
-    const std::string path = dir.file(std::string(GetParam().name) + ".scad");
-    std::ofstream(path) << GetParam().scad << "\n";
+    const std::string path = write_case(dir, GetParam());
     SubtreeEvaluationStats stats;
-    ScadOptions options;
-    options.fidelity = Fidelity::Faceted;
-    options.subtree_stats = &stats;
-    options.mesh_boolean = ground_truth::mesh_boolean;
     Tree t;
-    Status st = read_scad_file(path, t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_TRUE(read_in_process(path, true, t, stats));
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     // The comparison reads the model again, with the same evaluation as the pipeline's.
     test::TempDir d2;
-    Tree whole;
-    whole.meshes.push_back(openscad_mesh(d2, path, "whole"));
-    ASSERT_FALSE(whole.meshes[0].triangles.empty());
-    Primitive p;
-    p.kind = PrimitiveKind::Mesh;
-    p.shape = 0;
-    whole.root = whole.add_leaf(p);
+    TriangleMesh theirs = scad::openscad_file_mesh(d2, path, "whole");
+    ASSERT_FALSE(theirs.triangles.empty());
+    const Tree whole = mesh_tree(std::move(theirs));
     FlatScene a = flatten(t), b = flatten(whole);
     const double tol = 2e-6 * a.bounds.diagonal();
     int compared = 0, mismatched = 0;

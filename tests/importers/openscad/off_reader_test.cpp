@@ -10,23 +10,17 @@
 
 #include "geometry/polyhedron.h"
 #include "importers/openscad/off_reader.h"
-#include "importers/openscad/stl_reader.h"
+#include "openscad_oracle.h"
 #include "test_helpers.h"
 
 using namespace csgray;
 using namespace csgray::openscad;
+namespace scad = csgray::test::scad;
 
 namespace {
 
-double volume(const TriangleMesh& m) {
-    double v6 = 0;
-    for (const auto& t : m.triangles) v6 += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]]));
-    return v6 / 6;
-}
-
-bool has_near(const std::vector<Vec3>& set, const Vec3& p, double tol) {
-    return std::any_of(set.begin(), set.end(), [&](const Vec3& q) { return length(p - q) <= tol; });
-}
+using scad::has_near;
+using scad::volume;
 
 void expect_closed(const TriangleMesh& m) {
     const geometry::EdgeReport e = geometry::check_edges(m.triangles);
@@ -52,22 +46,18 @@ TEST(OffReader, OpenscadExportRoundTrip) {
     };
     for (size_t i = 0; i < models.size(); ++i) {
         SCOPED_TRACE(models[i]);
-        const std::string n = std::to_string(i), scad = dir.file(n + ".scad"), off = dir.file(n + ".off"),
-                          stl = dir.file(n + ".stl"), back = dir.file(n + "b.scad"), back_stl = dir.file(n + "b.stl");
-        test::write_file(scad, models[i] + "\n");
-        ASSERT_EQ(test::run_command("openscad -o " + off + " " + scad + " 2>/dev/null"), 0);
-        ASSERT_EQ(test::run_command("openscad --export-format binstl -o " + stl + " " + scad + " 2>/dev/null"), 0);
-        test::write_file(back, "import(\"" + off + "\");\n");
-        ASSERT_EQ(test::run_command("openscad --export-format binstl -o " + back_stl + " " + back + " 2>/dev/null"), 0);
-        TriangleMesh ours, model, imported;
+        const std::string n = std::to_string(i), off = dir.file(n + ".off");
+        const TriangleMesh model = scad::openscad_mesh(dir, models[i], n);  // writes n.scad
+        ASSERT_FALSE(model.triangles.empty());
+        ASSERT_TRUE(scad::openscad_export(dir.file(n + ".scad"), off));
+        const TriangleMesh imported = scad::openscad_mesh(dir, "import(\"" + off + "\");", n + "b");
+        ASSERT_FALSE(imported.triangles.empty());
+        TriangleMesh ours;
         Status st = read_off_file(off, ours);
         ASSERT_TRUE(st.ok) << st.to_string();
-        ASSERT_TRUE(read_stl_file(stl, model).ok);
-        ASSERT_TRUE(read_stl_file(back_stl, imported).ok);
         expect_closed(ours);
         // The OFF text carries openscad's printed digits, the STL floats: both near 1e-6.
-        double scale = 1;
-        for (const Vec3& v : model.vertices) scale = std::max({scale, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+        const double scale = scad::coordinate_scale(model.vertices, 1);
         expect_same_solid(ours, model, 1e-5 * scale, 1e-5);
         expect_same_solid(ours, imported, 1e-6 * scale, 1e-6);
     }
@@ -116,10 +106,8 @@ TEST(OffReader, NonConvexFacesAreEarClipped) {
         // openscad's import() of the same file: the same solid.
         test::TempDir dir;
         test::write_file(dir.file("l.off"), off);
-        test::write_file(dir.file("l.scad"), "import(\"" + dir.file("l.off") + "\");\n");
-        ASSERT_EQ(test::run_command("openscad --export-format binstl -o " + dir.file("l.stl") + " " + dir.file("l.scad") + " 2>/dev/null"), 0);
-        TriangleMesh theirs;
-        ASSERT_TRUE(read_stl_file(dir.file("l.stl"), theirs).ok);
+        const TriangleMesh theirs = scad::openscad_mesh(dir, "import(\"" + dir.file("l.off") + "\");", "l");
+        ASSERT_FALSE(theirs.triangles.empty());
         expect_same_solid(m, theirs, 1e-6, 1e-9);
     }
     // Every triangle faces outward: the bottom's down, the top's up.
