@@ -13,6 +13,7 @@ add_library(csgray_core STATIC
   frame_io.cpp
   kernel.cpp
   limits.cpp
+  read_file.cpp
   box_bvh.cpp
   mesh_bvh.cpp
   object_level.cpp

@@ -56,6 +56,33 @@ Status sum_step(const std::vector<TriangleMesh>& a, const std::vector<TriangleMe
 
 }  // namespace
 
+Status minkowski_with_convex(const TriangleMesh& solid, const TriangleMesh& convex, std::vector<TriangleMesh>& out_parts,
+                             const MinkowskiOptions& options) {
+    out_parts.clear();
+    const std::vector<Vec3> corners = used_vertices(convex);
+    if (corners.empty() || solid.triangles.empty()) return Status::success();
+    if (uint64_t(solid.triangles.size()) + 1 > options.max_parts)
+        return Status::error({}, "minkowski: " + std::to_string(solid.triangles.size() + 1) +
+                                     " parts exceed the limit of " + std::to_string(options.max_parts));
+    if (3 * uint64_t(corners.size()) > options.max_points_per_hull)
+        return Status::error({}, "minkowski: " + std::to_string(3 * corners.size()) + " vertex sums exceed the limit of " +
+                                     std::to_string(options.max_points_per_hull));
+    TriangleMesh moved = solid;
+    for (Vec3& v : moved.vertices) v = v + corners[0];
+    out_parts.push_back(std::move(moved));
+    std::vector<Vec3> sums;
+    for (const auto& t : solid.triangles) {
+        sums.clear();
+        for (uint32_t k : t)
+            for (const Vec3& c : corners) sums.push_back(solid.vertices[k] + c);
+        TriangleMesh hull;
+        Status st = hull_3d(sums, hull);
+        if (!st.ok) return Status::error(st.where, "minkowski: " + st.message);
+        if (has_volume(hull)) out_parts.push_back(std::move(hull));
+    }
+    return Status::success();
+}
+
 Status minkowski_3d(const std::vector<std::vector<TriangleMesh>>& children_convex_parts,
                     std::vector<TriangleMesh>& out_parts, const MinkowskiOptions& options) {
     out_parts.clear();

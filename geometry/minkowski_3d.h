@@ -31,4 +31,13 @@ struct MinkowskiOptions {
 Status minkowski_3d(const std::vector<std::vector<TriangleMesh>>& children_convex_parts,
                     std::vector<TriangleMesh>& out_parts, const MinkowskiOptions& options = {});
 
+// The sum of a closed solid `solid` of any shape and a convex `convex` (a part of either kind),
+// without decomposing the solid into convex pieces as OpenSCAD does with CGAL: for convex B and
+// any point b0 of it, A + B = (A + b0) u U_f hull(f + B) over the triangles f of A's surface (a
+// point a + b outside A + b0 has, on the segment from b0 to b, a b' with a + b - b' on A's
+// surface). So the parts are A moved by B's first corner (not convex) and one convex hull per
+// triangle of A, each the hull of its 3 corners plus each of B's corners.
+Status minkowski_with_convex(const TriangleMesh& solid, const TriangleMesh& convex, std::vector<TriangleMesh>& out_parts,
+                             const MinkowskiOptions& options = {});
+
 }  // namespace csgray::geometry

@@ -1,3 +1,4 @@
+#include "core/read_file.h"
 #include "geometry/surface_heightmap.h"
 
 #include <png.h>
@@ -289,23 +290,15 @@ Status surface_mesh(const Heightmap& map, bool center, TriangleMesh& out, const 
 Status read_surface_file(const std::string& path, const SurfaceOptions& options, TriangleMesh& out,
                          Diagnostics* diagnostics) {
     out = {};
-    const SourceLocation where{path, 0, 0, {}};
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return Status::error(where, std::string("cannot open height map: ") + std::strerror(errno));
     std::string data;
-    char buf[1 << 16];
-    while (f.read(buf, sizeof buf) || f.gcount() > 0) {
-        if (Status lim = check_file_bytes(options.limits, data.size() + size_t(f.gcount()), where); !lim.ok) return lim;
-        data.append(buf, size_t(f.gcount()));
-    }
-    if (f.bad()) return Status::error(where, "cannot read height map");
+    if (Status st = read_file_within(options.limits, path, data, "height map"); !st.ok) return st;
     static const unsigned char kSignature[8] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a};
     Heightmap map;
     Status st = data.size() >= 8 && std::memcmp(data.data(), kSignature, 8) == 0
                     ? parse_heightmap_png(data, path, options.invert, map, options.limits)
                     : parse_heightmap_dat(data, path, map, diagnostics, options.limits);
     if (!st.ok) return st;
-    return surface_mesh(map, options.center, out, options.limits, where);
+    return surface_mesh(map, options.center, out, options.limits, SourceLocation{path, 0, 0, {}});
 }
 
 }  // namespace csgray::geometry

@@ -13,8 +13,9 @@ Status mesh_boolean(NodeKind op, const std::vector<std::vector<TriangleMesh>>& c
         ExactMesh operand;
         for (const TriangleMesh& part : children[c]) {
             ExactMesh m;
-            // Checked for self-intersections: parts may be imported meshes, and corefinement of
-            // a self-intersecting operand is undefined.
+            // Checked for self-intersections: corefinement of a self-intersecting operand is
+            // undefined (and, tried on GEB.scad's extruded letters, ran minutes where openscad's
+            // Nef polyhedra take seconds), so such a boolean goes to openscad.
             Status st = ExactMesh::from_triangles(part, 0, {}, true, m);
             if (!st.ok) return st;
             st = operand.combine(NodeKind::Union, std::move(m));

@@ -68,9 +68,7 @@ void set_faceted(Solid& out, const geometry::Facets& facets) {
     out.empty = false;
 }
 
-struct Resolution {
-    double fn = 0, fa = 12, fs = 2;  // OpenSCAD's defaults
-};
+}  // namespace
 
 Resolution read_resolution(const Arguments& a) {
     Resolution res;
@@ -79,8 +77,6 @@ Resolution read_resolution(const Arguments& a) {
     if (auto v = a.number("$fs")) res.fs = *v;
     return res;
 }
-
-}  // namespace
 
 Status read_cube(const Statement& s, const ReadContext& diag, Solid& out) {
     Arguments a(s, {"size", "center"}, {}, diag);

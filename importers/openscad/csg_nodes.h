@@ -27,6 +27,12 @@ struct Solid {
 std::optional<double> lookup_radius(const Arguments& a, const ReadContext& diag, const Statement& s,
                                     std::string_view r_name, std::string_view d_name);
 
+// A statement's $fn, $fa, $fs (OpenSCAD's defaults where absent).
+struct Resolution {
+    double fn = 0, fa = 12, fs = 2;
+};
+Resolution read_resolution(const Arguments& a);
+
 Status read_cube(const Statement& s, const ReadContext& diag, Solid& out);
 // `faceted`: instead of the exact sphere / cone, the ConvexPolyhedron OpenSCAD 2021.01 would
 // tessellate from $fn, $fa and $fs (geometry/openscad_facets.h), vertices in the parent's frame.

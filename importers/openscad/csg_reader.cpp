@@ -94,6 +94,8 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
                                " subtree(s) that are not plain CSG: " + std::to_string(stats.in_process) +
                                " evaluated by csgray, " + std::to_string(stats.by_openscad) + " by openscad (" +
                                std::to_string(stats.openscad_runs) + " process(es) run";
+            if (stats.reused > 0) note += "; " + std::to_string(stats.reused) + " distinct one(s) cached from an earlier load";
+            if (stats.from_disk > 0) note += "; " + std::to_string(stats.from_disk) + " read from the disk cache";
             if (!stats.first_fallback.empty()) note += "; the first for " + stats.first_fallback;
             note += ")";
             local.push_back(Diagnostic::note({display_name, 0, 0, {}}, note));

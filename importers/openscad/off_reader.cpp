@@ -1,3 +1,4 @@
+#include "core/read_file.h"
 #include "importers/openscad/off_reader.h"
 
 #include <algorithm>
@@ -276,16 +277,8 @@ Status parse_off(std::string_view data, const std::string& display_name, Triangl
 
 Status read_off_file(const std::string& path, TriangleMesh& out, const OffReadOptions& options) {
     out = TriangleMesh{};
-    const SourceLocation where{path, 0, 0, {}};
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
     std::string data;
-    char buf[1 << 16];
-    while (f.read(buf, sizeof buf) || f.gcount() > 0) {
-        if (Status lim = check_file_bytes(options.limits, data.size() + size_t(f.gcount()), where); !lim.ok) return lim;
-        data.append(buf, size_t(f.gcount()));
-    }
-    if (f.bad()) return Status::error(where, "cannot read");
+    if (Status st = read_file_within(options.limits, path, data); !st.ok) return st;
     return parse_off(data, path, out, options);
 }
 

@@ -58,6 +58,7 @@ Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
     sub.openscad_fallback = true;
     sub.openscad = options;
     sub.mesh_boolean = options.mesh_boolean;
+    sub.disk_cache_dir = options.disk_cache_dir;
     return parse_csg(data, path + " (exported .csg)", out, warnings, csg_options);
 }
 

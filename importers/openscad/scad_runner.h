@@ -20,6 +20,7 @@ struct ScadOptions : OpenScadProgram {
     Limits limits;  // for the exported .csg (as CsgReadOptions::limits) and each subtree's STL
     SubtreeEvaluationStats* subtree_stats = nullptr;  // how the subtrees were evaluated, when given
     MeshBoolean mesh_boolean;  // SubtreeEvaluationOptions::mesh_boolean
+    std::string disk_cache_dir;  // SubtreeEvaluationOptions::disk_cache_dir
 };
 
 // Runs `openscad -o TMP.csg path` in a private temporary folder (removed afterwards) and reads

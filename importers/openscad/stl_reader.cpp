@@ -1,3 +1,4 @@
+#include "core/read_file.h"
 #include "importers/openscad/stl_reader.h"
 
 #include <cerrno>
@@ -117,17 +118,8 @@ Status parse_stl(std::string_view data, const std::string& display_name, Triangl
 }
 
 Status read_stl_file(const std::string& path, TriangleMesh& out, const StlReadOptions& options) {
-    const SourceLocation where{path, 0, 0, {}};
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
     std::string data;
-    char buf[1 << 16];
-    while (f.read(buf, sizeof buf) || f.gcount() > 0) {
-        // Checked while reading, so a file growing under us cannot get past the limit either.
-        if (Status lim = check_file_bytes(options.limits, data.size() + size_t(f.gcount()), where); !lim.ok) return lim;
-        data.append(buf, size_t(f.gcount()));
-    }
-    if (f.bad()) return Status::error(where, "cannot read");
+    if (Status st = read_file_within(options.limits, path, data); !st.ok) return st;
     return parse_stl(data, path, out, options);
 }
 

@@ -27,6 +27,9 @@ namespace fs = std::filesystem;
 using geometry::Polygon2d;
 using geometry::Vec2;
 
+// Operands of one in-process 3D boolean, parts counted: beyond this it is openscad's.
+constexpr size_t kMaxBooleanParts = 64;
+
 struct Part {
     TriangleMesh mesh;
     bool convex = false;  // known convex (a primitive's facets, a hull); else checked when needed
@@ -167,6 +170,23 @@ private:
     Status linear_extrude(uint32_t i, const Statement& s);
     Status rotate_extrude(uint32_t i, const Statement& s);
     Status import_file(uint32_t i, const Statement& s);
+    // Both extrusions: the 2D union of the children, with the node's $fn/$fa/$fs and the limits.
+    template <class Params>
+    Status extrude(uint32_t i, const Statement& s, const Arguments& a, Params p,
+                   Status (*make)(const Polygon2d&, const Params&, TriangleMesh&)) {
+        const Resolution res = read_resolution(a);
+        p.fn = res.fn, p.fs = res.fs, p.fa = res.fa;
+        p.limits = diag_.limits;
+        Geometry g = take_union(i);
+        if (g.dim != Geometry::Dim::Two) {
+            results_[i] = Geometry{};
+            return Status::success();
+        }
+        TriangleMesh mesh;
+        Status st = make(g.polygon, p, mesh);
+        if (!st.ok) return Status::error(diag_.at(s), st.message);
+        return add_solid(i, s, std::move(mesh), false);
+    }
     Status surface(uint32_t i, const Statement& s);
     Status projection(uint32_t i, const Statement& s);
     std::string resolve(const std::string& file) const {
@@ -194,16 +214,6 @@ bool name_in(std::string_view n, std::initializer_list<std::string_view> names) 
     return std::find(names.begin(), names.end(), n) != names.end();
 }
 
-struct Resolution {
-    double fn = 0, fa = 12, fs = 2;
-};
-Resolution resolution(const Arguments& a) {
-    Resolution r;
-    if (auto v = a.number("$fn")) r.fn = *v;
-    if (auto v = a.number("$fa")) r.fa = *v;
-    if (auto v = a.number("$fs")) r.fs = *v;
-    return r;
-}
 
 std::optional<Vec2> as_vec2(const Value& v) {
     if (v.kind != Value::Kind::Vector || v.items.size() < 2) return std::nullopt;
@@ -288,7 +298,7 @@ Status Evaluator::shape_2d(uint32_t i, const Statement& s) {
     if (s.name == "circle") {
         Arguments a(s, {"r"}, {"d"}, diag_);
         const double r = lookup_radius(a, diag_, s, "r", "d").value_or(1);
-        const Resolution res = resolution(a);
+        const Resolution res = read_resolution(a);
         const int fragments = r > 0 && std::isfinite(r) ? geometry::openscad_fragments(r, res.fn, res.fs, res.fa) : 0;
         if (Status lim = count_triangles(s, uint64_t(std::max(fragments, 0))); !lim.ok) return lim;
         set_polygon(i, geometry::circle_2d(r, fragments));
@@ -377,6 +387,12 @@ Status Evaluator::boolean(uint32_t i, const Statement& s, geometry::BooleanOp op
             g = Geometry{};
             operands.push_back(std::move(parts));
         }
+        // Each part is one more corefinement: a Minkowski sum's thousand hulls would take CGAL
+        // longer than openscad's own Nef polyhedra, so such a boolean is left to openscad.
+        size_t parts = 0;
+        for (const auto& o : operands) parts += o.size();
+        if (parts > kMaxBooleanParts)
+            return unsupported(s, "a 3D " + std::string(s.name) + " of " + std::to_string(parts) + " parts");
         TriangleMesh mesh;
         Status st = ctx_.mesh_boolean(op == geometry::BooleanOp::Difference ? NodeKind::Difference : NodeKind::Intersection,
                                       operands, mesh);
@@ -427,29 +443,46 @@ Status Evaluator::minkowski(uint32_t i, const Statement& s) {
         results_[i] = Geometry{};
         return Status::success();
     }
-    // Each child as its convex parts: a union of convex pieces is its parts as they are; a part
-    // that is not convex would need CGAL's convex decomposition, which is openscad's to run.
-    std::vector<std::vector<TriangleMesh>> children;
+    // Folded over the children as OpenSCAD does, part by part (the sum distributes over the
+    // union): two convex parts give the hull of their vertex sums; a part that is not convex with a
+    // convex one gives minkowski_with_convex's parts. Two non-convex parts would need CGAL's
+    // convex decomposition, which is openscad's to run.
+    std::vector<std::vector<Part>> children;
     for (uint32_t c : tree_.nodes[i].children) {
         Geometry& g = results_[c];
-        if (g.dim != Geometry::Dim::Three) continue;
-        std::vector<TriangleMesh> parts;
-        for (Part& p : g.parts) {
-            if (!p.convex && !geometry::is_convex(p.mesh)) return unsupported(s, "a child that is not convex");
-            parts.push_back(std::move(p.mesh));
-        }
+        if (g.dim != Geometry::Dim::Three || g.parts.empty()) continue;
+        for (Part& p : g.parts) p.convex = p.convex || geometry::is_convex(p.mesh);
+        children.push_back(std::move(g.parts));
         g = Geometry{};
-        children.push_back(std::move(parts));
     }
-    std::vector<TriangleMesh> sums;
-    Status st = geometry::minkowski_3d(children, sums);
-    if (!st.ok) return Status::error(diag_.at(s), "minkowski: " + st.message);
     results_[i] = Geometry{};
-    for (TriangleMesh& m : sums) {
-        if (Status lim = count_triangles(s, m.triangles.size()); !lim.ok) return lim;
-        results_[i].dim = Geometry::Dim::Three;
-        results_[i].parts.push_back(Part{std::move(m), true});
+    if (children.empty()) return Status::success();
+    std::vector<Part> current = std::move(children[0]);
+    for (size_t c = 1; c < children.size(); ++c) {
+        std::vector<Part> next;
+        for (const Part& a : current)
+            for (const Part& b : children[c]) {
+                std::vector<TriangleMesh> sums;
+                Status st;
+                bool first_convex = true;  // whether sums[0] is convex (minkowski_with_convex's is not)
+                if (a.convex && b.convex) {
+                    st = geometry::minkowski_3d({{a.mesh}, {b.mesh}}, sums);
+                } else if (a.convex || b.convex) {
+                    st = geometry::minkowski_with_convex(a.convex ? b.mesh : a.mesh, a.convex ? a.mesh : b.mesh, sums);
+                    first_convex = false;
+                } else {
+                    return unsupported(s, "two children that are not convex");
+                }
+                if (!st.ok) return Status::error(diag_.at(s), st.message);
+                for (size_t k = 0; k < sums.size(); ++k) {
+                    if (Status lim = count_triangles(s, sums[k].triangles.size()); !lim.ok) return lim;
+                    next.push_back(Part{std::move(sums[k]), k > 0 || first_convex});
+                }
+            }
+        current = std::move(next);
     }
+    if (!current.empty()) results_[i].dim = Geometry::Dim::Three;
+    results_[i].parts = std::move(current);
     return Status::success();
 }
 
@@ -524,7 +557,7 @@ Status Evaluator::offset(uint32_t i, const Statement& s) {
         delta = *d;
         join = a.flag("chamfer") ? geometry::OffsetJoin::Square : geometry::OffsetJoin::Miter;
     }
-    const Resolution res = resolution(a);
+    const Resolution res = read_resolution(a);
     Geometry g = take_union(i);
     if (g.dim != Geometry::Dim::Two) {
         results_[i] = Geometry{};
@@ -551,7 +584,7 @@ Status Evaluator::text(uint32_t i, const Statement& s) {
     p.script = text_of(a, "script", "");  // the export leaves it out when the text has none
     p.halign = text_of(a, "halign", "left");
     p.valign = text_of(a, "valign", "baseline");
-    const Resolution res = resolution(a);
+    const Resolution res = read_resolution(a);
     p.fn = res.fn, p.fa = res.fa, p.fs = res.fs;
     std::vector<Polygon2d> glyphs;
     std::vector<std::string> messages;
@@ -586,18 +619,7 @@ Status Evaluator::linear_extrude(uint32_t i, const Statement& s) {
         if (v->kind == Value::Kind::Number) p.scale = {v->number, v->number};
         else if (auto v2 = as_vec2(*v)) p.scale = *v2;
     }
-    const Resolution res = resolution(a);
-    p.fn = res.fn, p.fs = res.fs, p.fa = res.fa;
-    p.limits = diag_.limits;
-    Geometry g = take_union(i);
-    if (g.dim != Geometry::Dim::Two) {
-        results_[i] = Geometry{};
-        return Status::success();
-    }
-    TriangleMesh mesh;
-    Status st = geometry::linear_extrude_mesh(g.polygon, p, mesh);
-    if (!st.ok) return Status::error(diag_.at(s), st.message);
-    return add_solid(i, s, std::move(mesh), false);
+    return extrude(i, s, a, p, geometry::linear_extrude_mesh);
 }
 
 Status Evaluator::rotate_extrude(uint32_t i, const Statement& s) {
@@ -605,18 +627,7 @@ Status Evaluator::rotate_extrude(uint32_t i, const Statement& s) {
     if (a.get("file")) return unsupported(s, "a DXF profile");
     geometry::RotateExtrude p;
     p.angle = a.number("angle").value_or(360);
-    const Resolution res = resolution(a);
-    p.fn = res.fn, p.fs = res.fs, p.fa = res.fa;
-    p.limits = diag_.limits;
-    Geometry g = take_union(i);
-    if (g.dim != Geometry::Dim::Two) {
-        results_[i] = Geometry{};
-        return Status::success();
-    }
-    TriangleMesh mesh;
-    Status st = geometry::rotate_extrude_mesh(g.polygon, p, mesh);
-    if (!st.ok) return Status::error(diag_.at(s), st.message);
-    return add_solid(i, s, std::move(mesh), false);
+    return extrude(i, s, a, p, geometry::rotate_extrude_mesh);
 }
 
 Status Evaluator::import_file(uint32_t i, const Statement& s) {

@@ -14,6 +14,7 @@
 #include "importers/openscad/csg_arguments.h"
 #include "importers/openscad/openscad_run.h"
 #include "importers/openscad/stl_reader.h"
+#include "importers/openscad/subtree_disk_cache.h"
 #include "importers/openscad/subtree_eval.h"
 
 namespace csgray::openscad {
@@ -29,6 +30,7 @@ struct CachedResult {
     bool two_d = false;    // 2D geometry: ignored beside 3D objects
     bool by_openscad = false;
     std::string fallback_reason;
+    bool from_disk = false;
 };
 
 // Keyed by the program, the subtree's text and the identity of every file it reads: the same
@@ -194,7 +196,9 @@ struct SubtreeEvaluation::Impl {
     }
 
     Status with_openscad(const std::string& text, const SourceLocation& where, CachedResult& out);
+    // From the disk cache, else evaluate_fresh (whose slow results are stored there).
     Status evaluate_now(const Keyed& k, const SourceLocation& where, CachedResult& out);
+    Status evaluate_fresh(const Keyed& k, const SourceLocation& where, CachedResult& out);
 };
 
 // A subtree csgray cannot evaluate: written out as a .csg in the scratch folder (files it reads
@@ -252,6 +256,27 @@ Status SubtreeEvaluation::Impl::with_openscad(const std::string& text, const Sou
 }
 
 Status SubtreeEvaluation::Impl::evaluate_now(const Keyed& k, const SourceLocation& where, CachedResult& out) {
+    DiskCachedSubtree disk;
+    if (load_cached_subtree(options.disk_cache_dir, k.key, disk)) {
+        out.result = std::move(disk.result);
+        out.warnings = std::move(disk.warnings);
+        out.two_d = disk.two_d;
+        out.by_openscad = disk.by_openscad;
+        out.fallback_reason = std::move(disk.fallback_reason);
+        out.from_disk = true;
+        return Status::success();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Status st = evaluate_fresh(k, where, out);
+    if (st.ok && !out.two_d &&
+        (out.by_openscad ||
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= kDiskCacheMinSeconds))
+        store_cached_subtree(options.disk_cache_dir, k.key,
+                             DiskCachedSubtree{out.result, out.warnings, out.two_d, out.by_openscad, out.fallback_reason});
+    return st;
+}
+
+Status SubtreeEvaluation::Impl::evaluate_fresh(const Keyed& k, const SourceLocation& where, CachedResult& out) {
     Subtree tree;
     Status st = parse_subtree(k.text, display_file, TextOrigin{where.line, where.column}, max_value_depth, options.limits, tree);
     if (!st.ok) return st;
@@ -352,7 +377,8 @@ Status SubtreeEvaluation::prepare(const std::vector<PendingSubtree>& subtrees, b
     std::lock_guard<std::mutex> lock(cache().mutex);
     for (Task& t : tasks) {
         if (!t.status.ok) return t.status;
-        if (t.result.by_openscad) ++cache().stats.evaluated, ++stats_.openscad_runs;
+        if (t.result.from_disk) ++stats_.from_disk;
+        else if (t.result.by_openscad) ++cache().stats.evaluated, ++stats_.openscad_runs;
         else if (!t.result.two_d) ++cache().stats.in_process;
         cache().results.emplace(t.keyed.key, std::move(t.result));
     }
@@ -372,7 +398,8 @@ Status SubtreeEvaluation::evaluate(std::string_view source, const SourceLocation
         Status st = impl_->evaluate_now(k, where, r);
         if (!st.ok) return st;
         std::lock_guard<std::mutex> lock(cache().mutex);
-        if (r.by_openscad) ++cache().stats.evaluated, ++stats_.openscad_runs;
+        if (r.from_disk) ++stats_.from_disk;
+        else if (r.by_openscad) ++cache().stats.evaluated, ++stats_.openscad_runs;
         else if (!r.two_d) ++cache().stats.in_process;
         cache().results.emplace(k.key, std::move(r));
     }

@@ -25,7 +25,11 @@ struct SubtreeEvaluationOptions {
     OpenScadProgram openscad;
     unsigned threads = 0;  // 0: one per core
     MeshBoolean mesh_boolean;  // 3D booleans below a hull, resize, projection...; unset: openscad's
+    // Results kept between processes (subtree_disk_cache.h); empty: memory only. Whatever took
+    // openscad or more than kDiskCacheMinSeconds to evaluate is stored.
+    std::string disk_cache_dir;
 };
+inline constexpr double kDiskCacheMinSeconds = 0.02;
 
 // How one load's subtrees were evaluated (also printed as a note).
 struct SubtreeEvaluationStats {
@@ -33,6 +37,7 @@ struct SubtreeEvaluationStats {
     size_t by_openscad = 0;  // one openscad process each
     size_t reused = 0;       // distinct subtrees an earlier load had evaluated (the process's cache)
     size_t openscad_runs = 0;  // openscad processes this load started
+    size_t from_disk = 0;      // distinct subtrees read from the disk cache
     size_t two_d = 0;        // 2D beside 3D: ignored, not evaluated
     std::string first_fallback;  // why the first subtree went to openscad
     double seconds = 0;      // wall time of the parallel evaluation

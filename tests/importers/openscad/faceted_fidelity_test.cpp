@@ -344,6 +344,10 @@ const NodeCase kNodeCases[] = {
     {"minkowski_3d", "minkowski() { cube([6, 4, 1]); cylinder(r = 1.5, h = 1, $fn = 10); }"},
     {"minkowski_union_child", "minkowski() { union() { cube([3, 1, 1]); translate([0, 2, 0]) cube([1, 3, 1]); } "
                               "sphere(0.6, $fn = 8); }"},
+    {"minkowski_nonconvex_child", "minkowski() { linear_extrude(2) difference() { square(6); translate([2, 2]) square(2); } "
+                                  "sphere(0.7, $fn = 8); }"},
+    {"minkowski_nonconvex_three_children", "minkowski() { cube([1, 1, 0.5]); rotate_extrude($fn = 12) translate([3, 0]) "
+                                           "square(1); cylinder(r = 0.4, h = 0.3, $fn = 6); }"},
     {"minkowski_2d_extruded", "linear_extrude(1.5) minkowski() { square([4, 2]); circle(0.8, $fn = 12); }"},
     {"resize_auto", "resize([10, 0, 0], auto = true) sphere(2, $fn = 20);"},
     {"resize_2d", "linear_extrude(1) resize([8, 3]) circle(1, $fn = 24);"},

@@ -448,3 +448,24 @@ INSTANTIATE_TEST_SUITE_P(ScadExamples, ScadExample, testing::ValuesIn(shipped_ex
                          [](const testing::TestParamInfo<std::string>& info) { return test::parameter_name(info.param); });
 
 }  // namespace
+
+// info --reload: the edited file is loaded in the same process, and only the subtree whose text
+// changed is evaluated again (the note says how many came from the cache).
+TEST(ScadCli, InfoReloadReusesUnchangedSubtrees) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string a = dir.file("a.scad"), b = dir.file("b.scad");
+    write(a, "module post() hull() { cylinder(r = 1, h = 4, $fn = 12); translate([3, 0, 0]) sphere(1, $fn = 10); }\n"
+             "module plate() linear_extrude(1) offset(r = 0.5, $fn = 8) square([6, 4]);\npost();\nplate();\n");
+    write(b, "module post() hull() { cylinder(r = 1, h = 4, $fn = 12); translate([3, 0, 0]) sphere(1, $fn = 10); }\n"
+             "module plate() linear_extrude(2) offset(r = 0.5, $fn = 8) square([6, 4]);\npost();\nplate();\n");
+    std::string out;
+    ASSERT_EQ(test::run_command(test::csgray_binary() + " info " + a + " --reload " + b + " 2>&1", &out), 0) << out;
+    EXPECT_NE(out.find("load: "), std::string::npos) << out;
+    EXPECT_NE(out.find("reload " + b + ": "), std::string::npos) << out;
+    // The second load's note: the hull came from the cache, the changed extrusion did not.
+    const size_t second = out.find("b.scad (exported .csg)");
+    ASSERT_NE(second, std::string::npos) << out;
+    EXPECT_NE(out.find("1 distinct one(s) cached from an earlier load", second), std::string::npos) << out;
+}
+
