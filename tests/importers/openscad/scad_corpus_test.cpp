@@ -40,7 +40,10 @@ std::vector<CorpusModel> corpus_models() {
             heavy = heavy || w == "heavy";
             m.preview = m.preview || w == "preview";
         }
-        if (!heavy) out.push_back(m);
+        // NopSCADlib's round.scad nests a minkowski of a boolean of Minkowski hulls that goes to
+        // openscad, whose CGAL takes 90-150 s on this machine (bench/scad_corpus.md): longer
+        // than a CI test should, and than one openscad run may take. The bench measures it.
+        if (!heavy && m.path != "NopSCADlib/tests/round.scad") out.push_back(m);
     }
     return out;
 }
