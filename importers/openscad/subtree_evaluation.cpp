@@ -186,12 +186,23 @@ struct SubtreeEvaluation::Impl {
         std::string key;
         std::string text;  // the source with import()/surface() paths made absolute
     };
-    Keyed key_of(std::string_view source) const {
+    // Per load, each file read by import()/surface() is hashed once however many subtrees
+    // read it (a model importing one big STL a hundred times must not hash it 200 times).
+    std::mutex identity_mutex;
+    std::unordered_map<std::string, std::string> identities;
+    std::string identity_of(const std::string& path) {
+        std::lock_guard<std::mutex> lock(identity_mutex);
+        auto it = identities.find(path);
+        if (it == identities.end()) it = identities.emplace(path, file_identity(path)).first;
+        return it->second;
+    }
+
+    Keyed key_of(std::string_view source) {
         std::vector<std::string> files;
         Keyed k;
         k.text = absolute_file_arguments(source, fs::absolute(options.base_dir.empty() ? "." : options.base_dir), files);
         k.key = (options.openscad_fallback ? options.openscad.program() : std::string("-")) + '\n' + cache_key(k.text);
-        for (const std::string& f : files) k.key += "\nreads " + f + " " + file_identity(f);
+        for (const std::string& f : files) k.key += "\nreads " + f + " " + identity_of(f);
         return k;
     }
 
