@@ -197,6 +197,32 @@ struct SubtreeEvaluation::Impl {
         return it->second;
     }
 
+    // Where in the .scad a statement of the export was called: the export has no .scad lines, so
+    // the call is found in the .scad text where it is unambiguous; `which` says which lines it may
+    // be otherwise. The .scad is scanned once per statement name and load.
+    std::mutex calls_mutex;
+    std::unordered_map<std::string, std::vector<int>> calls;
+    SourceLocation locate_call(const std::string& name, const SourceLocation& where, std::string* which) {
+        if (options.scad_path.empty()) return where;
+        std::vector<int> lines;
+        {
+            std::lock_guard<std::mutex> lock(calls_mutex);
+            auto it = calls.find(name);
+            if (it == calls.end()) it = calls.emplace(name, scad_lines_calling(options.scad_path, name)).first;
+            lines = it->second;
+        }
+        if (lines.empty()) {
+            if (which) *which = " (called from an included file or library; located in the exported .csg)";
+            return where;
+        }
+        if (which && lines.size() > 1) {
+            *which = " (one of the calls at lines";
+            for (size_t i = 0; i < lines.size() && i < 8; ++i) *which += (i ? ", " : " ") + std::to_string(lines[i]);
+            *which += lines.size() > 8 ? ", ...)" : ")";
+        }
+        return SourceLocation{options.scad_path, lines[0], 0, {}};
+    }
+
     Keyed key_of(std::string_view source) {
         std::vector<std::string> files;
         Keyed k;
@@ -338,11 +364,7 @@ Status SubtreeEvaluation::prepare(const std::vector<PendingSubtree>& subtrees, b
         }
         if (all_2d) {
             const std::string name = statement_name(subtrees[0].source);
-            SourceLocation at = subtrees[0].where;
-            if (!impl_->options.scad_path.empty()) {
-                const std::vector<int> lines = scad_lines_calling(impl_->options.scad_path, name.substr(1, name.size() - 2));
-                if (!lines.empty()) at = SourceLocation{impl_->options.scad_path, lines[0], 0, {}};
-            }
+            const SourceLocation at = impl_->locate_call(name.substr(1, name.size() - 2), subtrees[0].where, nullptr);
             return Status::error(at, "every object of the model makes 2D geometry (the first: " + name +
                                          "); csgray renders 3D models only (extrude it, e.g. with linear_extrude())");
         }
@@ -426,23 +448,8 @@ Status SubtreeEvaluation::evaluate(std::string_view source, const SourceLocation
         ++stats_.two_d;
         if (warnings) {
             const std::string name = statement_name(source);
-            SourceLocation at = where;
             std::string which;
-            if (!impl_->options.scad_path.empty()) {
-                // The export has no .scad lines; the call is found in the .scad text where it is
-                // unambiguous, else the warning says which lines it may be.
-                const std::vector<int> lines = scad_lines_calling(impl_->options.scad_path, name.substr(1, name.size() - 2));
-                if (!lines.empty()) {
-                    at = SourceLocation{impl_->options.scad_path, lines[0], 0, {}};
-                    if (lines.size() > 1) {
-                        which = " (one of the calls at lines";
-                        for (size_t i = 0; i < lines.size() && i < 8; ++i) which += (i ? ", " : " ") + std::to_string(lines[i]);
-                        which += lines.size() > 8 ? ", ...)" : ")";
-                    }
-                } else {
-                    which = " (called from an included file or library; located in the exported .csg)";
-                }
-            }
+            const SourceLocation at = impl_->locate_call(name.substr(1, name.size() - 2), where, &which);
             warnings->push_back(Diagnostic::warning(at, name + which + " makes 2D geometry beside 3D objects; ignored, as "
                                                                        "OpenSCAD 2021.01 does (\"Mixing 2D and 3D objects is "
                                                                        "not supported\")"));
