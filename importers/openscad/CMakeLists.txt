@@ -14,6 +14,7 @@ add_library(csgray_openscad STATIC
   subtree.cpp
   subtree_eval.cpp
   subtree_evaluation.cpp
+  subtree_scan.cpp
   subtree_disk_cache.cpp
   openscad_run.cpp
   torus_pattern.cpp

@@ -13,17 +13,19 @@
 
 namespace csgray::openscad {
 
-namespace {
-
-bool is_primitive(std::string_view name) {
+bool is_csg_primitive(std::string_view name) {
     return name == "cube" || name == "sphere" || name == "cylinder" || name == "polyhedron";
 }
 
-// The operations Builder::operation reads itself; any other statement is an unsupported subtree.
-bool is_operation(std::string_view name) {
+bool is_csg_operation(std::string_view name) {
     return name == "group" || name == "union" || name == "intersection" || name == "difference" ||
            name == "render" || name == "color" || name == "multmatrix";
 }
+
+namespace {
+
+bool is_primitive(std::string_view name) { return is_csg_primitive(name); }
+bool is_operation(std::string_view name) { return is_csg_operation(name); }
 
 std::string at_text(int line, int col) { return std::to_string(line) + ":" + std::to_string(col); }
 

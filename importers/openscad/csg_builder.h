@@ -9,6 +9,12 @@
 
 namespace csgray::openscad {
 
+// cube, sphere, cylinder, polyhedron: the primitives the builder reads itself.
+bool is_csg_primitive(std::string_view name);
+// group, union, intersection, difference, render, color, multmatrix: the operations it reads
+// itself; any other statement is a subtree to evaluate.
+bool is_csg_operation(std::string_view name);
+
 // Parses `text` and builds `out` (replacing its contents). The tree may hold nodes the root does
 // not reach (an intersection emptied by a late child); warnings go to `diag`.
 // `evaluate` (may be null or empty) turns unsupported subtrees into mesh leaves.

@@ -156,6 +156,37 @@ bool Lexer::skip_space_and_comments(Token& err) {
     return true;
 }
 
+Token Lexer::skip_arguments() {
+    const int line = line_, col = col_;
+    int depth = 1;
+    while (!at_end()) {
+        const char c = peek();
+        if (c == '"') {
+            Token s = lex_string(line_, col_);
+            if (s.kind == TokenKind::Error) return s;
+            continue;
+        }
+        if (c == '/' && (peek(1) == '/' || peek(1) == '*')) {
+            Token err;
+            if (!skip_space_and_comments(err)) return err;
+            continue;
+        }
+        if (c == '(') {
+            ++depth;
+        } else if (c == ')' && --depth == 0) {
+            Token t;
+            t.kind = TokenKind::RParen;
+            t.line = line_;
+            t.col = col_;
+            t.text = src_.substr(pos_, 1);
+            advance();
+            return t;
+        }
+        advance();
+    }
+    return error(line, col, "unexpected end of input: the arguments starting here are not closed with ')'");
+}
+
 Token Lexer::next() {
     Token err;
     if (!skip_space_and_comments(err)) return err;

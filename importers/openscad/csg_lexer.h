@@ -34,6 +34,10 @@ public:
     // `line`, `col`: where src starts in the file its locations are reported in.
     explicit Lexer(std::string_view src, int line = 1, int col = 1);
     Token next();
+    // Just after a statement's '(': skips its arguments unread, up to and including the matching
+    // ')' (strings and comments respected), for a scan that needs statements, not values.
+    // Returns that ')' or an Error.
+    Token skip_arguments();
 
 private:
     std::string_view src_;

@@ -23,8 +23,9 @@ std::string where(int line, int col) { return std::to_string(line) + ":" + std::
 class Parser {
 public:
     Parser(std::string_view text, const std::string& file, int max_depth, StatementSink& sink,
-           Diagnostics* warnings, TextOrigin origin)
-        : text_(text), lex_(text, origin.line, origin.col), file_(file), max_depth_(max_depth), sink_(sink), warnings_(warnings) {}
+           Diagnostics* warnings, TextOrigin origin, bool skim = false)
+        : text_(text), lex_(text, origin.line, origin.col), file_(file), max_depth_(max_depth), sink_(sink),
+          warnings_(warnings), skim_(skim) {}
 
     Status run();
 
@@ -35,6 +36,7 @@ private:
     int max_depth_;
     StatementSink& sink_;
     Diagnostics* warnings_;
+    bool skim_;  // arguments skipped unread (scan_statements)
     Token buf_[2];
     int buffered_ = 0;
     std::vector<Open> stack_;
@@ -168,8 +170,14 @@ Status Parser::statement() {
     st.modifiers = mods;
     if (peek().kind != TokenKind::LParen) return unexpected(peek(), "'(' after '" + std::string(name.text) + "'");
     take();
-    Status s = arguments(st);
-    if (!s.ok) return s;
+    Status s;
+    if (skim_ && buffered_ == 0) {  // nothing read ahead past '(': the lexer stands just after it
+        const Token close = lex_.skip_arguments();
+        if (close.kind == TokenKind::Error) return fail(close, "");
+    } else {
+        s = arguments(st);
+        if (!s.ok) return s;
+    }
     s = sink_.open(st);
     if (!s.ok) return s;
 
@@ -322,6 +330,12 @@ Status Parser::signed_number(Value& v) {
 Status parse_statements(std::string_view text, const std::string& file, int max_value_depth,
                         StatementSink& sink, Diagnostics* warnings, TextOrigin origin) {
     Parser p(text, file, max_value_depth, sink, warnings, origin);
+    return p.run();
+}
+
+Status scan_statements(std::string_view text, const std::string& file, int max_value_depth, StatementSink& sink,
+                       TextOrigin origin) {
+    Parser p(text, file, max_value_depth, sink, nullptr, origin, true);
     return p.run();
 }
 

@@ -65,4 +65,10 @@ struct TextOrigin {
 Status parse_statements(std::string_view text, const std::string& file, int max_value_depth,
                         StatementSink& sink, Diagnostics* warnings, TextOrigin origin = {});
 
+// The same statements with their arguments left unread (Statement::args stays empty): a scan
+// many times faster than parse_statements, for a first pass that needs only names, modifiers and
+// extents. A syntax error inside arguments is not seen; parse_statements finds it.
+Status scan_statements(std::string_view text, const std::string& file, int max_value_depth, StatementSink& sink,
+                       TextOrigin origin = {});
+
 }  // namespace csgray::openscad

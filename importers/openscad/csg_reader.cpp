@@ -8,6 +8,7 @@
 
 #include "core/limits.h"
 #include "importers/openscad/csg_builder.h"
+#include "importers/openscad/subtree_scan.h"
 
 namespace csgray::openscad {
 
@@ -66,22 +67,16 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
     if (!options.evaluate_subtrees) {
         s = build_tree(text, options.max_value_depth, diag, out, nullptr, options.fidelity == Fidelity::Faceted);
     } else {
-        // First pass: which subtrees the model holds (each recorded, none evaluated), so they
-        // can be evaluated all at once, in parallel, and a 2D-only model refused before any is.
-        std::vector<PendingSubtree> pending;
-        const SubtreeEvaluator record = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
-            pending.push_back({source, where});
-            r = EvaluatedSubtree{};
-            return Status::success();
-        };
-        Diagnostics ignored;  // the second pass says it all again
-        ReadContext quiet{display_name, &ignored, options.limits};
-        s = build_tree(text, options.max_value_depth, quiet, out, &record, options.fidelity == Fidelity::Faceted);
-        if (!s.ok) return s;
+        // First pass: which subtrees the model holds, found by a scan that reads no arguments, so
+        // they can be evaluated all at once, in parallel, and a 2D-only model refused before any is.
+        // A scan that fails finds nothing; the full parse below reports the error, more precisely.
+        SubtreeScan scan;
+        if (!scan_subtrees(text, display_name, options.max_value_depth, options.fidelity == Fidelity::Faceted, scan).ok)
+            scan = SubtreeScan{};
         SubtreeEvaluationOptions sub = options.subtrees;
         sub.limits = options.limits;  // one set of limits for the file and everything it makes
         SubtreeEvaluation evaluation(std::move(sub), display_name, options.max_value_depth);
-        if (!pending.empty()) s = evaluation.prepare(pending, !out.empty());
+        if (!scan.subtrees.empty()) s = evaluation.prepare(scan.subtrees, scan.has_3d_primitives);
         if (!s.ok) return s;
         const SubtreeEvaluator evaluate = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
             return evaluation.evaluate(source, where, &local, r);
