@@ -10,6 +10,7 @@ pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 pkg_check_modules(CSGRAY_TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 add_library(csgray_geometry STATIC
   hull_3d.cpp
+  mesh_shadow.cpp
   minkowski_3d.cpp
   openscad_facets.cpp
   polyhedron.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <string>
+#include <unordered_map>
 
 #include "geometry/openscad_facets.h"
 #include "geometry/shapes_2d.h"
@@ -178,6 +179,38 @@ Polygon2d boolean_2d(BooleanOp op, const std::vector<Polygon2d>& children, Diagn
         for (const Polygon2d& child : children) operands.push_back(operand_paths(child, warnings));
         return run_boolean(operands, clip_type(op));
     });
+}
+
+void restore_exact_points(Polygon2d& result, const std::vector<Polygon2d>& inputs) {
+    struct Exact {
+        Vec2 point;
+        bool shared = false;
+    };
+    std::unordered_map<uint64_t, Exact> exact;
+    // The grid point as to_paths makes it; the key packs both coordinates (collisions between
+    // different points only cost a restored point, never a wrong one: the point is compared).
+    auto key = [](cl::cInt x, cl::cInt y) { return uint64_t(x) * 0x9E3779B97F4A7C15ull ^ uint64_t(y); };
+    struct Grid {
+        cl::cInt x, y;
+    };
+    auto grid = [](Vec2 v) { return Grid{cl::cInt(v.x * kClipperScale), cl::cInt(v.y * kClipperScale)}; };
+    for (const Polygon2d& p : inputs)
+        for (const Outline2d& o : p.outlines)
+            for (const Vec2& v : o.points) {
+                if (!representable(v.x) || !representable(v.y)) continue;
+                const Grid g = grid(v);
+                auto [it, fresh] = exact.try_emplace(key(g.x, g.y), Exact{v, false});
+                if (!fresh && (it->second.point.x != v.x || it->second.point.y != v.y)) it->second.shared = true;
+            }
+    for (Outline2d& o : result.outlines)
+        for (Vec2& v : o.points) {
+            // A result point is an integer over the scale, exactly.
+            const cl::cInt x = cl::cInt(std::llround(v.x * kClipperScale)), y = cl::cInt(std::llround(v.y * kClipperScale));
+            const auto it = exact.find(key(x, y));
+            if (it == exact.end() || it->second.shared) continue;
+            const Grid g = grid(it->second.point);
+            if (g.x == x && g.y == y) v = it->second.point;
+        }
 }
 
 double offset_arc_tolerance(double delta, double fn, double fs, double fa) {

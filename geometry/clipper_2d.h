@@ -31,6 +31,12 @@ Polygon2d sanitize_2d(const Polygon2d& polygon, Diagnostics* warnings = nullptr)
 enum class BooleanOp { Union, Difference, Intersection };
 Polygon2d boolean_2d(BooleanOp op, const std::vector<Polygon2d>& children, Diagnostics* warnings = nullptr);
 
+// Points of `result` (a Clipper result) that are points of `inputs` on Clipper's grid get the
+// inputs' exact coordinates back; a grid point two inputs share is left on the grid. A boolean
+// of exact outlines (sections of a 3D boolean's operands, projection(cut = true)) then keeps
+// OpenSCAD's exact corners wherever no two outlines cross.
+void restore_exact_points(Polygon2d& result, const std::vector<Polygon2d>& inputs);
+
 // offset(): r = ... is Round, delta = ... Miter, delta with chamfer = true Square, as Clipper's
 // join types. `miter_limit` is OpenSCAD's fixed kOffsetMiterLimit; `arc_tolerance` comes from
 // offset_arc_tolerance. The polygon is offset as a closed polygon by delta (negative shrinks).

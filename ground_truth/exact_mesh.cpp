@@ -9,6 +9,7 @@
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -96,8 +97,16 @@ Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const 
         if (mesh.number_of_faces() == 0) return Status::success();
         if (!CGAL::is_closed(mesh)) return Status::error(where, "the leaf's surface is not closed (it has border edges)");
         // Corefinement is undefined on self-intersecting input, so refuse it here with the leaf named.
-        if (check_self_intersections && PMP::does_self_intersect(mesh))
-            return Status::error(where, "the leaf's surface intersects itself");
+        if (check_self_intersections && PMP::does_self_intersect(mesh)) {
+            // Zero-area triangles count as self-intersections; tessellated caps have them wherever
+            // an outline has collinear points (text's straight strokes: GEB.scad's "E"). Flipped or
+            // collapsed away, no point of the solid changes; only a true crossing is refused.
+            if (!PMP::remove_degenerate_faces(mesh)) return Status::error(where, "the leaf's surface intersects itself");
+            mesh.collect_garbage();
+            if (PMP::does_self_intersect(mesh)) return Status::error(where, "the leaf's surface intersects itself");
+            leaf = leaf_map(mesh);  // faces made by the flips belong to the leaf too
+            for (FaceIndex f : mesh.faces()) leaf[f] = leaf_id;
+        }
         auto volume = PMP::volume(mesh);
         if (volume == 0) return Status::error(where, "the leaf's surface encloses no volume");
         if (volume < 0) PMP::reverse_face_orientations(mesh);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 
@@ -10,6 +11,7 @@
 #include "geometry/clipper_2d.h"
 #include "geometry/extrude.h"
 #include "geometry/hull_3d.h"
+#include "geometry/mesh_shadow.h"
 #include "geometry/minkowski_3d.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/shapes_2d.h"
@@ -30,10 +32,26 @@ using geometry::Vec2;
 // Operands of one in-process 3D boolean, parts counted: beyond this it is openscad's.
 constexpr size_t kMaxBooleanParts = 64;
 
+struct Part;
+
+// A 3D difference or intersection not meshed yet. projection(cut = true) takes its section from
+// the operands' sections by 2D booleans (a section of A - B is A's section minus B's), with no
+// CGAL at all; every other consumer meshes it first (materialize). Nesting is bounded
+// (kMaxPendingDepth), so the recursions over it stay shallow.
+struct PendingBoolean {
+    NodeKind op = NodeKind::Difference;
+    std::vector<std::vector<Part>> operands;
+    uint32_t node = 0;  // its statement, for messages
+    uint32_t depth = 1;
+};
+
 struct Part {
     TriangleMesh mesh;
     bool convex = false;  // known convex (a primitive's facets, a hull); else checked when needed
+    std::unique_ptr<PendingBoolean> pending;  // set: `mesh` stays empty until materialized
 };
+
+constexpr uint32_t kMaxPendingDepth = 32;
 
 // One node's result, as OpenSCAD's Geometry: nothing, a Polygon2d or 3D parts (their union).
 struct Geometry {
@@ -68,6 +86,13 @@ public:
         }
         handled = true;
         Geometry& g = results_[0];
+        if (g.dim == Geometry::Dim::Three) {
+            if (Status st = materialize(g.parts); !st.ok || unsupported_.hit) {
+                handled = st.ok ? false : handled;
+                unsupported = unsupported_.what;
+                return st;
+            }
+        }
         out = EvaluatedSubtree{};
         if (g.dim == Geometry::Dim::Two && !g.polygon.empty()) out.kind = EvaluatedSubtree::Kind::TwoD;
         if (g.dim == Geometry::Dim::Three && !g.parts.empty()) {
@@ -157,6 +182,44 @@ private:
         return g;
     }
 
+    // Every pending boolean among `parts` meshed by CGAL (operands first); what CGAL refuses
+    // makes the subtree openscad's.
+    Status materialize(std::vector<Part>& parts) {
+        for (Part& p : parts) {
+            if (!p.pending) continue;
+            PendingBoolean& b = *p.pending;
+            std::vector<std::vector<TriangleMesh>> operands;
+            for (std::vector<Part>& operand : b.operands) {
+                if (Status st = materialize(operand); !st.ok || unsupported_.hit) return st;
+                std::vector<TriangleMesh> meshes;
+                for (Part& q : operand) meshes.push_back(std::move(q.mesh));
+                operands.push_back(std::move(meshes));
+            }
+            const Statement& s = statement(b.node);
+            TriangleMesh mesh;
+            // What CGAL's corefinement refuses (operands touching along an edge) openscad's Nef
+            // polyhedra may still do.
+            if (Status st = ctx_.mesh_boolean(b.op, operands, mesh); !st.ok)
+                return unsupported(s, "CGAL corefinement: " + st.message);
+            if (Status lim = count_triangles(s, mesh.triangles.size()); !lim.ok) return lim;
+            p.pending.reset();
+            p.mesh = std::move(mesh);
+        }
+        // A boolean that came out empty is no part.
+        parts.erase(std::remove_if(parts.begin(), parts.end(), [](const Part& p) { return p.mesh.triangles.empty(); }),
+                    parts.end());
+        return Status::success();
+    }
+    Status materialize_children(uint32_t i) {
+        for (uint32_t c : tree_.nodes[i].children)
+            if (results_[c].dim == Geometry::Dim::Three) {
+                if (Status st = materialize(results_[c].parts); !st.ok || unsupported_.hit) return st;
+            }
+        return Status::success();
+    }
+    // The section at z = 0 of one part: a mesh's loops, or a pending boolean's from its operands'.
+    Polygon2d section(const Part& part, Diagnostics& warnings);
+
     Status node(uint32_t i);
     Status primitive_3d(uint32_t i, const Statement& s);
     Status shape_2d(uint32_t i, const Statement& s);
@@ -232,6 +295,13 @@ void transform_mesh(TriangleMesh& mesh, const Affine& m) {
     for (Vec3& v : mesh.vertices) v = m.point(v);
     if (m.determinant() < 0)
         for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+}
+
+// A pending boolean is moved by moving its operands.
+void transform_part(Part& part, const Affine& m) {
+    if (!part.pending) return transform_mesh(part.mesh, m);
+    for (std::vector<Part>& operand : part.pending->operands)
+        for (Part& p : operand) transform_part(p, m);
 }
 
 Status Evaluator::node(uint32_t i) {
@@ -348,7 +418,7 @@ Status Evaluator::transform(uint32_t i, const Statement& s) {
             diag_.warn(diag_.at(s), "multmatrix is singular; its children are empty, as in OpenSCAD");
             g = Geometry{};
         }
-        for (Part& p : g.parts) transform_mesh(p.mesh, m);
+        for (Part& p : g.parts) transform_part(p, m);
     } else if (g.dim == Geometry::Dim::Two) {
         const double det = m.m[0][0] * m.m[1][1] - m.m[0][1] * m.m[1][0];
         if (det == 0 || !std::isfinite(det)) {
@@ -378,28 +448,31 @@ Status Evaluator::boolean(uint32_t i, const Statement& s, geometry::BooleanOp op
     if (dim == Geometry::Dim::Three) {
         if (!ctx_.mesh_boolean) return unsupported(s, "a 3D " + std::string(s.name) + " below a node that needs its mesh");
         // An empty child still counts (it empties a difference it starts, an intersection).
-        std::vector<std::vector<TriangleMesh>> operands;
+        auto pending = std::make_unique<PendingBoolean>();
+        pending->op = op == geometry::BooleanOp::Difference ? NodeKind::Difference : NodeKind::Intersection;
+        pending->node = i;
+        size_t parts = 0;
         for (uint32_t c : tree_.nodes[i].children) {
             Geometry& g = results_[c];
             if (g.dim == Geometry::Dim::Two) continue;
-            std::vector<TriangleMesh> parts;
-            for (Part& p : g.parts) parts.push_back(std::move(p.mesh));
+            for (const Part& p : g.parts) {
+                if (p.pending) pending->depth = std::max(pending->depth, p.pending->depth + 1);
+                ++parts;
+            }
+            pending->operands.push_back(std::move(g.parts));
             g = Geometry{};
-            operands.push_back(std::move(parts));
         }
         // Each part is one more corefinement: a Minkowski sum's thousand hulls would take CGAL
         // longer than openscad's own Nef polyhedra, so such a boolean is left to openscad.
-        size_t parts = 0;
-        for (const auto& o : operands) parts += o.size();
         if (parts > kMaxBooleanParts)
             return unsupported(s, "a 3D " + std::string(s.name) + " of " + std::to_string(parts) + " parts");
-        TriangleMesh mesh;
-        Status st = ctx_.mesh_boolean(op == geometry::BooleanOp::Difference ? NodeKind::Difference : NodeKind::Intersection,
-                                      operands, mesh);
-        // What CGAL's corefinement refuses (operands touching along an edge) openscad's Nef
-        // polyhedra may still do.
-        if (!st.ok) return unsupported(s, "CGAL corefinement: " + st.message);
-        return add_solid(i, s, std::move(mesh), false);
+        Geometry& g = results_[i];
+        g = Geometry{};
+        g.dim = Geometry::Dim::Three;
+        g.parts.push_back(Part{});
+        g.parts.back().pending = std::move(pending);
+        if (g.parts.back().pending->depth > kMaxPendingDepth) return materialize(g.parts);
+        return Status::success();
     }
     if (dim == Geometry::Dim::Empty) {
         results_[i] = Geometry{};
@@ -422,6 +495,7 @@ Status Evaluator::hull(uint32_t i, const Statement& s) {
         results_[i] = Geometry{};
         return Status::success();
     }
+    if (Status st = materialize_children(i); !st.ok || unsupported_.hit) return st;
     std::vector<Vec3> points;
     for (const Part& p : take_parts(i)) points.insert(points.end(), p.mesh.vertices.begin(), p.mesh.vertices.end());
     TriangleMesh mesh;
@@ -447,6 +521,7 @@ Status Evaluator::minkowski(uint32_t i, const Statement& s) {
     // union): two convex parts give the hull of their vertex sums; a part that is not convex with a
     // convex one gives minkowski_with_convex's parts. Two non-convex parts would need CGAL's
     // convex decomposition, which is openscad's to run.
+    if (Status st = materialize_children(i); !st.ok || unsupported_.hit) return st;
     std::vector<std::vector<Part>> children;
     for (uint32_t c : tree_.nodes[i].children) {
         Geometry& g = results_[c];
@@ -504,6 +579,7 @@ Status Evaluator::resize(uint32_t i, const Statement& s) {
             autosize[k] = (v->items[k].kind == Value::Kind::Bool && v->items[k].boolean) ||
                           (v->items[k].kind == Value::Kind::Number && v->items[k].number != 0);
     }
+    if (Status st = materialize_children(i); !st.ok || unsupported_.hit) return st;
     Geometry g = take_union(i);
     const int dims = g.dim == Geometry::Dim::Three ? 3 : 2;
     Box bounds;
@@ -538,7 +614,7 @@ Status Evaluator::resize(uint32_t i, const Statement& s) {
         if (autosize[k] && !(newsize[k] > 0)) scale[k] = autoscale;
     if (g.dim == Geometry::Dim::Three) {
         const Affine m = Affine::scaling({scale[0], scale[1], scale[2]});
-        for (Part& p : g.parts) transform_mesh(p.mesh, m);
+        for (Part& p : g.parts) transform_part(p, m);
     } else {
         for (auto& o : g.polygon.outlines)
             for (Vec2& v : o.points) v = {v.x * scale[0], v.y * scale[1]};
@@ -715,11 +791,51 @@ std::vector<geometry::Outline2d> slice_at_zero(const TriangleMesh& mesh) {
     return loops;
 }
 
+Polygon2d Evaluator::section(const Part& part, Diagnostics& warnings) {
+    if (part.pending) {
+        std::vector<Polygon2d> operands;
+        for (const std::vector<Part>& operand : part.pending->operands) {
+            std::vector<Polygon2d> pieces;
+            for (const Part& p : operand) pieces.push_back(section(p, warnings));
+            // One piece is already sanitized; several are one operand, their union.
+            if (pieces.size() == 1) {
+                operands.push_back(std::move(pieces[0]));
+                continue;
+            }
+            Polygon2d joined = geometry::boolean_2d(geometry::BooleanOp::Union, pieces, &warnings);
+            geometry::restore_exact_points(joined, pieces);
+            operands.push_back(std::move(joined));
+        }
+        // OpenSCAD cuts the exact boolean; Clipper's result is on its grid, so the corners the
+        // operands' sections already had get their exact places back.
+        Polygon2d result = geometry::boolean_2d(part.pending->op == NodeKind::Difference ? geometry::BooleanOp::Difference
+                                                                                       : geometry::BooleanOp::Intersection,
+                                                operands, &warnings);
+        geometry::restore_exact_points(result, operands);
+        return result;
+    }
+    // OpenSCAD's section is exact (a Nef polyhedron cut by the plane), never on Clipper's grid:
+    // a closed mesh's loops do not cross and wind one way round the solid and the other round
+    // its holes, so they only need turning so that the outermost runs counter-clockwise.
+    Polygon2d piece;
+    piece.outlines = slice_at_zero(part.mesh);
+    double largest = 0;
+    for (const auto& o : piece.outlines) {
+        const double area = geometry::signed_area_2d(Polygon2d{{o}, false});
+        if (std::fabs(area) > std::fabs(largest)) largest = area;
+    }
+    if (largest < 0)
+        for (auto& o : piece.outlines) std::reverse(o.points.begin(), o.points.end());
+    piece.sanitized = true;
+    return piece;
+}
+
 // projection(): OpenSCAD's projectionNoCut unions every face of the child's mesh projected onto
 // z = 0, each turned counter-clockwise (its fromPolygon2d turns unsanitized outlines up), with
-// the non-zero rule; projectionCut is the section at z = 0. The child here is a union of parts:
-// the projection of a union is the union of the parts' projections, and so is the section, so
-// neither needs the union itself.
+// the non-zero rule (here from the loops those faces make, the same region: mesh_shadow.h);
+// projectionCut is the section at z = 0. The child here is a union of parts: the projection of
+// a union is the union of the parts' projections, and so is the section, so neither needs the
+// union itself; a section does not need a 3D boolean's mesh either (section()).
 Status Evaluator::projection(uint32_t i, const Statement& s) {
     Arguments a(s, {}, {"cut", "convexity"}, diag_);
     const bool cut = a.flag("cut");
@@ -729,35 +845,17 @@ Status Evaluator::projection(uint32_t i, const Statement& s) {
         if (dim == Geometry::Dim::Two) diag_.warn(diag_.at(s), "projection() of 2D geometry makes nothing, as in OpenSCAD");
         return Status::success();
     }
+    if (!cut)
+        if (Status st = materialize_children(i); !st.ok || unsupported_.hit) return st;
     std::vector<Polygon2d> pieces;
     Diagnostics local;
     for (const Part& part : take_parts(i)) {
         Polygon2d piece;
         if (cut) {
-            // OpenSCAD's section is exact (a Nef polyhedron cut by the plane), never on Clipper's
-            // grid: a closed mesh's loops do not cross and wind one way round the solid and the
-            // other round its holes, so they only need turning so that the outermost runs
-            // counter-clockwise.
-            piece.outlines = slice_at_zero(part.mesh);
-            double largest = 0;
-            for (const auto& o : piece.outlines) {
-                const double area = geometry::signed_area_2d(Polygon2d{{o}, false});
-                if (std::fabs(area) > std::fabs(largest)) largest = area;
-            }
-            if (largest < 0)
-                for (auto& o : piece.outlines) std::reverse(o.points.begin(), o.points.end());
-            piece.sanitized = true;
+            piece = section(part, local);
         } else {
-            for (const auto& t : part.mesh.triangles) {
-                geometry::Outline2d o;
-                for (int k = 0; k < 3; ++k) o.points.push_back({part.mesh.vertices[t[k]].x, part.mesh.vertices[t[k]].y});
-                const double area = (o.points[1].x - o.points[0].x) * (o.points[2].y - o.points[0].y) -
-                                    (o.points[2].x - o.points[0].x) * (o.points[1].y - o.points[0].y);
-                if (area == 0) continue;
-                if (area < 0) std::swap(o.points[1], o.points[2]);
-                piece.outlines.push_back(std::move(o));
-            }
-            piece.sanitized = true;  // all counter-clockwise: the non-zero union fills each
+            piece.outlines = geometry::mesh_shadow_loops(part.mesh);
+            piece.sanitized = true;  // as they are: the non-zero union below fills them (mesh_shadow.h)
         }
         if (!piece.empty()) pieces.push_back(std::move(piece));
     }

@@ -428,6 +428,19 @@ const NodeCase kBooleanCases[] = {
     {"projection_cut_difference",
      "linear_extrude(1) projection(cut = true) translate([0, 0, -0.5]) difference() { cube(6, center = true); "
      "cylinder(r = 2, h = 8, center = true, $fn = 10); }"},
+    // example021's idiom: sections of a rotated difference cross, so the section is made by 2D
+    // booleans of the operands' sections (no CGAL), crossings on Clipper's grid.
+    {"projection_cut_rotated_difference",
+     "linear_extrude(1) projection(cut = true) translate([0, 0, 1]) rotate([30, 20, 0]) difference() { "
+     "sphere(5, $fn = 16); cylinder(r = 2, h = 12, center = true, $fn = 12); "
+     "rotate([90, 0, 0]) cylinder(r = 1.5, h = 12, center = true, $fn = 12); }"},
+    // GEB.scad's idiom: a straight-stroked letter's caps have zero-area triangles (collinear
+    // outline points), which CGAL counts as self-intersections until they are flipped away.
+    {"projection_of_intersected_letters",
+     "linear_extrude(1) projection() intersection() { "
+     "linear_extrude(height = 20, center = true) text(\"E\", size = 10, halign = \"center\", valign = \"center\", "
+     "font = \"Liberation Sans\"); rotate([90, 0, 0]) linear_extrude(height = 20, center = true) "
+     "text(\"L\", size = 10, halign = \"center\", valign = \"center\", font = \"Liberation Sans\"); }"},
     {"hull_of_intersection", "hull() intersection() { sphere(3, $fn = 14); translate([2, 0, 0]) cube(4, center = true); }"},
 };
 
