@@ -5,8 +5,12 @@
 
 #include "cli/app.h"
 #include "cli/exit_codes.h"
+#include "core/cleanup_registry.h"
+#include "core/signals.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_guarded(int argc, char** argv) {
     try {
         return csgray::cli::run(argc, argv);
     } catch (const std::bad_alloc&) {
@@ -17,4 +21,16 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "csgray: %s\n", e.what());
         return csgray::cli::kExitFailure;
     }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Before anything starts a thread (TBB, Embree, GL drivers): see core/signals.h.
+    csgray::stop_cleanly_on_signals();
+    const int rc = run_guarded(argc, argv);
+    // Whatever is still registered (a worker process, a folder a failure path did not reach)
+    // does not outlive csgray either.
+    csgray::cleanup::run_all();
+    return rc;
 }

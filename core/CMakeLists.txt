@@ -7,6 +7,8 @@ find_package(TBB REQUIRED)
 add_library(csgray_core STATIC
   atomic_file.cpp
   child_process.cpp
+  cleanup_registry.cpp
+  signals.cpp
   scratch_dir.cpp
   camera.cpp
   flatten.cpp

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/cleanup_registry.h"
+
 namespace csgray {
 
 Status write_file_atomically(const std::string& path, std::string_view bytes) {
@@ -19,6 +21,12 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
     // mkstemp: a unique name in the target's folder, so the final rename stays on one filesystem.
     int fd = mkstemp(tmpl.data());
     if (fd < 0) return Status::error({path}, std::string("cannot create output: ") + std::strerror(errno));
+    // Removed by a stop (SIGINT/SIGTERM) that comes before the rename; forgotten on every way out.
+    cleanup::add_file(tmpl);
+    struct Forget {
+        const std::string& file;
+        ~Forget() { cleanup::remove_file(file); }
+    } forget{tmpl};
     size_t done = 0;
     while (done < bytes.size()) {
         ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);

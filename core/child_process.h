@@ -3,6 +3,12 @@
 // pipes (a chatty child never blocks on a full pipe), extra environment variables, and a
 // deadline after which the child is killed. The outcome says which of those happened, so each
 // caller can word its own error (install hints, the file it was working on).
+//
+// No child outlives csgray: each runs in its own process group, which is killed (SIGKILL) on the
+// timeout, after the child exits (whatever it left running in the background), and when csgray
+// is stopped by a signal (core/signals.h, core/cleanup_registry.h); PR_SET_PDEATHSIG kills the
+// child itself when csgray dies by kill -9. Started with fork + exec (posix_spawn cannot set the
+// death signal), with only async-signal-safe calls between the two.
 #pragma once
 #include <string>
 #include <utility>
@@ -21,9 +27,9 @@ struct ChildResult {
     enum class Outcome {
         Exited,     // exit_code holds its status
         Killed,     // ended by a signal it did not get from us
-        TimedOut,   // killed after timeout_seconds
+        TimedOut,   // killed, with its process group, after timeout_seconds
         NotFound,   // the program does not exist or cannot be executed
-        SpawnFailed,
+        SpawnFailed,  // fork failed, its output files could not be opened, or waiting for it failed
     };
     Outcome outcome = Outcome::SpawnFailed;
     int exit_code = -1;

@@ -1,5 +1,6 @@
 // A private temporary folder for a child program's files (openscad's exports, freecadcmd's
-// script, report and HOME), removed with everything in it on every path out.
+// script, report and HOME), removed with everything in it on every path out, a stop by a signal
+// included (core/cleanup_registry.h).
 #pragma once
 #include <string>
 

@@ -87,13 +87,19 @@ Status check_with_freecad(const std::string& fcstd_path, const std::string& show
             break;
     }
     std::ifstream in(result);
-    nlohmann::json r = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-    if (!in || r.is_discarded() || !r.is_object()) {
+    const bool reported = bool(in);
+    const std::string report_text = reported ? read_text(result) : std::string();
+    nlohmann::json r = nlohmann::json::parse(report_text, nullptr, /*allow_exceptions=*/false);
+    if (!reported || r.is_discarded() || !r.is_object()) {
         std::string how = run.outcome == ChildResult::Outcome::Killed ? "was killed by a signal"
                                                                       : "exited with status " + std::to_string(run.exit_code);
         const std::string said = read_text(output);
-        return Status::error(where, program + " " + how + " without checking the file" +
-                                        (said.empty() ? std::string(" (it printed nothing)") : ": " + tail(said)));
+        const std::string printed = said.empty() ? std::string(" (it printed nothing)") : ": " + tail(said);
+        if (!reported) return Status::error(where, program + " " + how + " without checking the file" + printed);
+        // A report that is there but empty or cut off (a full disk): not a check that passed.
+        return Status::error(where, program + " " + how + " and its report " + result + " is " +
+                                        (report_text.empty() ? "empty" : "cut off or not JSON (" + std::to_string(report_text.size()) + " bytes)") +
+                                        printed);
     }
     if (r.contains("exception") && r["exception"].is_string())
         return Status::error(where, "FreeCAD could not open and recompute it: " + r["exception"].get<std::string>());

@@ -16,13 +16,24 @@ FileWatch::Stamp FileWatch::stat() const {
     return s;
 }
 
-bool FileWatch::changed(std::chrono::milliseconds interval) {
+bool FileWatch::changed(std::chrono::milliseconds interval, std::chrono::milliseconds settle) {
     auto now = std::chrono::steady_clock::now();
     if (now < next_check_) return false;
     next_check_ = now + interval;
     Stamp s = stat();
-    if (s == last_ || !s.exists) return false;
+    if (s == last_ || !s.exists) {
+        has_pending_ = false;  // back as it was (or gone for a moment): nothing to reload yet
+        return false;
+    }
+    if (!has_pending_ || !(s == pending_)) {
+        pending_ = s;
+        has_pending_ = true;
+        pending_since_ = now;
+        return false;
+    }
+    if (now - pending_since_ < settle) return false;
     last_ = s;
+    has_pending_ = false;
     return true;
 }
 

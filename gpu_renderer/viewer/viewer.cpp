@@ -59,6 +59,7 @@ private:
     bool optimized_ = true;
     int32_t highlight_ = -1;
     FileWatch watch_;
+    bool loaded_ = false;  // a model is on screen, which a failed reload keeps
     bool left_ = false, right_ = false;
     double last_x_ = 0, last_y_ = 0, dragged_ = 0;
 };
@@ -69,9 +70,12 @@ bool ViewerApp::load(bool optimize) {
     // The GPU pass may refuse the scene too (a tree too deep for its stack).
     if (st.ok) st = pass_.set_scene(scene);
     if (!st.ok) {
-        std::fprintf(stderr, "csgray view: %s\n", st.to_string().c_str());
+        // A save that does not parse (or is still being written) replaces nothing on screen.
+        std::fprintf(stderr, "csgray view: %s%s\n", st.to_string().c_str(),
+                     loaded_ ? " (keeping the last model that loaded)" : "");
         return false;
     }
+    loaded_ = true;
     scene_ = std::move(scene);
     optimized_ = optimize;
     double reach = grid_.set_bounds(scene_.bounds);

@@ -1,8 +1,8 @@
 // `csgray view FILE`: an interactive window over the GPU tracer. OpenSCAD-like controls (left
 // drag rotates, right drag pans, wheel zooms; F fits, R resets the view, O toggles the optimizer,
 // Q/Esc quits), FPS in the title, click to pick a primitive (highlighted, its file:line printed),
-// reload when the file changes (camera kept; a broken save prints its error and keeps the last
-// good model), a ground grid and axes occluded by the traced surface. For scripts and tests:
+// reload when the file changes and has stopped changing (camera kept; a broken save prints its
+// error and keeps the last good model), a ground grid and axes occluded by the traced surface. For scripts and tests:
 // --frames N, --screenshot OUT.png, --pick X,Y. No GL or GLFW types here: the CLI includes it.
 #pragma once
 #include <functional>

@@ -1,6 +1,8 @@
 #include "importers/openscad/openscad_run.h"
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -77,6 +79,52 @@ Status run_program(const std::vector<std::string>& argv, const ScratchDir& scrat
     }
     r.exit_code = run.outcome == ChildResult::Outcome::Exited ? run.exit_code : -1;
     r.std_err = read_text(child.stderr_path);
+    return Status::success();
+}
+
+namespace {
+
+const char* const kFullDiskHint = " (is the disk or TMPDIR full?)";
+
+}  // namespace
+
+Status check_csg_export(const std::string& program, const std::string& csg_path, const std::string& std_err,
+                        const std::string& for_file, std::string& text) {
+    std::error_code ec;
+    if (!fs::is_regular_file(csg_path, ec))
+        return Status::error({for_file}, program + " exited 0 but wrote no export " + csg_path + ": " + tail(std_err, 600));
+    text = read_text(csg_path);
+    if (text.empty()) {
+        // Newer openscad versions may write nothing for an empty model, but then they say so.
+        if (std_err.find("top level object is empty") != std::string::npos) return Status::success();
+        return Status::error({for_file}, program + " wrote an empty export " + csg_path +
+                                             " without saying the model is empty" + kFullDiskHint);
+    }
+    if (text.back() != '\n')
+        return Status::error({for_file}, program + "'s export " + csg_path + " is cut off (" + std::to_string(text.size()) +
+                                             " bytes, without the final newline openscad ends it with)" + kFullDiskHint);
+    return Status::success();
+}
+
+Status check_binary_stl_export(const std::string& program, const std::string& stl_path, const std::string& for_file) {
+    std::error_code ec;
+    const uintmax_t size = fs::file_size(stl_path, ec);
+    if (ec) return Status::error({for_file}, program + " wrote no STL export " + stl_path + ": " + ec.message());
+    if (size == 0) return Status::error({for_file}, program + " wrote an empty STL export " + stl_path + kFullDiskHint);
+    if (size < 84)
+        return Status::error({for_file}, program + "'s STL export " + stl_path + " is cut off: " + std::to_string(size) +
+                                             " bytes, less than a binary STL's 84-byte header" + kFullDiskHint);
+    std::string head(84, '\0');
+    std::ifstream f(stl_path, std::ios::binary);
+    if (!f.read(head.data(), 84))
+        return Status::error({for_file}, "cannot read " + program + "'s STL export " + stl_path);
+    uint32_t n = 0;
+    std::memcpy(&n, head.data() + 80, 4);  // little-endian, as are the machines csgray runs on
+    const uint64_t want = 84 + uint64_t(n) * 50;
+    if (size != want)
+        return Status::error({for_file}, program + "'s STL export " + stl_path + " declares " + std::to_string(n) +
+                                             " triangles (" + std::to_string(want) + " bytes) but has " +
+                                             std::to_string(size) + " bytes" + (size < want ? kFullDiskHint : ""));
     return Status::success();
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/child_process.h"
 #include "core/scratch_dir.h"
+#include "importers/openscad/openscad_run.h"
 #include "importers/openscad/stl_reader.h"
 
 namespace csgray::openscad {
@@ -13,13 +14,6 @@ namespace csgray::openscad {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 
 // The last ERROR lines openscad printed, or the tail of its output.
 std::string openscad_complaint(const std::string& err) {
@@ -58,6 +52,7 @@ Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& 
     if (code != 0 || !fs::exists(stl))
         return Status::error({input}, "openscad could not export the model to STL (exit " + std::to_string(code) +
                                           "): " + openscad_complaint(err));
+    if (Status st = check_binary_stl_export(argv[0], stl, input); !st.ok) return st;
     out = {};
     StlReadOptions read;
     read.limits = o.limits;

@@ -47,7 +47,8 @@ Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
     if (r.exit_code != 0 || !fs::exists(csg))
         return Status::error({path}, "openscad failed (exit status " + std::to_string(r.exit_code) +
                                          "): " + tail(r.std_err));
-    const std::string data = read_text(csg);
+    std::string data;
+    if (Status checked = check_csg_export(program, csg, r.std_err, path, data); !checked.ok) return checked;
     CsgReadOptions csg_options;
     csg_options.fidelity = options.fidelity;
     csg_options.limits = options.limits;

@@ -1,0 +1,132 @@
+// run_child (core/child_process.h) as the programs it runs see it: their own process group,
+// nothing they started left running after a timeout or after they exit, exec failures named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "child_support.h"
+#include "core/child_process.h"
+#include "core/cleanup_registry.h"
+
+namespace csgray {
+namespace {
+
+using test::alive;
+using test::eventually;
+using test::read_pid;
+using test::write_script;
+
+TEST(ChildProcess, TimeoutKillsTheChildAndEverythingItStarted) {
+    test::TempDir dir;
+    ChildProcess c;
+    c.argv = {test::slow_program(dir, "slow")};
+    c.timeout_seconds = 1;
+    ChildResult r = run_child(c);
+    EXPECT_EQ(r.outcome, ChildResult::Outcome::TimedOut);
+    const pid_t child = read_pid(dir.file("slow.child")), grandchild = read_pid(dir.file("slow.grandchild"));
+    ASSERT_GT(child, 0);
+    ASSERT_GT(grandchild, 0);
+    EXPECT_FALSE(alive(child));
+    // Killed with the group (SIGKILL is immediate; the reaping by init may come a moment later).
+    EXPECT_TRUE(eventually([&] { return !alive(grandchild); })) << "openscad's own child outlived the timeout";
+    EXPECT_EQ(cleanup::registered_count(), 0u);
+}
+
+TEST(ChildProcess, WhatTheChildLeftRunningDiesWhenItExits) {
+    test::TempDir dir;
+    ChildProcess c;
+    c.argv = {write_script(dir, "bg.sh", "sleep 30 &\necho $! > " + dir.file("bg.pid") + "\nexit 0\n")};
+    ChildResult r = run_child(c);
+    EXPECT_EQ(r.outcome, ChildResult::Outcome::Exited);
+    EXPECT_EQ(r.exit_code, 0);
+    const pid_t bg = read_pid(dir.file("bg.pid"));
+    ASSERT_GT(bg, 0);
+    EXPECT_TRUE(eventually([&] { return !alive(bg); }));
+}
+
+TEST(ChildProcess, RunsInItsOwnProcessGroup) {
+    test::TempDir dir;
+    ChildProcess c;
+    c.argv = {write_script(dir, "group.sh", "cat /proc/$$/stat > " + dir.file("stat") + "\necho $$ > " + dir.file("pid") + "\n")};
+    ChildResult r = run_child(c);
+    ASSERT_EQ(r.outcome, ChildResult::Outcome::Exited);
+    const std::string stat = test::read_file(dir.file("stat"));
+    size_t close = stat.rfind(')');
+    ASSERT_NE(close, std::string::npos);
+    char state = 0;
+    int ppid = 0, pgrp = 0;
+    ASSERT_EQ(std::sscanf(stat.c_str() + close + 1, " %c %d %d", &state, &ppid, &pgrp), 3);
+    EXPECT_EQ(pgrp, read_pid(dir.file("pid"))) << "the child leads a group of its own";
+    EXPECT_NE(pid_t(pgrp), getpgrp());
+    EXPECT_EQ(pid_t(ppid), getpid());
+}
+
+TEST(ChildProcess, SignalMaskAndOutputsAreTheChildsOwn) {
+    test::TempDir dir;
+    // csgray blocks SIGINT/SIGTERM for its signal thread; a child must not inherit that.
+    sigset_t block, old;
+    sigemptyset(&block);
+    sigaddset(&block, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
+    ChildProcess c;
+    c.argv = {write_script(dir, "mask.sh", "grep SigBlk /proc/self/status\necho to-stderr >&2\n")};
+    c.stdout_path = c.stderr_path = dir.file("out.txt");
+    ChildResult r = run_child(c);
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    ASSERT_EQ(r.outcome, ChildResult::Outcome::Exited);
+    const std::string out = test::read_file(dir.file("out.txt"));
+    EXPECT_NE(out.find("SigBlk:\t0000000000000000"), std::string::npos) << out;
+    EXPECT_NE(out.find("to-stderr"), std::string::npos) << out;
+}
+
+TEST(ChildProcess, ProgramsThatCannotRunAreNamedNotFound) {
+    test::TempDir dir;
+    ChildProcess c;
+    c.argv = {dir.file("missing")};
+    EXPECT_EQ(run_child(c).outcome, ChildResult::Outcome::NotFound);
+    test::write_file(dir.file("plain"), "not a program\n");
+    c.argv = {dir.file("plain")};
+    EXPECT_EQ(run_child(c).outcome, ChildResult::Outcome::NotFound);
+    c.argv = {"csgray-no-such-program-on-path"};
+    EXPECT_EQ(run_child(c).outcome, ChildResult::Outcome::NotFound);
+    // A program that runs and chooses 127 is not mistaken for one that could not start.
+    c.argv = {write_script(dir, "e127.sh", "exit 127\n")};
+    ChildResult r = run_child(c);
+    EXPECT_EQ(r.outcome, ChildResult::Outcome::Exited);
+    EXPECT_EQ(r.exit_code, 127);
+    // Found on PATH, as before.
+    c.argv = {"sh", "-c", "exit 3"};
+    r = run_child(c);
+    EXPECT_EQ(r.outcome, ChildResult::Outcome::Exited);
+    EXPECT_EQ(r.exit_code, 3);
+}
+
+TEST(CleanupRegistry, RunAllKillsGroupsAndRemovesFilesAndFolders) {
+    test::TempDir dir;
+    test::write_file(dir.file("a.tmp-x"), "partial");
+    std::filesystem::create_directories(dir.file("scratch/sub"));
+    test::write_file(dir.file("scratch/sub/f"), "x");
+    test::write_file(dir.file("kept"), "x");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        setpgid(0, 0);
+        execl("/bin/sleep", "sleep", "30", (char*)nullptr);
+        _exit(127);
+    }
+    ASSERT_GT(pid, 0);
+    setpgid(pid, pid);
+    cleanup::add_file(dir.file("a.tmp-x"));
+    cleanup::add_folder(dir.file("scratch"));
+    cleanup::add_child_group(pid);
+    cleanup::run_all();
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("a.tmp-x")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("scratch")));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("kept")));
+    EXPECT_EQ(cleanup::registered_count(), 0u);
+}
+
+}  // namespace
+}  // namespace csgray
