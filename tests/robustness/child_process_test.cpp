@@ -69,14 +69,19 @@ TEST(ChildProcess, SignalMaskAndOutputsAreTheChildsOwn) {
     sigaddset(&block, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &block, &old);
     ChildProcess c;
-    c.argv = {write_script(dir, "mask.sh", "grep SigBlk /proc/self/status\necho to-stderr >&2\n")};
-    c.stdout_path = c.stderr_path = dir.file("out.txt");
+    // grep itself, not a shell (which sets its own mask): the mask exactly as exec left it.
+    c.argv = {"grep", "SigBlk", "/proc/self/status"};
+    c.stdout_path = dir.file("mask.txt");
     ChildResult r = run_child(c);
+    c.argv = {write_script(dir, "both.sh", "echo to-stdout\necho to-stderr >&2\n")};
+    c.stdout_path = c.stderr_path = dir.file("both.txt");
+    ChildResult both = run_child(c);
     pthread_sigmask(SIG_SETMASK, &old, nullptr);
     ASSERT_EQ(r.outcome, ChildResult::Outcome::Exited);
-    const std::string out = test::read_file(dir.file("out.txt"));
-    EXPECT_NE(out.find("SigBlk:\t0000000000000000"), std::string::npos) << out;
-    EXPECT_NE(out.find("to-stderr"), std::string::npos) << out;
+    const std::string mask = test::read_file(dir.file("mask.txt"));
+    EXPECT_NE(mask.find("SigBlk:\t0000000000000000"), std::string::npos) << mask;
+    ASSERT_EQ(both.outcome, ChildResult::Outcome::Exited);
+    EXPECT_EQ(test::read_file(dir.file("both.txt")), "to-stdout\nto-stderr\n");
 }
 
 TEST(ChildProcess, ProgramsThatCannotRunAreNamedNotFound) {

@@ -58,12 +58,12 @@ inline pid_t process_group(pid_t pid) {
 }
 
 // A fake program that records its pid and its background child's pid in `tag`.child/.grandchild
-// (then `tag`.ready), then waits for that child: a stand-in for a slow openscad that started a
-// helper of its own.
+// (then `tag`.ready), then sleeps: a stand-in for a slow openscad that started a helper of its
+// own, which would outlive it (60 s against 30 s) unless killed with its group.
 inline std::string slow_program(const TempDir& dir, const std::string& tag) {
     return write_script(dir, tag + ".sh",
-                        "echo $$ > " + dir.file(tag + ".child") + "\nsleep 30 &\necho $! > " + dir.file(tag + ".grandchild") +
-                            "\ntouch " + dir.file(tag + ".ready") + "\nwait\n");
+                        "echo $$ > " + dir.file(tag + ".child") + "\nsleep 60 &\necho $! > " + dir.file(tag + ".grandchild") +
+                            "\ntouch " + dir.file(tag + ".ready") + "\nsleep 30\n");
 }
 
 }  // namespace csgray::test
