@@ -3,6 +3,8 @@
 // an empty or partial model, and never an output file.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "child_support.h"
 #include "robustness_support.h"
 
@@ -39,6 +41,16 @@ TEST(ChildOutput, AnEmptyExportThatOpenscadCallsEmptyIsAnEmptyModel) {
     std::string out;
     EXPECT_EQ(test::run_command(test::csgray_binary() + " convert " + dir.file("m.scad") + " " + dir.file("o.csg") +
                                     " --openscad " + fake, &out), 0) << out;
+}
+
+// The real openscad's export of an empty program is one newline, which the check accepts.
+TEST(ChildOutput, TheRealOpenscadsEmptyExportIsAnEmptyModel) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    write_file(dir.file("m.scad"), "x = 1;\n");
+    std::string out;
+    EXPECT_EQ(test::run_command(test::csgray_binary() + " convert " + dir.file("m.scad") + " " + dir.file("o.csg"), &out), 0) << out;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("o.csg"))) << out;
 }
 
 TEST(ChildOutput, ACutOffCsgExportIsAnError) {

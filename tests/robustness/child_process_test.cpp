@@ -7,6 +7,7 @@
 #include "child_support.h"
 #include "core/child_process.h"
 #include "core/cleanup_registry.h"
+#include "robustness_support.h"
 
 namespace csgray {
 namespace {
@@ -30,6 +31,21 @@ TEST(ChildProcess, TimeoutKillsTheChildAndEverythingItStarted) {
     // Killed with the group (SIGKILL is immediate; the reaping by init may come a moment later).
     EXPECT_TRUE(eventually([&] { return !alive(grandchild); })) << "openscad's own child outlived the timeout";
     EXPECT_EQ(cleanup::registered_count(), 0u);
+}
+
+// End to end: a --verify whose freecadcmd hangs, with a helper of its own, is stopped at
+// --verify-timeout with everything it started.
+TEST(ChildProcess, ATimedOutVerifyLeavesNoProcessBehind) {
+    test::TempDir dir;
+    test::write_file(dir.file("m.csg"), "cube(1);\n");
+    const std::string fake = test::slow_program(dir, "fc");
+    const std::string out = test::expect_clean_failure(
+        dir, "convert " + dir.file("m.csg") + " " + dir.file("o.FCStd") + " --verify --verify-timeout 1 --freecadcmd " + fake,
+        {"m.csg", "fc.sh", "fc.child", "fc.grandchild", "fc.ready"}, {"did not finish checking within 1 s"});
+    const pid_t child = read_pid(dir.file("fc.child")), grandchild = read_pid(dir.file("fc.grandchild"));
+    ASSERT_GT(child, 0);
+    ASSERT_GT(grandchild, 0);
+    EXPECT_TRUE(eventually([&] { return !alive(child) && !alive(grandchild); })) << "freecadcmd's children outlived the timeout";
 }
 
 TEST(ChildProcess, WhatTheChildLeftRunningDiesWhenItExits) {
