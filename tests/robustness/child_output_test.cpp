@@ -86,5 +86,17 @@ TEST(ChildOutput, AnEmptyOrShortStlExportIsAnError) {
     expect_clean_failure(dir, render + short_, inputs, {"declares 12 triangles (684 bytes) but has 134 bytes"});
 }
 
+// freecadcmd's report of `--verify`: empty or cut off is not a check that passed.
+TEST(ChildOutput, AnEmptyOrCutOffFreecadReportIsAnError) {
+    test::TempDir dir;
+    write_file(dir.file("m.csg"), "cube(1);\n");
+    const std::string empty = test::write_script(dir, "empty.sh", ": > \"$CSGRAY_RESULT\"\n");
+    const std::string cut = test::write_script(dir, "cut.sh", "printf '{\"objects\": 3, \"err' > \"$CSGRAY_RESULT\"\n");
+    const std::set<std::string> inputs{"m.csg", "empty.sh", "cut.sh"};
+    const std::string convert = "convert " + dir.file("m.csg") + " " + dir.file("o.FCStd") + " --verify --freecadcmd ";
+    expect_clean_failure(dir, convert + empty, inputs, {dir.file("o.FCStd"), empty + " exited with status 0", "result.json is empty"});
+    expect_clean_failure(dir, convert + cut, inputs, {cut + " exited with status 0", "result.json is cut off or not JSON (19 bytes)"});
+}
+
 }  // namespace
 }  // namespace csgray
