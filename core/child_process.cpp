@@ -68,17 +68,7 @@ int open_output(const std::string& path) {
 // child has a copy of their locks (malloc's included) in whatever state they were.
 [[noreturn]] void exec_child(const char* program, char* const* argv, char* const* envp, int in, int out, int err,
                              pid_t parent, int report) {
-    // Its own process group: a timeout or a stop kills openscad and whatever it started, and the
-    // terminal's Ctrl-C reaches csgray alone, which then stops the group itself.
-    setpgid(0, 0);
-    // Dies with csgray, even by kill -9; if csgray is already gone, the parent check catches it.
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);
-    // csgray blocks SIGINT/SIGTERM/SIGHUP for its signal thread (core/signals.h); the child
-    // must not inherit that.
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (!enter_own_group(parent)) _exit(127);
     signal(SIGPIPE, SIG_DFL);
     if (dup2(in, 0) < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) {
         int e = errno;
@@ -100,6 +90,33 @@ struct Fds {
 };
 
 }  // namespace
+
+bool enter_own_group(pid_t parent) {
+    // Its own process group: a timeout or a stop kills the child and whatever it started, and
+    // the terminal's Ctrl-C reaches csgray alone, which then stops the group itself.
+    setpgid(0, 0);
+    // Dies with csgray, even by kill -9; if csgray is already gone, the parent check catches it.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) return false;
+    // csgray blocks SIGINT/SIGTERM/SIGHUP for its signal thread (core/signals.h); the child
+    // must not inherit that.
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    return true;
+}
+
+void adopt_child_group(pid_t child) {
+    setpgid(child, child);
+    cleanup::add_child_group(child);
+}
+
+void kill_child_group(pid_t child) {
+    if (child > 1) kill(-child, SIGKILL);
+    cleanup::remove_child_group(child);
+}
+
+void forget_child_group(pid_t child) { cleanup::remove_child_group(child); }
 
 ChildResult run_child(const ChildProcess& child) {
     ChildResult r;
@@ -155,9 +172,7 @@ ChildResult run_child(const ChildProcess& child) {
         return r;
     }
     if (pid == 0) exec_child(program.c_str(), args.data(), envp.data(), in, out, err, parent, report[1]);
-    // Set from both sides, so the group exists whichever of the two runs first.
-    setpgid(pid, pid);
-    cleanup::add_child_group(pid);
+    adopt_child_group(pid);
     ::close(report[1]);
     fds.fd[4] = -1;
     int exec_errno = 0;
@@ -168,7 +183,7 @@ ChildResult run_child(const ChildProcess& child) {
         int status = 0;
         while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
         }
-        cleanup::remove_child_group(pid);
+        forget_child_group(pid);
         r.outcome = exec_errno == ENOENT || exec_errno == EACCES || exec_errno == ENOTDIR || exec_errno == ENOEXEC
                         ? ChildResult::Outcome::NotFound
                         : ChildResult::Outcome::SpawnFailed;
@@ -197,11 +212,10 @@ ChildResult run_child(const ChildProcess& child) {
     }
     // The whole group, on a timeout and after a normal exit alike: nothing the child started
     // outlives the call (a daemon that left the group with setsid is beyond reach).
-    kill(-pid, SIGKILL);
+    kill_child_group(pid);
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    cleanup::remove_child_group(pid);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (lost) {
         r.outcome = ChildResult::Outcome::SpawnFailed;

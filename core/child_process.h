@@ -10,6 +10,8 @@
 // child itself when csgray dies by kill -9. Started with fork + exec (posix_spawn cannot set the
 // death signal), with only async-signal-safe calls between the two.
 #pragma once
+#include <sys/types.h>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,5 +40,22 @@ struct ChildResult {
 };
 
 ChildResult run_child(const ChildProcess& child);
+
+// The same guarantees for code that forks without exec (the BRep worker of
+// importers/freecad/brep_isolation.cpp), in three calls:
+//
+// In the child, first thing after fork(): a process group of its own, PR_SET_PDEATHSIG(SIGKILL)
+// and an empty signal mask (csgray blocks SIGINT/SIGTERM/SIGHUP for its signal thread). Only
+// async-signal-safe calls. False when `parent` (getpid() before the fork) is already gone: then
+// the child should _exit at once.
+bool enter_own_group(pid_t parent);
+// In the parent, right after fork(): the group set from this side too (whichever runs first),
+// and registered, so a stop by a signal kills it (core/cleanup_registry.h).
+void adopt_child_group(pid_t child);
+// In the parent, to end it: the whole group killed (SIGKILL) and unregistered. Call it while the
+// child runs or is a zombie, not after reaping it (its pid, the group's id, could be reused).
+void kill_child_group(pid_t child);
+// In the parent, after reaping a child that ended by itself: unregistered only.
+void forget_child_group(pid_t child);
 
 }  // namespace csgray

@@ -122,6 +122,34 @@ TEST(ChildProcess, ProgramsThatCannotRunAreNamedNotFound) {
     EXPECT_EQ(r.exit_code, 3);
 }
 
+// A fork without exec (the BRep worker) through enter_own_group / adopt_child_group: its own
+// group, registered, so a stop's sweep kills it; the signal mask csgray blocks is reset.
+TEST(ChildProcess, AForkedWorkerGetsTheSameGuarantees) {
+    sigset_t block, old;
+    sigemptyset(&block);
+    sigaddset(&block, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &block, &old);
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        if (!enter_own_group(parent)) _exit(2);
+        sigset_t now;
+        sigprocmask(SIG_SETMASK, nullptr, &now);
+        if (sigismember(&now, SIGTERM)) _exit(3);
+        for (;;) pause();
+    }
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    ASSERT_GT(pid, 0);
+    adopt_child_group(pid);
+    EXPECT_EQ(test::process_group(pid), pid);
+    EXPECT_EQ(cleanup::registered_count(), 1u);
+    cleanup::run_all();  // what a stop by a signal does
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "exit " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    EXPECT_EQ(cleanup::registered_count(), 0u);
+}
+
 TEST(CleanupRegistry, RunAllKillsGroupsAndRemovesFilesAndFolders) {
     test::TempDir dir;
     test::write_file(dir.file("a.tmp-x"), "partial");
