@@ -59,9 +59,20 @@ std::string find_program(const std::string& name, int& why) {
     return {};
 }
 
+// Moved above 0-2 (close-on-exec kept): when csgray runs with a standard stream closed, an fd
+// opened here could be 0, 1 or 2 itself, and the child's dup2 onto 0-2 would clobber it.
+int lifted(int fd) {
+    if (fd < 0 || fd > 2) return fd;
+    int high = fcntl(fd, F_DUPFD_CLOEXEC, 3);
+    int e = errno;
+    ::close(fd);
+    errno = e;
+    return high;
+}
+
 int open_output(const std::string& path) {
-    if (path.empty()) return ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    return ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+    if (path.empty()) return lifted(::open("/dev/null", O_WRONLY | O_CLOEXEC));
+    return lifted(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600));
 }
 
 // Only async-signal-safe calls from here to exec: the parent may have other threads, and the
@@ -146,10 +157,10 @@ ChildResult run_child(const ChildProcess& child) {
     int& in = fds.fd[0];
     int& out = fds.fd[1];
     int& err = fds.fd[2];
-    in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+    in = lifted(::open("/dev/null", O_RDONLY | O_CLOEXEC));
     out = open_output(child.stdout_path);
     const bool shared = !child.stdout_path.empty() && child.stdout_path == child.stderr_path;
-    err = shared ? dup(out) : open_output(child.stderr_path);
+    err = shared ? fcntl(out, F_DUPFD_CLOEXEC, 3) : open_output(child.stderr_path);
     if (in < 0 || out < 0 || err < 0) {
         r.error = std::string("cannot open its output files: ") + std::strerror(errno);
         return r;
@@ -161,8 +172,12 @@ ChildResult run_child(const ChildProcess& child) {
         r.error = std::strerror(errno);
         return r;
     }
-    fds.fd[3] = report[0];
-    fds.fd[4] = report[1];
+    fds.fd[3] = report[0] = lifted(report[0]);
+    fds.fd[4] = report[1] = lifted(report[1]);
+    if (report[0] < 0 || report[1] < 0) {
+        r.error = std::strerror(errno);
+        return r;
+    }
 
     const auto start = std::chrono::steady_clock::now();
     const pid_t parent = getpid();

@@ -100,6 +100,25 @@ TEST(ChildProcess, SignalMaskAndOutputsAreTheChildsOwn) {
     EXPECT_EQ(test::read_file(dir.file("both.txt")), "to-stdout\nto-stderr\n");
 }
 
+// csgray started with standard streams closed (`csgray ... <&- >&-`): the descriptors
+// opened for the child land on 0-2 and must still reach the child as its stdout and stderr.
+TEST(ChildProcess, OutputsArriveWhenCsgraysOwnStreamsAreClosed) {
+    test::TempDir dir;
+    test::write_file(dir.file("m.csg"), "cube(1);\n");
+    // A fake freecadcmd that prints on both streams and fails: csgray's error quotes what it
+    // printed, so the quote shows what reached the child's stdout and stderr.
+    const std::string fake = write_script(dir, "fc.sh", "echo out-line; echo err-line >&2; exit 1\n");
+    std::string out;
+    // csgray's stdin and stdout closed, its stderr (where the error goes) into err.txt.
+    const int rc = test::run_command("sh -c '" + test::csgray_binary() + " convert " + dir.file("m.csg") + " " + dir.file("o.FCStd") +
+                                         " --verify --freecadcmd " + fake + " 2>" + dir.file("err.txt") + " <&- >&-'",
+                                     &out);
+    EXPECT_EQ(rc, 2) << out;
+    const std::string err = test::read_file(dir.file("err.txt"));
+    EXPECT_NE(err.find("out-line"), std::string::npos) << err;
+    EXPECT_NE(err.find("err-line"), std::string::npos) << err;
+}
+
 TEST(ChildProcess, ProgramsThatCannotRunAreNamedNotFound) {
     test::TempDir dir;
     ChildProcess c;
