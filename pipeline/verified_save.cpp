@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
+#include "core/cleanup_registry.h"
 #include "verify/freecad_check.h"
 #include "verify/openscad_check.h"
 
@@ -31,12 +33,15 @@ Status save_verified(const std::string& path, const Tree& tree, const SaveOption
     const std::string extension = format == "fcstd" ? "FCStd" : format;
     const fs::path candidate = target.parent_path() / ("." + target.filename().string() + ".csgray-verify-" +
                                                        std::to_string(getpid()) + "." + extension);
+    // Registered for the signal thread too, so a stop during the (long) check removes it.
     struct RemoveUnlessPublished {
         fs::path file;
         bool published = false;
+        explicit RemoveUnlessPublished(fs::path f) : file(std::move(f)) { cleanup::add_file(file.string()); }
         ~RemoveUnlessPublished() {
             std::error_code ec;
             if (!published) fs::remove(file, ec);
+            cleanup::remove_file(file.string());
         }
     } guard{candidate};
     SaveOptions forced = options;

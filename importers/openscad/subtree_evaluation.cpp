@@ -277,6 +277,9 @@ Status SubtreeEvaluation::Impl::with_openscad(const std::string& text, const Sou
     if (r.exit_code != 0 || !fs::exists(sub_stl))
         return Status::error(where, "openscad failed to evaluate " + name + " (exit status " + std::to_string(r.exit_code) +
                                         "): " + tail(r.std_err));
+    // A full TMPDIR cuts the export short: that is an error, not a smaller mesh.
+    if (Status cut = check_binary_stl_export(options.openscad.program(), sub_stl, name); !cut.ok)
+        return Status::error(where, cut.message);
     StlReadOptions stl;
     stl.limits = options.limits;
     TriangleMesh mesh;
