@@ -131,7 +131,7 @@ Status bench_one(const BenchArgs& a, const CliContext& context, const std::strin
 
 int run_bench(const BenchArgs& a, const CliContext& context) {
     int w = 0, h = 0;
-    if (!parse_size(a.size, w, h)) return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (Status st = parse_size_option("--size", a.size, w, h); !st.ok) return usage_error(st);
     if (a.frames < 1) return usage_error(Status::error({}, "--frames must be at least 1"));
     // Before anything is loaded or built: a CGAL evaluation can take minutes.
     if (const pipeline::Backend* b = pipeline::find_backend(a.renderer); a.animate && b && !b->traits.moves_objects)

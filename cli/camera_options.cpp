@@ -61,9 +61,11 @@ Status openscad_image_size(const OpenScadCameraArgs& args, int& width, int& heig
     if (args.imgsize.empty()) return Status::success();
     std::vector<double> v;
     if (!parse_numbers(args.imgsize, v) || v.size() != 2 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) ||
-        v[0] < 1 || v[1] < 1 || v[0] * v[1] > double(1 << 26))
-        return Status::error({}, "--imgsize expects W,H (two positive integers, at most 2^26 pixels), got '" +
-                                     args.imgsize + "'");
+        v[0] < 1 || v[1] < 1)
+        return Status::error({}, "--imgsize expects W,H (two positive integers), got '" + args.imgsize + "'");
+    if (v[0] * v[1] > double(kMaxPixels) || v[0] > kMaxSide || v[1] > kMaxSide)
+        return Status::error({}, "--imgsize " + args.imgsize + " is more than csgray's limit of " + std::to_string(kMaxPixels) +
+                                     " pixels (8192x8192) or " + std::to_string(kMaxSide) + " a side: give a smaller --imgsize");
     width = int(v[0]);
     height = int(v[1]);
     return Status::success();

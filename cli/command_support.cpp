@@ -76,6 +76,17 @@ void add_model_options(CLI::App& cmd, pipeline::LoadOptions& load, const std::st
     // One value per -D (repeat the flag for more), so `-D a=1 model.scad` keeps the positional.
     cmd.add_option("-D", load.openscad.defines, "For .scad input: set a variable, name=value (passed to openscad as -D)")
         ->allow_extra_args(false);
+    cmd.add_option_function<int>(
+           "--openscad-timeout",
+           [&load](const int& seconds) {
+               load.openscad.timeout_seconds = seconds;
+               load.openscad.timeout_chosen = true;
+           },
+           "Seconds each openscad run may take before it is stopped: the .scad export, each subtree openscad "
+           "evaluates, the openscad renderer's CGAL render (default: " +
+               std::to_string(openscad::OpenScadProgram{}.timeout_seconds) + " s, the renderer " +
+               std::to_string(openscad::kRenderTimeoutSeconds) + " s)")
+        ->check(CLI::Range(1, 86400));
     load.subtree_cache_dir = ground_truth::default_cache_dir() + "/subtrees";
     cmd.add_flag_callback("--no-cache", [&load] { load.subtree_cache_dir.clear(); },
                           "For .csg/.scad input: evaluate every subtree again instead of reading what an earlier run "

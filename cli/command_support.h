@@ -18,6 +18,10 @@ struct CliContext {
     Limits limits;
 };
 
+// --force of every command that writes files: the output rule of core/output_target.h.
+inline constexpr const char* kForceHelp =
+    "Replace an existing output file (never an input); without it csgray refuses to write over a file";
+
 // Prints "csgray: file:line:col: message" and gives kExitFailure.
 int fail(const Status& st);
 

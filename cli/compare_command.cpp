@@ -44,8 +44,7 @@ std::vector<std::string> split(const std::string& s) {
 
 int run_compare(const CompareArgs& a, const CliContext& context) {
     compare::ComparisonRequest request;
-    if (!parse_size(a.size, request.width, request.height))
-        return usage_error(Status::error({}, "--size expects WxH (e.g. 400x300), got '" + a.size + "'"));
+    if (Status st = parse_size_option("--size", a.size, request.width, request.height, "400x300"); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.camera, request.width, request.height); !st.ok) return usage_error(st);
     request.input = a.input;
     request.against = a.against;

@@ -1,7 +1,6 @@
 #include "cli/convert_command.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 #include "cli/command_support.h"
@@ -25,22 +24,18 @@ struct ConvertArgs {
 };
 
 int run_convert(const ConvertArgs& a, const CliContext& context) {
-    namespace fs = std::filesystem;
     using pipeline::SaveOptions;
     SaveOptions save;
-    if (!parse_size(a.size, save.width, save.height))
-        return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
-    std::error_code ec;
-    // Compared as files, not names: "./a.csg" and "a.csg", or a link to it, are the input too.
-    if (fs::exists(a.output, ec)) {
-        if (fs::equivalent(a.input, a.output, ec))
-            return fail(Status::error({a.output}, "output is the input file; convert never overwrites its input"));
-        if (!a.force) return fail(Status::error({a.output}, "output exists; pass --force to replace it"));
-    }
+    if (Status st = parse_size_option("--size", a.size, save.width, save.height); !st.ok) return usage_error(st);
     if (Status st = pipeline::check_save_format(a.output, a.format); !st.ok) return usage_error(st);
     if (a.verify)
         if (Status st = pipeline::check_verifiable(a.output, a.format); !st.ok) return usage_error(st);
     save.format = a.format;
+    // The output rule (core/output_target.h), checked before any work and again as the file
+    // appears: never the input (compared as files), no replacing without --force.
+    save.output.force = a.force;
+    save.output.inputs = {a.input};
+    if (Status st = pipeline::check_save_target(a.output, save); !st.ok) return fail(st);
 
     Tree tree;
     pipeline::LoadOptions load = a.load;
@@ -64,7 +59,10 @@ int run_convert(const ConvertArgs& a, const CliContext& context) {
     }
     print_diagnostics(warnings);
     if (!st.ok) return fail(st);
-    if (!verified.empty()) std::printf("%s: verified: %s\n", a.output.c_str(), verified.c_str());
+    // With the model on standard output, the verdict goes beside the messages instead.
+    if (!verified.empty())
+        std::fprintf(is_stdout_path(a.output) ? stderr : stdout, "%s: verified: %s\n",
+                     is_stdout_path(a.output) ? "standard output" : a.output.c_str(), verified.c_str());
     return kExitOk;
 }
 
@@ -75,10 +73,12 @@ void add_convert_command(CLI::App& app, const CliContext& context) {
     CLI::App* cmd = app.add_subcommand("convert", "Convert a model from any input format (" + pipeline::input_extensions_text() +
                                                       ") to any output format (" + pipeline::save_extensions_text() + ")");
     cmd->add_option("input", args->input, model_argument_help(false))->required();
-    cmd->add_option("output", args->output, "Output file (" + pipeline::save_extensions_text() + ")")->required();
+    cmd->add_option("output", args->output,
+                    "Output file (" + pipeline::save_extensions_text() + "), or - for standard output with --to and a text format")
+        ->required();
     cmd->add_option("--to", args->format,
                     "Output format regardless of OUT's extension (" + pipeline::save_formats_help() + ")");
-    cmd->add_flag("--force", args->force, "Replace an existing output file (never the input)");
+    cmd->add_flag("--force", args->force, kForceHelp);
     cmd->add_flag("--verify", args->verify,
                   "Before the output appears, open it in the program that reads it (freecadcmd for .FCStd: recompute, "
                   "every shape valid; openscad for .csg/.scad) and keep it only if that program accepts it");

@@ -8,6 +8,7 @@
 #include "cli/vector_option.h"
 #include "core/camera.h"
 #include "core/frame_io.h"
+#include "core/output_target.h"
 #include "core/render_frame.h"
 #include "pipeline/backends.h"
 
@@ -21,6 +22,7 @@ struct RenderArgs {
     double fov = 22.5;
     std::string depth, normals, ids;
     bool stats = false;
+    bool force = false;
     bool no_optimize = false;
     int threads = 0;
     uint32_t max_iterations = 0;
@@ -56,7 +58,7 @@ Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Ca
 
 int run_render(const RenderArgs& a, const CliContext& context) {
     int w = 0, h = 0;
-    if (!parse_size(a.size, w, h)) return usage_error(Status::error({}, "--size expects WxH (e.g. 1280x720), got '" + a.size + "'"));
+    if (Status st = parse_size_option("--size", a.size, w, h); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return usage_error(st);
     if (a.output.empty() && a.depth.empty() && a.normals.empty() && a.ids.empty() && !a.stats)
         return usage_error(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
@@ -67,6 +69,19 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     unit.bounds = kUnitBox;
     Camera probe;
     if (Status st = make_camera(a, unit, w, h, probe); !st.ok) return usage_error(st);
+    // Every output under the one rule (core/output_target.h), checked before the model is read:
+    // never the input, no replacing without --force, no two outputs the same file.
+    OutputRule rule;
+    rule.force = a.force;
+    rule.inputs = {a.input};
+    std::vector<std::string> outputs;
+    for (const std::string* o : {&a.output, &a.depth, &a.normals, &a.ids})
+        if (!o->empty()) outputs.push_back(*o);
+    std::vector<OutputTarget> targets;
+    if (Status st = resolve_outputs(outputs, rule, targets); !st.ok) return fail(st);
+    for (const OutputTarget& t : targets)
+        if (t.kind == OutputTarget::Kind::Descriptor && t.fd == 1 && a.stats)
+            return usage_error(Status::error({}, "--stats prints to standard output, which " + t.path + " already takes"));
 
     pipeline::Model model;
     pipeline::LoadOptions load_options = a.load;
@@ -95,14 +110,20 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     // A device failure mid-frame leaves misses, not a picture: report it instead of writing one.
     if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame); !st.ok) return fail(st);
 
-    if (!a.output.empty())
-        if (Status st = write_png(a.output, frame); !st.ok) return fail(st);
+    if (!a.output.empty()) {
+        std::string png;
+        if (Status st = encode_png(frame, png); !st.ok) {
+            st.where.file = a.output;
+            return fail(st);
+        }
+        if (Status st = write_output(a.output, png, rule); !st.ok) return fail(st);
+    }
     if (!a.depth.empty())
-        if (Status st = write_depth_pfm(a.depth, frame); !st.ok) return fail(st);
+        if (Status st = write_output(a.depth, encode_depth_pfm(frame), rule); !st.ok) return fail(st);
     if (!a.normals.empty())
-        if (Status st = write_normals_pfm(a.normals, frame); !st.ok) return fail(st);
+        if (Status st = write_output(a.normals, encode_normals_pfm(frame), rule); !st.ok) return fail(st);
     if (!a.ids.empty())
-        if (Status st = write_ids_pfm(a.ids, frame); !st.ok) return fail(st);
+        if (Status st = write_output(a.ids, encode_ids_pfm(frame), rule); !st.ok) return fail(st);
 
     if (a.stats) {
         double ms = stats.seconds * 1e3;
@@ -133,7 +154,8 @@ void add_render_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Ray-trace a model to a PNG image and optional per-pixel data");
     cmd->add_option("input", args->input, model_argument_help(true))->required();
-    cmd->add_option("-o,--output", args->output, "Color image to write (PNG)");
+    cmd->add_option("-o,--output", args->output, "Color image to write (PNG); - writes it to standard output, as openscad -o - does");
+    cmd->add_flag("--force", args->force, kForceHelp);
     add_renderer_option(*cmd, args->renderer);
     cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
     cmd->add_option("--eye", args->eye, "Camera position X,Y,Z (default: fit the model from OpenSCAD's default angle)");

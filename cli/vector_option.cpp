@@ -40,11 +40,27 @@ bool parse_size(const std::string& text, int& width, int& height) {
     if (x == std::string::npos) return false;
     auto parse_int = [](std::string_view s, int& out) {
         auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-        return ec == std::errc() && p == s.data() + s.size() && out > 0 && out <= 32768;
+        return ec == std::errc() && p == s.data() + s.size() && out > 0 && out <= kMaxSide;
     };
-    // At most 2^26 pixels (8192 x 8192): a frame's rays, hits and outputs take ~150 bytes a pixel.
     return parse_int(std::string_view(text).substr(0, x), width) &&
-           parse_int(std::string_view(text).substr(x + 1), height) && uint64_t(width) * uint64_t(height) <= (1ull << 26);
+           parse_int(std::string_view(text).substr(x + 1), height) && uint64_t(width) * uint64_t(height) <= kMaxPixels;
+}
+
+Status parse_size_option(const std::string& flag, const std::string& text, int& width, int& height, const std::string& example) {
+    if (parse_size(text, width, height)) return Status::success();
+    // Which rule it broke: the shape, a side, or the pixel cap.
+    size_t x = text.find('x');
+    long long w = 0, h = 0;
+    auto whole = [](std::string_view s, long long& out) {
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+        return ec == std::errc() && p == s.data() + s.size();
+    };
+    if (x == std::string::npos || !whole(std::string_view(text).substr(0, x), w) || !whole(std::string_view(text).substr(x + 1), h))
+        return Status::error({}, flag + " expects WxH (e.g. " + example + "), got '" + text + "'");
+    if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide)
+        return Status::error({}, flag + " " + text + ": each side must be 1 to " + std::to_string(kMaxSide) + " pixels");
+    return Status::error({}, flag + " " + text + " is " + std::to_string(w * h) + " pixels, more than csgray's limit of " +
+                                 std::to_string(kMaxPixels) + " (8192x8192; a frame takes about 150 bytes a pixel): give a smaller " + flag);
 }
 
 }  // namespace csgray::cli

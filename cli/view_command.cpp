@@ -7,6 +7,7 @@
 #include "cli/camera_options.h"
 #include "cli/command_support.h"
 #include "cli/vector_option.h"
+#include "core/output_target.h"
 #include "gpu_renderer/viewer/viewer.h"
 #include "pipeline/model.h"
 #include "pipeline/paper_scenes.h"
@@ -31,7 +32,7 @@ int usage(const std::string& message) { return usage_error(Status::error({}, mes
 int run_view(const ViewArgs& a, const CliContext& context) {
     viewer::ViewOptions o;
     o.path = a.input;
-    if (!parse_size(a.size, o.width, o.height)) return usage("--size expects WxH (e.g. 1280x720), got '" + a.size + "'");
+    if (Status st = parse_size_option("--size", a.size, o.width, o.height); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return usage_error(st);
     if (a.openscad.any()) {
         // Flag errors (a malformed --camera, --projection=o) before any window opens.
@@ -45,6 +46,17 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     o.frames = a.frames;
     o.screenshot = a.screenshot;
     if (!o.screenshot.empty() && o.frames <= 0) return usage("--screenshot needs --frames N (the frame to capture)");
+    if (!o.screenshot.empty()) {
+        // The viewer replaces the screenshot as it did, but never over the model it shows, and
+        // only a file (a device or a stream would be replaced by its rename).
+        OutputRule rule;
+        rule.force = true;
+        rule.inputs = {a.input};
+        OutputTarget target;
+        if (Status st = resolve_output(o.screenshot, rule, target); !st.ok) return cli::fail(st);
+        if (target.kind != OutputTarget::Kind::File)
+            return usage("--screenshot writes a PNG file; '" + o.screenshot + "' is not a file name");
+    }
     for (const std::string& p : a.picks) {
         int x = 0, y = 0;
         char tail = 0;

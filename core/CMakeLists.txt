@@ -11,6 +11,8 @@ add_library(csgray_core STATIC
   camera.cpp
   flatten.cpp
   frame_io.cpp
+  input_file.cpp
+  output_target.cpp
   kernel.cpp
   limits.cpp
   read_file.cpp

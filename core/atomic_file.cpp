@@ -11,13 +11,14 @@
 
 namespace csgray {
 
-Status write_file_atomically(const std::string& path, std::string_view bytes) {
+Status write_temporary_file(const std::string& path, std::string_view bytes, std::string& temp) {
     namespace fs = std::filesystem;
+    temp.clear();
     fs::path target(path);
     fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
     // mkstemp: a unique name in the target's folder, so the final rename stays on one filesystem.
-    int fd = mkstemp(tmpl.data());
+    int fd = mkostemp(tmpl.data(), O_CLOEXEC);
     if (fd < 0) return Status::error({path}, std::string("cannot create output: ") + std::strerror(errno));
     size_t done = 0;
     while (done < bytes.size()) {
@@ -41,9 +42,16 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
         ::unlink(tmpl.c_str());
         return Status::error({path}, std::string("write failed: ") + std::strerror(sync_error ? sync_error : close_error));
     }
-    if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+    temp = tmpl;
+    return Status::success();
+}
+
+Status write_file_atomically(const std::string& path, std::string_view bytes) {
+    std::string temp;
+    if (Status st = write_temporary_file(path, bytes, temp); !st.ok) return st;
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
         int err = errno;
-        ::unlink(tmpl.c_str());
+        ::unlink(temp.c_str());
         return Status::error({path}, std::string("cannot move output into place: ") + std::strerror(err));
     }
     return Status::success();

@@ -40,19 +40,19 @@ std::string encode_pfm(int w, int h, int channels, Get values) {
 
 }  // namespace
 
-Status write_png(const std::string& path, const Frame& frame) {
-    std::string bytes;
+Status encode_png(const Frame& frame, std::string& bytes) {
+    bytes.clear();
     // libpng writes through our callback into memory, so the file itself is written atomically.
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) {
         png_destroy_write_struct(&png, &info);
-        return Status::error({path}, "libpng: out of memory");
+        return Status::error({}, "libpng: out of memory");
     }
     // libpng reports errors by longjmp; nothing with a destructor is alive between here and the end.
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        return Status::error({path}, "libpng failed to encode the image");
+        return Status::error({}, "libpng failed to encode the image");
     }
     png_set_write_fn(png, &bytes, append_png_bytes, nullptr);
     png_set_IHDR(png, info, png_uint_32(frame.width), png_uint_32(frame.height), 8, PNG_COLOR_TYPE_RGB,
@@ -62,24 +62,32 @@ Status write_png(const std::string& path, const Frame& frame) {
         png_write_row(png, reinterpret_cast<png_const_bytep>(&frame.color[size_t(y) * frame.width]));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
+    return Status::success();
+}
+
+Status write_png(const std::string& path, const Frame& frame) {
+    std::string bytes;
+    if (Status st = encode_png(frame, bytes); !st.ok) return st.where.file = path, st;
     return write_file_atomically(path, bytes);
 }
 
-Status write_depth_pfm(const std::string& path, const Frame& f) {
-    return write_file_atomically(
-        path, encode_pfm(f.width, f.height, 1, [&](int x, int y, int) { return f.depth[size_t(y) * f.width + x]; }));
+std::string encode_depth_pfm(const Frame& f) {
+    return encode_pfm(f.width, f.height, 1, [&](int x, int y, int) { return f.depth[size_t(y) * f.width + x]; });
 }
 
-Status write_normals_pfm(const std::string& path, const Frame& f) {
-    return write_file_atomically(path, encode_pfm(f.width, f.height, 3, [&](int x, int y, int c) {
-                                     return float(f.normal[size_t(y) * f.width + x][c]);
-                                 }));
+std::string encode_normals_pfm(const Frame& f) {
+    return encode_pfm(f.width, f.height, 3, [&](int x, int y, int c) { return float(f.normal[size_t(y) * f.width + x][c]); });
 }
 
-Status write_ids_pfm(const std::string& path, const Frame& f) {
-    return write_file_atomically(
-        path, encode_pfm(f.width, f.height, 1, [&](int x, int y, int) { return float(f.id[size_t(y) * f.width + x]); }));
+std::string encode_ids_pfm(const Frame& f) {
+    return encode_pfm(f.width, f.height, 1, [&](int x, int y, int) { return float(f.id[size_t(y) * f.width + x]); });
 }
+
+Status write_depth_pfm(const std::string& path, const Frame& f) { return write_file_atomically(path, encode_depth_pfm(f)); }
+
+Status write_normals_pfm(const std::string& path, const Frame& f) { return write_file_atomically(path, encode_normals_pfm(f)); }
+
+Status write_ids_pfm(const std::string& path, const Frame& f) { return write_file_atomically(path, encode_ids_pfm(f)); }
 
 Status read_pfm(const std::string& path, PfmImage& out) {
     std::ifstream in(path, std::ios::binary);

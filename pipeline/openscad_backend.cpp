@@ -36,7 +36,7 @@ Status create_openscad_backend(const Model& model, const BackendOptions& options
     }
     openscad::OpenScadExportOptions eo;
     static_cast<openscad::OpenScadProgram&>(eo) = options.openscad;
-    eo.timeout_seconds = std::max(eo.timeout_seconds, openscad::kRenderTimeoutSeconds);
+    if (!eo.timeout_chosen) eo.timeout_seconds = std::max(eo.timeout_seconds, openscad::kRenderTimeoutSeconds);
     eo.limits = model.limits;
     if (options.progress) std::fprintf(stderr, "csgray: openscad: evaluating %s (CGAL) and exporting STL\n", model.path.c_str());
     TriangleMesh mesh;

@@ -26,11 +26,18 @@ size_t torus_count(const Tree& tree) {
     return n;
 }
 
-Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings) {
+Status encode_fcstd(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings,
+                    std::string& bytes) {
     exporters::FcstdWriteOptions o;
     if (!options.source_name.empty()) o.comment = "written by csgray from " + options.source_name;
+    // FreeCAD shows the label as the document's name: the output's, or the source's for a stream.
+    const std::string named = is_stdout_path(path) && !options.source_name.empty() ? options.source_name : path;
+    o.document_label = std::filesystem::path(named).stem().string();
     exporters::FcstdReport report;
-    if (Status st = exporters::write_fcstd_file(path, tree, o, &report); !st.ok) return st;
+    if (Status st = exporters::write_fcstd_bytes(tree, bytes, o, &report); !st.ok) {
+        if (st.where.file.empty()) return Status::error({path, 0, 0, st.where.object}, "cannot write: " + st.message);
+        return Status::error(st.where, "cannot write " + path + ": " + st.message);
+    }
     if (warnings && report.brep_features > 0) {
         std::string names = joined(report.brep_names);
         if (report.brep_features > report.brep_names.size()) names += ", ...";
@@ -44,9 +51,9 @@ Status save_fcstd(const std::string& path, const Tree& tree, const SaveOptions& 
 }
 
 // Meshes: the tree evaluated by CGAL's exact booleans (ground_truth/), curved leaves inscribed
-// to the ground truth's default chord error, then written in the mesh format.
-Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, const Tree& tree, const Limits& limits,
-                 Diagnostics* warnings) {
+// to the ground truth's default chord error, then encoded in the mesh format.
+Status encode_mesh_model(const std::string& path, exporters::MeshFormat mesh_format, const Tree& tree, const Limits& limits,
+                         Diagnostics* warnings, std::string& bytes) {
     ground_truth::EvaluateOptions o;
     o.limits = limits;
     o.use_cache = false;  // a conversion leaves nothing behind but its output
@@ -61,7 +68,9 @@ Status save_mesh(const std::string& path, exporters::MeshFormat mesh_format, con
                                                       std::string(tol) + "); the solid's volume is " +
                                                       std::to_string(evaluated.volume)));
     }
-    return exporters::write_mesh_file(path, evaluated.mesh, mesh_format, &evaluated.face_leaf);
+    if (Status st = exporters::encode_mesh(evaluated.mesh, mesh_format, &evaluated.face_leaf, bytes); !st.ok)
+        return st.where.file = path, st;
+    return Status::success();
 }
 
 }  // namespace
@@ -117,20 +126,39 @@ Status save_format(const std::string& path, const std::string& forced, std::stri
 }
 
 Status check_save_format(const std::string& path, const std::string& forced) {
+    if (is_stdout_path(path) && forced.empty())
+        return Status::error({path}, "writing to standard output needs the format: add --to (" + save_formats_help() + ")");
     std::string format;
-    return save_format(path, forced, format);
+    if (Status st = save_format(path, forced, format); !st.ok) return st;
+    if (is_stdout_path(path) && !is_text_format(format))
+        return Status::error({path}, "'" + format +
+                                         "' is a binary format; write it to a file (standard output takes csg, scad, pov, json, off, obj)");
+    return Status::success();
 }
 
-Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings) {
-    std::string format;
-    if (Status st = save_format(path, options.format, format); !st.ok) return st;
+bool is_text_format(const std::string& format) {
+    for (const char* f : {"csg", "scad", "pov", "json", "off", "obj"})
+        if (format == f) return true;
+    return false;
+}
+
+Status check_save_target(const std::string& path, const SaveOptions& options) {
+    if (Status st = check_save_format(path, options.format); !st.ok) return st;
+    OutputTarget target;
+    return resolve_output(path, options.output, target);
+}
+
+Status encode_model(const std::string& path, const std::string& format, const Tree& tree, const SaveOptions& options,
+                    Diagnostics* warnings, std::string& bytes) {
+    bytes.clear();
     if (format == "csg" || format == "scad") {
         exporters::CsgWriteOptions o;
         if (!options.source_name.empty()) o.header_comment = "written by csgray from " + options.source_name;
         if (size_t tori = torus_count(tree); tori > 0 && warnings)
             warnings->push_back(Diagnostic::warning({path}, std::to_string(tori) + " torus leaves written as rotate_extrude of a circle: OpenSCAD facets them ($fn = " +
                                                           std::to_string(o.fragments) + ")"));
-        return exporters::write_csg_file(path, tree, o);
+        if (Status st = exporters::write_csg_text(tree, bytes, o); !st.ok) return Status::error({path}, "cannot write: " + st.message);
+        return Status::success();
     }
     if (format == "pov") {
         // The camera csgray's render would fit by default, on the same Cameron bounds.
@@ -138,13 +166,23 @@ Status save_model(const std::string& path, const Tree& tree, const SaveOptions& 
         o.width = options.width, o.height = options.height;
         o.camera = fit_camera(flatten(tree).bounds, options.width, options.height);
         o.source_name = options.source_name;
-        return exporters::write_pov_file(path, tree, o);
+        if (Status st = exporters::write_pov_text(tree, o, bytes); !st.ok) return Status::error({path}, "cannot write: " + st.message);
+        return Status::success();
     }
-    if (format == "fcstd") return save_fcstd(path, tree, options, warnings);
+    if (format == "fcstd") return encode_fcstd(path, tree, options, warnings, bytes);
     if (exporters::MeshFormat mesh; exporters::mesh_format_from_path("x." + format, mesh))
-        return save_mesh(path, mesh, tree, options.limits, warnings);
-    if (format == "csgb") return native::write_csgb_file(path, tree);
-    return native::write_json_file(path, tree);
+        return encode_mesh_model(path, mesh, tree, options.limits, warnings, bytes);
+    if (format == "csgb") return native::encode_csgb(tree, path, bytes);
+    return native::encode_json(tree, path, bytes);
+}
+
+Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings) {
+    std::string format;
+    if (Status st = check_save_target(path, options); !st.ok) return st;
+    if (Status st = save_format(path, options.format, format); !st.ok) return st;
+    std::string bytes;
+    if (Status st = encode_model(path, format, tree, options, warnings, bytes); !st.ok) return st;
+    return write_output(path, bytes, options.output);
 }
 
 }  // namespace csgray::pipeline

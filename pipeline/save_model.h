@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/limits.h"
+#include "core/output_target.h"
 #include "core/status.h"
 #include "core/tree.h"
 #include "pipeline/names.h"
@@ -16,6 +17,7 @@ struct SaveOptions {
     std::string source_name;        // for the header comments of text formats
     std::string format;             // a name from save_formats() to override the extension; empty: by extension
     Limits limits;                  // mesh formats: --max-triangles for the faceted leaves
+    OutputRule output;              // the output rule (core/output_target.h): --force, the inputs
 };
 
 // Whether `tree` has spheres, cones or tori, which a mesh of it (a mesh format, openscad's STL)
@@ -42,11 +44,24 @@ std::string save_formats_help();
 // naming the path and the known formats when neither is one of save_formats().
 Status save_format(const std::string& path, const std::string& forced, std::string& format);
 
-// The error save_model would give for this path's format, before any work is done.
+// The error save_model would give for this path's format, before any work is done; for
+// standard output ("-") also that the format is given (--to) and is text.
 Status check_save_format(const std::string& path, const std::string& forced = {});
+
+// Whether `format` is text (standard output, "-", takes only these: csg, scad, pov, json, off, obj).
+bool is_text_format(const std::string& format);
+
+// Everything save_model checks before any work: check_save_format, and the output rule for
+// the path (never an input, no replacing without --force).
+Status check_save_target(const std::string& path, const SaveOptions& options);
+
+// The file's bytes in `format` (a name from save_formats()); `path` names it in messages.
+Status encode_model(const std::string& path, const std::string& format, const Tree& tree, const SaveOptions& options,
+                    Diagnostics* warnings, std::string& bytes);
 
 // Lossy steps (a torus OpenSCAD can only facet, ...) append a warning naming what was
 // approximated; notes on exact but non-parametric steps go there too. Both may be null.
+// The bytes are written under `options.output` (core/output_target.h): "-" is standard output.
 Status save_model(const std::string& path, const Tree& tree, const SaveOptions& options = {},
                   Diagnostics* warnings = nullptr);
 

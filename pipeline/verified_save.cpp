@@ -25,12 +25,15 @@ Status save_verified(const std::string& path, const Tree& tree, const SaveOption
     if (Status st = check_verifiable(path, options.format); !st.ok) return st;
     std::string format;
     if (Status st = save_format(path, options.format, format); !st.ok) return st;
-    // Beside the output, so the final rename stays on one file system; hidden and unique to
-    // this process. The extension is the format's own, which both programs go by.
+    if (Status st = check_save_target(path, options); !st.ok) return st;
+    // Beside the output (a symbolic link's target), so the final rename stays on one file
+    // system; hidden and unique to this process. The extension is the format's own, which both
+    // programs go by. A stream or device output: in the temporary folder, then copied.
     const fs::path target(path);
     const std::string extension = format == "fcstd" ? "FCStd" : format;
-    const fs::path candidate = target.parent_path() / ("." + target.filename().string() + ".csgray-verify-" +
-                                                       std::to_string(getpid()) + "." + extension);
+    const std::string name = is_stdout_path(path) ? std::string("stdout") : target.filename().string();
+    const fs::path candidate = fs::path(output_folder(path)) / ("." + name + ".csgray-verify-" +
+                                                               std::to_string(getpid()) + "." + extension);
     struct RemoveUnlessPublished {
         fs::path file;
         bool published = false;
@@ -41,6 +44,7 @@ Status save_verified(const std::string& path, const Tree& tree, const SaveOption
     } guard{candidate};
     SaveOptions forced = options;
     forced.format = format;
+    forced.output = {};  // a new name of our own; the user's rule applies when it is published
     if (Status st = save_model(candidate.string(), tree, forced, warnings); !st.ok) {
         if (st.where.file == candidate.string()) st.where.file = path;
         return st;
@@ -64,10 +68,9 @@ Status save_verified(const std::string& path, const Tree& tree, const SaveOption
         if (warnings) warnings->insert(warnings->end(), report.warnings.begin(), report.warnings.end());
         std::snprintf(line, sizeof line, "OpenSCAD read it back: %zu primitives", report.primitives);
     }
-    std::error_code ec;
-    fs::rename(candidate, target, ec);
-    if (ec) return Status::error({path}, "cannot move the checked file into place: " + ec.message());
-    guard.published = true;
+    // No replacing without --force, and never an input, decided again at the moment it appears.
+    guard.published = true;  // publish_output removes the candidate whatever happens
+    if (Status st = publish_output(candidate.string(), path, options.output); !st.ok) return st;
     summary = line;
     return Status::success();
 }

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/child_process.h"
+#include "core/path_argument.h"
 #include "core/scratch_dir.h"
 
 namespace csgray::verify {
@@ -69,7 +70,7 @@ Status check_with_freecad(const std::string& fcstd_path, const std::string& show
     if (Status st = write_file_atomically(script, kCheckScript); !st.ok) return st;
     ChildProcess child;
     const std::string program = options.freecadcmd.empty() ? "freecadcmd" : options.freecadcmd;
-    child.argv = {program, script};
+    child.argv = {program, path_argument(script)};
     child.environment = {{"CSGRAY_FCSTD", fcstd_path}, {"CSGRAY_RESULT", result}, {"HOME", scratch.path()}};
     child.stdout_path = child.stderr_path = output;
     child.timeout_seconds = options.timeout_seconds;

@@ -145,7 +145,7 @@ Status encode_mesh(const TriangleMesh& mesh, MeshFormat format, const std::vecto
         case MeshFormat::Off: off(mesh, out); break;
         case MeshFormat::Obj: obj(mesh, leaf, out); break;
         case MeshFormat::Ply: ply(mesh, leaf, out); break;
-        case MeshFormat::Vtp: return Status::error({}, "a .vtp file is encoded by VTK: use write_mesh_file");
+        case MeshFormat::Vtp: return encode_vtp(mesh, leaf, out);
     }
     return Status::success();
 }

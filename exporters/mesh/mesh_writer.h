@@ -25,7 +25,7 @@ const char* to_string(MeshFormat format);
 Status write_mesh_file(const std::string& path, const TriangleMesh& mesh, MeshFormat format,
                        const std::vector<int32_t>* face_leaf = nullptr);
 
-// The file's bytes without writing (every format but Vtp, which write_mesh_file hands to VTK).
+// The file's bytes without writing (Vtp encoded by VTK).
 Status encode_mesh(const TriangleMesh& mesh, MeshFormat format, const std::vector<int32_t>* face_leaf, std::string& out);
 
 }  // namespace csgray::exporters

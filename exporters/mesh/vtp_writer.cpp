@@ -12,7 +12,7 @@
 
 namespace csgray::exporters {
 
-Status write_vtp_file(const std::string& path, const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf) {
+Status encode_vtp(const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf, std::string& out) {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();  // the mesh's doubles, not float: a ground truth is not rounded
     points->SetNumberOfPoints(vtkIdType(mesh.vertices.size()));
@@ -39,8 +39,15 @@ Status write_vtp_file(const std::string& path, const TriangleMesh& mesh, const s
     writer->SetInputData(data);
     writer->SetDataModeToBinary();
     writer->SetWriteToOutputString(1);
-    if (writer->Write() != 1) return Status::error({path, 0, 0, {}}, "VTK could not encode the mesh");
-    return write_file_atomically(path, writer->GetOutputString());
+    if (writer->Write() != 1) return Status::error({}, "VTK could not encode the mesh");
+    out = writer->GetOutputString();
+    return Status::success();
+}
+
+Status write_vtp_file(const std::string& path, const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf) {
+    std::string bytes;
+    if (Status st = encode_vtp(mesh, face_leaf, bytes); !st.ok) return st.where.file = path, st;
+    return write_file_atomically(path, bytes);
 }
 
 }  // namespace csgray::exporters

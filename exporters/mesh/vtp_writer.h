@@ -11,5 +11,7 @@
 namespace csgray::exporters {
 
 Status write_vtp_file(const std::string& path, const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf);
+// The file's bytes without writing them.
+Status encode_vtp(const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf, std::string& out);
 
 }  // namespace csgray::exporters

@@ -1,9 +1,12 @@
 #include "importers/freecad/fcstd_archive.h"
 
+#include <unistd.h>
 #include <zip.h>
 
 #include <set>
 #include <sstream>
+
+#include "core/input_file.h"
 
 namespace csgray::freecad {
 
@@ -30,9 +33,14 @@ bool safe_entry_name(const std::string& name) {
 Status Archive::open(const std::string& path, const Limits& limits, const ArchiveLimits& archive_limits,
                      std::unique_ptr<Archive>& out) {
     int err = 0;
+    // Opened without blocking and checked to be a regular file (a FIFO would hang libzip's read),
+    // then handed to libzip as that descriptor, so the checked file is the one read.
+    int fd = -1;
+    if (Status st = open_input_file(path, fd); !st.ok) return st;
     // libzip: FCStd is a plain zip; RDONLY so a damaged file is never "repaired" on disk.
-    zip_t* z = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &err);
+    zip_t* z = zip_fdopen(fd, ZIP_RDONLY | ZIP_CHECKCONS, &err);
     if (!z) {
+        ::close(fd);  // zip_fdopen owns the descriptor only when it succeeds
         zip_error_t ze;
         zip_error_init_with_code(&ze, err);
         std::string why = zip_error_strerror(&ze);

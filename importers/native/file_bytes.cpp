@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "core/input_file.h"
 #include "core/limits.h"
 
 namespace csgray::native {
@@ -25,11 +26,12 @@ struct Descriptor {
 
 Status read_file_bytes(const std::string& path, const Limits& limits, std::string& out) {
     const SourceLocation where{path, 0, 0, {}};
-    const Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-    if (file.fd < 0) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
+    // Non-blocking open and a regular-file check before any read: a FIFO would block forever.
+    int fd = -1;
+    if (Status opened = open_input_file(path, fd); !opened.ok) return opened;
+    const Descriptor file{fd};
     struct stat st {};
     if (::fstat(file.fd, &st) != 0) return Status::error(where, std::string("cannot stat: ") + std::strerror(errno));
-    if (!S_ISREG(st.st_mode)) return Status::error(where, "not a regular file");
     if (Status lim = check_file_bytes(limits, uint64_t(st.st_size), where); !lim.ok) return lim;
     // Exactly the size fstat gave, then one byte more to see whether the file grew: a file that
     // shrinks or grows while read (being rewritten) is reported as such; any other change is

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/limits.h"
+#include "core/read_file.h"
 #include "importers/openscad/csg_builder.h"
 
 namespace csgray::openscad {
@@ -115,19 +116,9 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
 
 Status read_csg_file(const std::string& path, Tree& out, Diagnostics* warnings,
                      const CsgReadOptions& options) {
-    const SourceLocation where{path, 0, 0, {}};
-    std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) return Status::error(where, std::string("cannot open: ") + std::strerror(errno));
     std::string data;
-    char buf[1 << 16];
-    while (true) {
-        size_t got = std::fread(buf, 1, sizeof buf, f.get());
-        if (got == 0) break;
-        // Checked while reading, so a file growing under us cannot get past the limit either.
-        if (Status lim = check_file_bytes(options.limits, data.size() + got, where); !lim.ok) return lim;
-        data.append(buf, got);
-    }
-    if (std::ferror(f.get())) return Status::error(where, std::string("cannot read: ") + std::strerror(errno));
+    // One whole-file reader: non-blocking open, regular files only, the size limit while read.
+    if (Status st = read_file_within(options.limits, path, data); !st.ok) return st;
     // OpenSCAD resolves a .csg's import() and surface() paths from the file's own folder.
     if (options.subtrees.base_dir.empty()) {
         CsgReadOptions located = options;

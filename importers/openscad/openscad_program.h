@@ -11,6 +11,7 @@ struct OpenScadProgram {
     std::string openscad;              // the program; empty: `openscad` found on PATH
     std::vector<std::string> defines;  // "name=value", each passed as `-D name=value`
     int timeout_seconds = 120;         // per openscad run; the child is killed after it
+    bool timeout_chosen = false;       // --openscad-timeout: every run gets exactly timeout_seconds
 
     std::string program() const { return openscad.empty() ? "openscad" : openscad; }
 };

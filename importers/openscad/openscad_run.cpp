@@ -70,7 +70,7 @@ Status run_program(const std::vector<std::string>& argv, const ScratchDir& scrat
             return Status::error({for_file}, "cannot run '" + argv[0] + "': " + run.error);
         case ChildResult::Outcome::TimedOut:
             return Status::error({for_file}, "openscad did not finish within " + std::to_string(timeout_seconds) +
-                                                 " s and was stopped");
+                                                 " s and was stopped (raise the limit with --openscad-timeout SECONDS)");
         case ChildResult::Outcome::Exited:
         case ChildResult::Outcome::Killed:
             break;

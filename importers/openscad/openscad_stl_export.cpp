@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/child_process.h"
+#include "core/path_argument.h"
 #include "core/scratch_dir.h"
 #include "importers/openscad/stl_reader.h"
 
@@ -37,9 +38,9 @@ Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& 
     ScratchDir scratch;
     if (Status st = scratch.create("csgray-openscad-stl"); !st.ok) return Status::error({input}, st.message);
     const std::string stl = scratch.file("model.stl"), err_path = scratch.file("stderr.txt");
-    std::vector<std::string> argv{o.openscad.empty() ? "openscad" : o.openscad, "--export-format", "binstl", "-o", stl};
+    std::vector<std::string> argv{o.openscad.empty() ? "openscad" : o.openscad, "--export-format", "binstl", "-o", path_argument(stl)};
     for (const std::string& d : o.defines) argv.insert(argv.end(), {"-D", d});
-    argv.push_back(input);
+    argv.push_back(path_argument(input));  // "-o.scad" is a file here, not an option
 
     ChildProcess child;
     child.argv = argv;
@@ -51,7 +52,8 @@ Status openscad_stl_mesh(const std::string& input, const OpenScadExportOptions& 
         return Status::error({input}, "cannot run '" + argv[0] + "' (" + run.error +
                                           "): the openscad renderer needs OpenSCAD (apt-get install openscad, or --openscad PATH)");
     if (run.outcome == ChildResult::Outcome::TimedOut)
-        return Status::error({input}, "openscad did not finish within " + std::to_string(o.timeout_seconds) + " s");
+        return Status::error({input}, "openscad did not finish within " + std::to_string(o.timeout_seconds) +
+                                          " s and was stopped (raise the limit with --openscad-timeout SECONDS)");
     seconds = run.seconds;
     std::string err = read_text(err_path);
     const int code = run.outcome == ChildResult::Outcome::Exited ? run.exit_code : -1;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/input_file.h"
+#include "core/path_argument.h"
 #include "core/scratch_dir.h"
 #include "importers/openscad/csg_reader.h"
 #include "importers/openscad/openscad_run.h"
@@ -13,19 +15,19 @@ namespace fs = std::filesystem;
 
 Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
                       const ScadOptions& options) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) return Status::error({path}, "cannot open: no such file");
+    // Checked here, not left to openscad: a FIFO or a device would block it forever.
+    if (Status st = check_input_file(path); !st.ok) return st;
     ScratchDir scratch;
     Status st = scratch.create("csgray-scad");
     if (!st.ok) return Status::error({path}, st.message);
     const std::string program = options.program();
     const std::string csg = scratch.file("model.csg");  // absolute: openscad resolves -o oddly
-    std::vector<std::string> argv{program, "-o", csg};
+    std::vector<std::string> argv{program, "-o", path_argument(csg)};
     for (const std::string& d : options.defines) {
         argv.push_back("-D");
         argv.push_back(d);
     }
-    argv.push_back(path);
+    argv.push_back(path_argument(path));  // "-o.scad" is a file here, not an option
     RunResult r;
     st = run_program(argv, scratch, "export", options.timeout_seconds, path, r);
     if (!st.ok) return st;

@@ -10,6 +10,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "core/path_argument.h"
 #include "core/scratch_dir.h"
 #include "importers/openscad/csg_arguments.h"
 #include "importers/openscad/openscad_run.h"
@@ -258,7 +259,7 @@ Status SubtreeEvaluation::Impl::with_openscad(const std::string& text, const Sou
         if (!f) return Status::error(where, "cannot write a temporary file " + sub_csg);
     }
     RunResult r;
-    Status st = run_program({options.openscad.program(), "--export-format", "binstl", "-o", sub_stl, sub_csg}, scratch, n,
+    Status st = run_program({options.openscad.program(), "--export-format", "binstl", "-o", path_argument(sub_stl), path_argument(sub_csg)}, scratch, n,
                             options.openscad.timeout_seconds, options.scad_path.empty() ? display_file : options.scad_path, r);
     if (!st.ok) return Status::error(where, st.message);
     out.by_openscad = true;

@@ -39,7 +39,8 @@ TEST(ConvertCli, CsgToNativeAndBackGivesTheSameText) {
     auto body = [](std::string s) { return s.substr(s.find('\n') + 1); };
     EXPECT_EQ(body(read_file(dir.file("a.csg"))), body(read_file(dir.file("b.csg"))));
     ASSERT_EQ(test::run_command(csgray("render " + dir.file("m.json") + " --size 32x24 -o " + dir.file("m.png")), &out), 0) << out;
-    ASSERT_EQ(test::run_command(csgray("render " + dir.file("m.csgb") + " --size 32x24 -o " + dir.file("m.png")), &out), 0) << out;
+    // An existing output is replaced only with --force (docs/robustness.md, "Outputs").
+    ASSERT_EQ(test::run_command(csgray("render " + dir.file("m.csgb") + " --size 32x24 --force -o " + dir.file("m.png")), &out), 0) << out;
 }
 
 TEST(ConvertCli, RefusesToOverwriteAnExistingOutput) {

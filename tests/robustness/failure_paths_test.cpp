@@ -103,14 +103,17 @@ TEST(FailurePath, FailingFreecadcmdKeepsTheOutputFromAppearing) {
 
 TEST(FailurePath, AFileThatNeverEndsStopsAtTheSizeLimit) {
     test::TempDir dir;
-    // /dev/zero: a file that keeps growing while read. The .csg reader streams, so the limit
-    // stops it; the native readers take only regular files, whose size is known first.
+    // /dev/zero, a file that never ends: every reader takes only regular files (core/input_file.h),
+    // so it is refused before a byte is read. A regular file past the limit is stopped by it.
     fs::create_symlink("/dev/zero", dir.file("zero.csg"));
     fs::create_symlink("/dev/zero", dir.file("zero.csgb"));
-    expect_clean_failure(dir, "render " + dir.file("zero.csg") + " --max-file-bytes 1000000 -o " + dir.file("o.png"),
-                         {"zero.csg", "zero.csgb"}, {dir.file("zero.csg"), "exceed the limit of 1000000", "--max-file-bytes"});
-    expect_clean_failure(dir, "render " + dir.file("zero.csgb") + " -o " + dir.file("o.png"), {"zero.csg", "zero.csgb"},
-                         {dir.file("zero.csgb"), "not a regular file"});
+    write_file(dir.file("big.csg"), "group() {\n" + std::string(1000001, ' ') + "}\n");
+    const std::set<std::string> inputs{"zero.csg", "zero.csgb", "big.csg"};
+    expect_clean_failure(dir, "render " + dir.file("big.csg") + " --max-file-bytes 1000000 -o " + dir.file("o.png"), inputs,
+                         {dir.file("big.csg"), "exceed the limit of 1000000", "--max-file-bytes"});
+    for (const char* name : {"zero.csg", "zero.csgb"})
+        expect_clean_failure(dir, "render " + dir.file(name) + " -o " + dir.file("o.png"), inputs,
+                             {dir.file(name), "a character device, not a regular file"});
 }
 
 // A scene written in place (truncated, then rewritten: what `cp` or a plain editor save does)
@@ -208,7 +211,8 @@ TEST(FailurePath, DegenerateSizesAreEmptyAsInOpenscad) {
     for (const char* stmt : degenerate) {
         write_file(dir.file("d.csg"), std::string(stmt) + "\n");
         std::string out;
-        int rc = test::run_command(test::csgray_binary() + " render " + dir.file("d.csg") + " --size 16x16 -o " + dir.file("o.png") +
+        // --force: each statement renders over the last one's image (docs/robustness.md, "Outputs").
+        int rc = test::run_command(test::csgray_binary() + " render " + dir.file("d.csg") + " --size 16x16 --force -o " + dir.file("o.png") +
                                        " --ids " + dir.file("i.pfm"), &out);
         EXPECT_EQ(rc, 0) << stmt << "\n" << out;
         EXPECT_NE(out.find(dir.file("d.csg") + ":1:1:"), std::string::npos) << stmt << "\n" << out;
@@ -218,7 +222,7 @@ TEST(FailurePath, DegenerateSizesAreEmptyAsInOpenscad) {
     // Beside a real cube, only the real cube is drawn, with its own id (1: the second primitive).
     write_file(dir.file("u.csg"), "union() {\n  cube(-1);\n  cube(1);\n}\n");
     std::string out;
-    ASSERT_EQ(test::run_command(test::csgray_binary() + " render " + dir.file("u.csg") + " --size 16x16 -o " + dir.file("o.png") +
+    ASSERT_EQ(test::run_command(test::csgray_binary() + " render " + dir.file("u.csg") + " --size 16x16 --force -o " + dir.file("o.png") +
                                     " --ids " + dir.file("i.pfm"), &out), 0) << out;
     PfmImage ids;
     ASSERT_TRUE(read_pfm(dir.file("i.pfm"), ids).ok);
