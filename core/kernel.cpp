@@ -1,5 +1,10 @@
 #include "core/kernel.h"
 
+#include "core/flush_tolerance.h"
+
+// The scene's flush tolerance as the shared kernel reads it (GLSL: a uniform, glsl_buffers.glsl).
+#define CSG_FLUSH_TOLERANCE ctx.flush_tolerance
+
 namespace csgray::kernel {
 // Internal linkage: the shared functions exist once, behind the wrappers below.
 namespace {
@@ -17,6 +22,7 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.bvh = scene.bvh.data();
     view_.stack = stack_.data();
     view_.stack_capacity = uint(stack_.size());
+    view_.flush_tolerance = flush_tolerance(scene);
 }
 
 CsgHit trace(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint root, uint max_iterations,
@@ -32,7 +38,7 @@ CsgHit intersect_primitive(const CsgSceneView& ctx, uint primitive, vec3 origin,
     return csg_intersect_primitive(ctx, primitive, origin, dir, tmin);
 }
 
-uint decide(uint op, const CsgHit& l, const CsgHit& r) { return csg_decide(op, l, r); }
+uint decide(uint op, const CsgHit& l, const CsgHit& r, real tie) { return csg_decide(op, l, r, tie); }
 
 uint actions(uint op, uint left_state, uint right_state) { return csg_actions(op, left_state, right_state); }
 

@@ -26,6 +26,7 @@ struct CsgSceneView {
     const CsgObject* objects = nullptr;
     CsgFrame* stack = nullptr;
     uint stack_capacity = 0;
+    real flush_tolerance = 0;  // core/flush_tolerance.h (a world distance; 0: only exact ties are one event)
 };
 
 // A per-thread traversal stack sized from the scene's bound.
@@ -45,7 +46,8 @@ CsgHit trace(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint roo
 // The nearest hit over moving objects through their BVH (ctx.object_nodes / ctx.objects).
 CsgHit trace_objects(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint max_iterations, CsgStats& stats);
 CsgHit intersect_primitive(const CsgSceneView& ctx, uint primitive, vec3 origin, vec3 dir, real tmin);
-uint decide(uint op, const CsgHit& l, const CsgHit& r);
+// `tie`: the flush tolerance in units of t (0: only exact ties are one event).
+uint decide(uint op, const CsgHit& l, const CsgHit& r, real tie = 0);
 uint actions(uint op, uint left_state, uint right_state);  // Table 1 bits (CSG_RET_L ...)
 
 }  // namespace csgray::kernel

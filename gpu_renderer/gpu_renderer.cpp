@@ -11,6 +11,7 @@
 #include "gpu_renderer/gl_buffer.h"
 #include "gpu_renderer/gpu_device.h"
 #include "gpu_renderer/scene_buffers.h"
+#include "core/flush_tolerance.h"
 #include "gpu_renderer/trace_buffers.h"
 
 namespace csgray {
@@ -134,6 +135,7 @@ Status GpuRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Tra
     glUseProgram(im.program->id());  // the trace variant for this scene's stack size
     glUniform1ui(1, im.max_iterations);  // the per-ray step bound (uniforms go to the bound program)
     glUniform1ui(2, im.use_objects ? 1u : 0u);  // whole tree, or the object level once objects moved
+    glUniform1f(15, float(flush_tolerance(scene_)));  // csg_flush_tolerance (core/shared/glsl_buffers.glsl)
 
     uint32_t max_depth = 0, max_steps = 0;
     uint64_t aborted = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/flush_tolerance.h"
 #include "core/tree.h"
 #include "oracle/local_frame.h"
 #include "oracle/membership.h"
@@ -82,11 +83,19 @@ RayHit oracle_trace(const FlatScene& scene, const Ray& ray) {
     if (xs.empty()) return miss;
 
     // Crossings at one t are one event: all their changes apply before the tree is evaluated,
-    // or two boxes sharing a face would show a spurious exit and re-entry.
+    // or two boxes sharing a face would show a spurious exit and re-entry. "At one t" is within
+    // the scene's flush tolerance (a world distance, so divided by |d| to compare t): faces of
+    // different representations that the model means to coincide are stored and computed with
+    // rounding. A cluster is chained: each crossing within the tolerance of the previous one,
+    // of another primitive (like the tracers, which merge two operands' crossings, never one
+    // solid's own: a sliver of one primitive is still a sliver).
+    const double dir_len = length(ray.direction);
+    const double flush_t = dir_len > 0 ? flush_tolerance(scene) / dir_len : 0.0;
     std::vector<Group> groups;
     for (size_t i = 0; i < xs.size();) {
         size_t j = i + 1;
-        while (j < xs.size() && same_crossing_time(xs[i].t, xs[j].t)) ++j;
+        while (j < xs.size() && ((xs[j].primitive != xs[j - 1].primitive && xs[j].t - xs[j - 1].t <= flush_t) ||
+                                  same_crossing_time(xs[j - 1].t, xs[j].t))) ++j;
         groups.push_back({i, j});
         i = j;
     }
@@ -117,11 +126,11 @@ RayHit oracle_trace(const FlatScene& scene, const Ray& ray) {
     };
 
     size_t n = scene.primitives.size();
-    std::vector<uint8_t> inside(n), next(n), trial(n), scratch;
+    std::vector<uint8_t> inside(n), next(n), trial(n), step_before(n), probe(n), scratch;
+    std::vector<uint32_t> changed;
     for (uint32_t p = 0; p < n; ++p) inside[p] = inside_after(p, kBefore);
     bool root = oracle::tree_contains(scene, inside, scratch);
 
-    std::vector<uint32_t> changed;
     for (size_t g = 0; g < groups.size(); ++g) {
         next = inside;
         // A primitive's membership changes only at its own crossings.
@@ -133,41 +142,56 @@ RayHit oracle_trace(const FlatScene& scene, const Ray& ray) {
             continue;
         }
 
-        changed.clear();
-        for (size_t i = groups[g].begin; i < groups[g].end; ++i) {
-            uint32_t p = xs[i].primitive;
-            if (next[p] != inside[p] && std::find(changed.begin(), changed.end(), p) == changed.end())
+        // The event is a surface. Its crossing is where the root's membership first changes
+        // when the event's crossings are applied in t order, each primitive taking its
+        // after-event membership at its first crossing in the event: for faces meant to be flush
+        // the order is rounding and either is the same plane, and for distinct surfaces that
+        // merely come close (a ray by an edge) it is the true order. Crossings at one t (within
+        // 1e-12) apply together; where such a step flips the root and several primitives change in
+        // it, the reported one explains the flip: the lowest index whose change alone flips the
+        // root, else the lowest without whose change it would not flip (two primitives of an
+        // intersection entered together), else the lowest.
+        const Crossing* c = nullptr;
+        uint32_t pick = 0;
+        trial = inside;
+        for (size_t i = groups[g].begin; i < groups[g].end && !c;) {
+            size_t j = i + 1;
+            while (j < groups[g].end && same_crossing_time(xs[j - 1].t, xs[j].t)) ++j;
+            step_before = trial;
+            changed.clear();
+            for (size_t k = i; k < j; ++k) {
+                uint32_t p = xs[k].primitive;
+                if (trial[p] == next[p]) continue;
+                trial[p] = next[p];
                 changed.push_back(p);
+            }
+            if (!changed.empty() && oracle::tree_contains(scene, trial, scratch) != root) {
+                std::sort(changed.begin(), changed.end());
+                pick = changed.front();
+                bool found = false;
+                for (uint32_t p : changed) {
+                    probe = step_before;
+                    probe[p] = next[p];
+                    if (oracle::tree_contains(scene, probe, scratch) != root) {
+                        pick = p, found = true;
+                        break;
+                    }
+                }
+                for (size_t k = 0; !found && k < changed.size(); ++k) {
+                    probe = trial;
+                    probe[changed[k]] = step_before[changed[k]];
+                    if (oracle::tree_contains(scene, probe, scratch) == root) pick = changed[k], found = true;
+                }
+                for (size_t k = i; k < j && !c; ++k)
+                    if (xs[k].primitive == pick) c = &xs[k];
+            }
+            i = j;
         }
-        if (changed.empty()) {  // unreachable: the root depends only on primitive memberships
+        if (!c) {  // unreachable: applying every change gives `next`, whose root differs
             inside.swap(next);
             root = next_root;
             continue;
         }
-        std::sort(changed.begin(), changed.end());
-        // The reported primitive is one whose change explains the root's: the lowest index
-        // whose change alone flips the root, else the lowest without whose change the root
-        // would not flip (two primitives of an intersection entered together), else the lowest.
-        uint32_t pick = changed.front();
-        bool found = false;
-        for (uint32_t p : changed) {
-            trial = inside;
-            trial[p] = next[p];
-            if (oracle::tree_contains(scene, trial, scratch) != root) {
-                pick = p, found = true;
-                break;
-            }
-        }
-        for (size_t k = 0; !found && k < changed.size(); ++k) {
-            trial = next;
-            trial[changed[k]] = inside[changed[k]];
-            if (oracle::tree_contains(scene, trial, scratch) != next_root)
-                pick = changed[k], found = true;
-        }
-
-        const Crossing* c = nullptr;
-        for (size_t i = groups[g].begin; i < groups[g].end && !c; ++i)
-            if (xs[i].primitive == pick) c = &xs[i];
         RayHit hit;
         hit.t = c->t;
         hit.primitive = pick;

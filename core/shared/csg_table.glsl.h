@@ -35,19 +35,32 @@ bool csg_member(uint op, bool in_l, bool in_r) {
 }
 
 // The paper's Figure 1 priority: RetL, RetR (FlipR applies to it), LoopL, LoopR, else Miss.
-// "IfCloser" ties (t_L == t_R) favour the left child, as t_L <= t_R is tested first; but where
-// both children cross at the same t (coincident faces: OpenSCAD's flush cutters, abutting boxes)
-// and the result's membership is the same on both sides of that point, there is no surface
-// there, so neither crossing may be returned. Then one child is advanced, the one whose crossing
-// alone leaves the membership unchanged, so the other's crossing (still at t) is judged next
-// against a state that is true on both sides of t and cannot be mistaken for a surface either.
-// Derivation and cases: docs/traversal.md; checked against CGAL by CoincidentFaces.* (tests/robustness/).
-uint csg_decide(uint op, CsgHit l, CsgHit r) {
-    if (l.leaf != CSG_NONE && r.leaf != CSG_NONE && l.t == r.t) {
+// Flush faces: crossings of the two children closer than `tie` along the ray (|t_L - t_R| <=
+// tie + 16 eps |t|: the scene's flush tolerance, plus rounding that grows with t in float) are one
+// event, as the exact boolean sees coincident boundaries. With `in` each child's membership just
+// after its crossing, the event is a surface iff the result's membership differs on its two
+// sides. If it is not, neither crossing may be returned and one child is advanced: the one whose
+// crossing alone leaves the membership unchanged, so the other's crossing (still pending, maybe
+// slightly before the advanced child's new tmin) is judged next against a state true on both
+// sides of the event and cannot be mistaken for a surface either. If it is a surface, the
+// crossing returned is where the change happens when the two are taken in t order: the earlier
+// one where either crossing alone changes the membership (a union entering both), else the later
+// (an intersection entering both: only the second completes it). Both crossings then lie at or
+// before the returned t, or the earlier one's partner changes nothing, so a parent re-shooting
+// this node from the returned t cannot find a second surface in the same event.
+// Derivation and cases: docs/traversal.md; judged by the oracle (FlushFaces.*, CoincidentFaces.*).
+uint csg_decide(uint op, CsgHit l, CsgHit r, real tie) {
+    if (l.leaf != CSG_NONE && r.leaf != CSG_NONE &&
+        abs(l.t - r.t) <= tie + 16.0 * CSG_REAL_EPSILON * max(abs(l.t), abs(r.t))) {
         bool l_in_after = l.enter != 0u, r_in_after = r.enter != 0u;
         bool before = csg_member(op, !l_in_after, !r_in_after);
+        bool l_alone_changes = csg_member(op, l_in_after, !r_in_after) != before;
         if (before == csg_member(op, l_in_after, r_in_after))
-            return csg_member(op, l_in_after, !r_in_after) == before ? CSG_DO_LOOP_L : CSG_DO_LOOP_R;
+            return l_alone_changes ? CSG_DO_LOOP_R : CSG_DO_LOOP_L;
+        // For union, intersection and difference either both crossings alone change the
+        // membership or neither does (see docs/traversal.md), so L's answer decides.
+        bool l_earlier = l.t <= r.t;
+        return l_alone_changes == l_earlier ? CSG_DO_RET_L : CSG_DO_RET_R;
     }
     uint a = csg_actions(op, csg_classify(l), csg_classify(r));
     bool l_closer = l.t <= r.t;
@@ -59,6 +72,7 @@ uint csg_decide(uint op, CsgHit l, CsgHit r) {
     return CSG_DO_MISS;
 }
 
-bool csg_flips_right(uint op, CsgHit l, CsgHit r) {
-    return (csg_actions(op, csg_classify(l), csg_classify(r)) & CSG_FLIP_R) != 0u;
-}
+// Whether a returned right hit is negated: in a difference the solid lies outside the cutter.
+// Every Difference cell of Table 1 that can return R carries FlipR, and a flush event can return
+// R from any cell, so the operation alone decides (CsgTable.FlipRIsExactlyTheDifferencesRetR).
+bool csg_flips_right(uint op) { return op == CSG_DIFFERENCE; }

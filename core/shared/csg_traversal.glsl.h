@@ -20,6 +20,8 @@
 #define CSG_SWAPPED 4u
 
 // First boundary crossing of the solid rooted at `root` strictly after tmin, along o + t d.
+// Crossings of two operands closer than the scene's flush tolerance (CSG_FLUSH_TOLERANCE, a
+// world distance) are one event (csg_decide).
 // Never recurses, never loops without bound: after max_iterations steps, or when the stack
 // would exceed its capacity, the ray stops with stats.aborted = 1 and a miss.
 CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_iterations,
@@ -27,6 +29,9 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
     CSG_STACK_DECL;
     uint sp = 0u;
     vec3 inv_d = csg_safe_inverse(d);
+    // The scene's flush tolerance is a world distance; t is measured in units of |d|.
+    real d_len = length(d);
+    real tie = d_len > 0.0 ? real(CSG_FLUSH_TOLERANCE) / d_len : 0.0;
     uint node = root;
     real t0 = tmin;
     bool descend = true;
@@ -108,10 +113,11 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 if (op == CSG_INTERSECTION) result = csg_miss();
                 continue;
             }
-            if (op != CSG_INTERSECTION && entry > result.t && entry > stack[top].tmin) {
+            if (op != CSG_INTERSECTION && entry > result.t + tie && entry > stack[top].tmin) {
                 // The second operand's box starts beyond the first's hit (and the ray starts
                 // outside that box): Miss-R in effect up to the hit, and both union and
-                // difference return the first operand's hit there.
+                // difference return the first operand's hit there. Not when the box starts
+                // within the flush tolerance: a cutter flush with the hit must be evaluated.
                 sp = top;
                 continue;
             }
@@ -126,13 +132,13 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
 
         CsgHit l = state == CSG_WAIT_SECOND ? stack[top].saved : result;
         CsgHit r = state == CSG_WAIT_SECOND ? result : stack[top].saved;
-        uint action = csg_decide(op, l, r);
+        uint action = csg_decide(op, l, r, tie);
         if (action == CSG_DO_RET_L) {
             result = l;
             sp = top;
         } else if (action == CSG_DO_RET_R) {
             result = r;
-            if (csg_flips_right(op, l, r)) {
+            if (csg_flips_right(op)) {
                 result.n = -result.n;
                 result.enter = 1u - result.enter;
             }

@@ -4,6 +4,7 @@
 
 #include "core/renderer.h"
 #include "gpu_renderer/kernel_source.h"
+#include "core/flush_tolerance.h"
 #include "gpu_renderer/stack_size.h"
 #include "gpu_renderer/kViewShader.h"
 #include "gpu_renderer/kViewDisplayFrag.h"
@@ -54,6 +55,7 @@ Status CsgViewPass::set_scene(const FlatScene& scene) {
     has_scene_ = !scene.empty();
     use_objects_ = false;
     max_iterations_ = default_iteration_bound(scene);
+    flush_tolerance_ = float(flush_tolerance(scene));
     return Status::success();
 }
 
@@ -88,6 +90,7 @@ void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t high
     glUniform3f(3, float(r.x * th * a), float(r.y * th * a), float(r.z * th * a));
     glUniform3f(4, float(u.x * th), float(u.y * th), float(u.z * th));
     glUniform1ui(5, max_iterations_);
+    glUniform1f(15, flush_tolerance_);  // csg_flush_tolerance (core/shared/glsl_buffers.glsl)
     glUniform1ui(6, highlight_id < 0 ? 0xffffffffu : GLuint(highlight_id));
     glUniform1ui(7, use_objects_ ? 1u : 0u);  // whole tree, or the moving objects' level
     // One invocation per pixel in 8x8 tiles; the shader skips the overhang.

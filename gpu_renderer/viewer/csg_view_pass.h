@@ -47,6 +47,7 @@ private:
     bool has_scene_ = false;
     bool use_objects_ = false;
     uint32_t max_iterations_ = 0;
+    float flush_tolerance_ = 0;  // core/flush_tolerance.h of the scene set
     gpu::GlBuffer pixels_;
     int width_ = 0, height_ = 0;
     GLuint empty_vao_ = 0;

@@ -71,10 +71,50 @@ kernel::CsgHit hit_at(double t, bool enter) {
 TEST(CsgTable, TiesPreferTheLeftChild) {
     // Union of two entries at the same t returns the left one.
     EXPECT_EQ(kernel::decide(CSG_UNION, hit_at(1, true), hit_at(1, true)), CSG_DO_RET_L);
-    // Intersection Enter/Enter tie loops the left child first.
-    EXPECT_EQ(kernel::decide(CSG_INTERSECTION, hit_at(1, true), hit_at(1, true)), CSG_DO_LOOP_L);
+    // An intersection entering both at once is entered where the second one is: the right.
+    EXPECT_EQ(kernel::decide(CSG_INTERSECTION, hit_at(1, true), hit_at(1, true)), CSG_DO_RET_R);
     // Strictly closer right wins.
     EXPECT_EQ(kernel::decide(CSG_UNION, hit_at(2, true), hit_at(1, true)), CSG_DO_RET_R);
+}
+
+// Within the tolerance two crossings are one event, decided by membership on its two sides and
+// by the order the crossings would change it in (independent math: the booleans by hand).
+TEST(CsgTable, CrossingsWithinTheToleranceAreOneEvent) {
+    const double tie = 1e-6;
+    // A flush cutter entered just before (or after) the base: no surface, the cutter advances.
+    EXPECT_EQ(kernel::decide(CSG_DIFFERENCE, hit_at(1, true), hit_at(1 - 5e-7, true), tie), CSG_DO_LOOP_R);
+    EXPECT_EQ(kernel::decide(CSG_DIFFERENCE, hit_at(1, true), hit_at(1 + 5e-7, true), tie), CSG_DO_LOOP_R);
+    // Without the tolerance the earlier cutter entry is judged alone (outside the base: loop it)
+    // and the base's entry later is a surface: the membrane the tolerance removes.
+    EXPECT_EQ(kernel::decide(CSG_DIFFERENCE, hit_at(1, true), hit_at(1 + 5e-7, true), 0), CSG_DO_RET_L);
+    // Leaving a cutter as the base is entered: a surface, at the later crossing.
+    EXPECT_EQ(kernel::decide(CSG_DIFFERENCE, hit_at(1, true), hit_at(1 - 5e-7, false), tie), CSG_DO_RET_L);
+    EXPECT_EQ(kernel::decide(CSG_DIFFERENCE, hit_at(1, true), hit_at(1 + 5e-7, false), tie), CSG_DO_RET_R);
+    // Abutting union solids, one left as the other is entered: no surface, the entered advances.
+    EXPECT_EQ(kernel::decide(CSG_UNION, hit_at(1, false), hit_at(1 + 5e-7, true), tie), CSG_DO_LOOP_R);
+    EXPECT_EQ(kernel::decide(CSG_UNION, hit_at(1 + 5e-7, true), hit_at(1, false), tie), CSG_DO_LOOP_L);
+    // A union entering both: the earlier; leaving both: the later.
+    EXPECT_EQ(kernel::decide(CSG_UNION, hit_at(1 + 5e-7, true), hit_at(1, true), tie), CSG_DO_RET_R);
+    EXPECT_EQ(kernel::decide(CSG_UNION, hit_at(1 + 5e-7, false), hit_at(1, false), tie), CSG_DO_RET_L);
+    // A shared face of intersection operands stays: entering both is a surface at the later.
+    EXPECT_EQ(kernel::decide(CSG_INTERSECTION, hit_at(1 + 5e-7, true), hit_at(1, true), tie), CSG_DO_RET_L);
+    EXPECT_EQ(kernel::decide(CSG_INTERSECTION, hit_at(1 + 5e-7, false), hit_at(1, false), tie), CSG_DO_RET_R);
+    // Farther apart than the tolerance: Table 1 as before.
+    EXPECT_EQ(kernel::decide(CSG_DIFFERENCE, hit_at(1, true), hit_at(1 + 2e-6, true), tie), CSG_DO_RET_L);
+}
+
+// The traversal negates every right hit a difference returns (csg_flips_right): true of the
+// table, where every Difference cell holding RetR holds FlipR, and no other operation's does.
+TEST(CsgTable, FlipRIsExactlyTheDifferencesRetR) {
+    for (uint op : {CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE})
+        for (uint l = 0; l < 3; ++l)
+            for (uint r = 0; r < 3; ++r) {
+                uint a = kernel::actions(op, l, r);
+                if (a & (CSG_RET_R | CSG_RET_R_IF_CLOSER))
+                    EXPECT_EQ((a & CSG_FLIP_R) != 0, op == CSG_DIFFERENCE) << op << " " << l << " " << r;
+                else
+                    EXPECT_EQ(a & CSG_FLIP_R, 0u) << op << " " << l << " " << r;
+            }
 }
 
 struct OnePrimitive {
