@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "core/kernel.h"
 #include "cpu_reference/embree_renderer.h"
 #include "geometry/unit_shapes.h"
+#include "importers/freecad/fcstd_reader.h"
 #include "oracle/oracle_renderer.h"
 #include "pipeline/model.h"
 #include "test_helpers.h"
@@ -189,14 +191,13 @@ std::string describe_hit(const RayHit& h) {
 
 // Two views: one from a random direction, one down the model's z axis with a small tilt, which
 // looks into holes and pockets and along the shared side faces.
-std::vector<Ray> view_rays(const FlushModel& m, const FlatScene& scene, uint64_t seed) {
+std::vector<Ray> view_rays(const FlushModel& m, const FlatScene& scene, uint64_t seed, int kW = 40, int kH = 30) {
     Rng rng(seed);
     std::vector<Ray> rays;
     const Vec3 centre = scene.bounds.center();
     const double dist = 2.5 * scene.bounds.diagonal();
     Vec3 down = normalize(m.model.vector({0, 0, 1}));
     Vec3 dirs[2] = {test::random_unit(rng), normalize(down + test::random_unit(rng) * 0.15)};
-    constexpr int kW = 40, kH = 30;
     for (const Vec3& d : dirs) {
         Camera cam;
         cam.target = centre;
@@ -250,6 +251,7 @@ void check_base(Rep base) {
                     }
                 }
             }
+    std::printf("%ld rays each: cpu %ld, kernel %ld wrong\n", cpu.rays, cpu.wrong, kernel.wrong);
     EXPECT_EQ(cpu.wrong, 0) << cpu.wrong << " of " << cpu.rays << " rays; first: " << cpu.first;
     EXPECT_EQ(kernel.wrong, 0) << kernel.wrong << " of " << kernel.rays << " rays; first: " << kernel.first;
 }
@@ -356,7 +358,70 @@ TEST(FlushFaces, WithoutTheToleranceTheKernelShowsMembranes) {
                     wrong += !agree(to_ray_hit(scene, h), truth[i]);
                 }
             }
+    std::printf("without the tolerance: %ld wrong rays\n", wrong);
     EXPECT_GT(wrong, 50);
+}
+
+// A BRep mesh: FreeCAD's filleted box (tests/importers/freecad/fixtures/breps.FCStd, made by
+// the real FreeCAD, tessellated by the importer with OCCT), with a tool of every representation
+// flush with its flat top and bottom: the exact bore through a tessellated BRep of the issue.
+TEST(FlushFaces, BrepMeshWithEveryToolMatchesTheOracle) {
+    Tree doc;
+    freecad::FcstdReadOptions coarse;  // fewer triangles for the oracle; the flat faces stay flat
+    coarse.mesh.relative_deflection = 5e-3;
+    coarse.mesh.angular_deflection = 0.5;
+    Status st = freecad::read_fcstd_file(test::source_path("tests/importers/freecad/fixtures/breps.FCStd"), doc,
+                                         nullptr, coarse);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    const Primitive* brep = nullptr;
+    for (const Primitive& p : doc.primitives)
+        if (p.kind == PrimitiveKind::Mesh && p.where.object == "Fillet") brep = &p;
+    ASSERT_NE(brep, nullptr) << "the fixture's Fillet object as a mesh leaf";
+    std::printf("BRep mesh: %zu triangles\n", doc.meshes[brep->shape].triangles.size());
+    const Box b = primitive_bounds(doc, *brep);
+    const Vec3 size = b.max - b.min;
+    // Inside the flat part of the faces (fillet radius 0.6 of 3): the middle half.
+    const Vec3 in_lo = b.min + size * 0.25, in_hi = b.max - size * 0.25;
+    Tally cpu, kernel;
+    // As FreeCAD placed it, and turned at random.
+    for (uint64_t seed = 1; seed <= 2; ++seed)
+        for (Rep tool : kReps)
+            for (Config config : {Config::ThroughHole, Config::Pocket, Config::Stacked, Config::SharedCaps}) {
+                Rng rng(seed * 131 + uint64_t(tool) * 7 + uint64_t(config));
+                FlushModel m;
+                m.name = std::string("brep/") + rep_name(tool) + "/" + config_name(config) + " seed " + std::to_string(seed);
+                m.model = seed == 1 ? Affine{} : test::random_axis_rotation(rng);
+                Primitive base = *brep;
+                base.shape = 0;
+                base.transform = m.model * brep->transform;
+                m.tree.meshes.push_back(doc.meshes[brep->shape]);
+                Block t{{in_lo.x, in_lo.y, b.min.z}, {in_hi.x, in_hi.y, b.max.z}};
+                if (config == Config::Pocket) t.lo.z = b.max.z - 0.4 * size.z;
+                if (config == Config::Stacked) t = {{in_lo.x, in_lo.y, b.max.z}, {in_hi.x, in_hi.y, b.max.z + 0.5 * size.z}};
+                const NodeKind op = config == Config::SharedCaps ? NodeKind::Intersection
+                                    : config == Config::Stacked  ? NodeKind::Union
+                                                                 : NodeKind::Difference;
+                uint32_t la = m.tree.add_leaf(base);
+                uint32_t lb = m.tree.add_leaf(make_leaf(m.tree, tool, t, m.model));
+                m.tree.root = m.tree.add_operation(op, {la, lb});
+                FlatScene scene = flatten(m.tree);
+                std::vector<Ray> rays = view_rays(m, scene, seed * 17 + uint64_t(config), 24, 18);
+                OracleRenderer oracle(scene);
+                std::vector<RayHit> truth = test::trace_with(oracle, rays);
+                EmbreeRenderer embree(scene);
+                judge(embree, m, rays, truth, cpu);
+                std::vector<RayHit> k_hits = test::trace_kernel(scene, rays);
+                for (size_t i = 0; i < rays.size(); ++i) kernel.wrong += !agree(k_hits[i], truth[i]), ++kernel.rays;
+                if (config == Config::ThroughHole) {
+                    // Down the bore's axis the ray sees through the part (the construction's answer).
+                    Ray down{m.model.point({(in_lo.x + in_hi.x) / 2 + 0.01, (in_lo.y + in_hi.y) / 2 + 0.02, b.max.z + 5}),
+                             m.model.vector({0, 0, -1}), 0};
+                    EXPECT_FALSE(test::trace_with(oracle, {down})[0].hit()) << m.name;
+                    EXPECT_FALSE(test::trace_with(embree, {down})[0].hit()) << m.name;
+                }
+            }
+    EXPECT_EQ(cpu.wrong, 0) << cpu.wrong << " of " << cpu.rays << " rays; first: " << cpu.first;
+    EXPECT_EQ(kernel.wrong, 0) << kernel.wrong << " of " << kernel.rays;
 }
 
 // The issue's two-line model through the real .scad path: resize() becomes a mesh leaf whose
@@ -439,6 +504,7 @@ TEST(FlushFaces, GpuMatchesTheOracle) {
                     gpu.wrong += !ok;
                 }
             }
+    std::printf("gpu: %ld of %ld rays differ from the oracle\n", gpu.wrong, gpu.rays);
     EXPECT_LE(double(gpu.wrong), 1e-4 * double(gpu.rays)) << gpu.wrong << " of " << gpu.rays << "; first: " << gpu.first;
 }
 
