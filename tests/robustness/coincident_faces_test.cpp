@@ -28,6 +28,18 @@ std::string at(double x, double y, double z, const std::string& child) {
            std::to_string(z) + "], [0, 0, 0, 1]]) " + child;
 }
 
+// OpenSCAD's documented cube polyhedron (faces clockwise seen from outside) spanning lo..hi.
+std::string box_polyhedron(Vec3 lo, Vec3 hi) {
+    std::string pts;
+    for (int i : {0, 1, 3, 2, 4, 5, 7, 6}) {  // OpenSCAD's order: around the bottom, then the top
+        Vec3 p{i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z};
+        pts += (pts.empty() ? "" : ", ") + std::string("[") + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
+               std::to_string(p.z) + "]";
+    }
+    return "polyhedron(points = [" + pts +
+           "], faces = [[0, 1, 2, 3], [4, 5, 1, 0], [7, 6, 5, 4], [5, 6, 2, 1], [6, 7, 3, 2], [7, 4, 0, 3]]);";
+}
+
 struct Model {
     const char* name;
     std::string csg;
@@ -62,6 +74,14 @@ std::vector<Model> models() {
                              at(5, 0, 5, "cube(size = [10, 10, 5]);") + " }", true},
         // 18 cubes in a grid: every inner face is shared by two of them.
         {"cube_grid", grid},
+        // Different representations (issue 18): a scaled box and a polyhedron leaf whose faces
+        // lie in the box's top and bottom planes. CGAL sees them coplanar (the same doubles);
+        // the tracers see the box's face through its float inverse transform, a few ulps off the
+        // polyhedron's float vertices, so only the flush tolerance makes them one event.
+        {"polyhedron_hole", "difference() { cube(size = [10.1, 10.3, 9.7]); " + box_polyhedron({3, 3, 0}, {7, 7, 9.7}) + " }", true},
+        {"polyhedron_pocket", "difference() { cube(size = [10.1, 10.3, 9.7]); " + box_polyhedron({3, 3, 6.1}, {7, 7, 9.7}) + " }", true},
+        {"polyhedron_on_top", "union() { cube(size = [10.1, 10.3, 9.7]); " + box_polyhedron({3, 3, 9.7}, {7, 7, 13.3}) + " }"},
+        {"polyhedron_shared_caps", "intersection() { cube(size = [10.1, 10.3, 9.7]); " + box_polyhedron({3, 3, 0}, {7.3, 7, 9.7}) + " }"},
     };
 }
 
