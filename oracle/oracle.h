@@ -32,6 +32,8 @@ std::vector<Crossing> oracle_crossings(const FlatScene& scene, const Ray& ray);
 bool oracle_inside(const FlatScene& scene, Vec3 point);
 
 // The closest t > ray.tmin where the ray passes from outside the solid to inside or back.
+// Crossings of different primitives within the scene's flush tolerance (core/flush_tolerance.h)
+// along the ray are one event, as the tracers treat flush faces (docs/traversal.md).
 // Membership at the start is that just after tmin: a ray starting on a surface and going in
 // starts inside.
 RayHit oracle_trace(const FlatScene& scene, const Ray& ray);

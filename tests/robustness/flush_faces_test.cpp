@@ -486,7 +486,7 @@ TEST(FlushFaces, GpuMatchesTheOracle) {
                 uint64_t seed = 1000 * uint64_t(base) + 100 * uint64_t(tool) + 10 * uint64_t(config) + 1;
                 FlushModel m = make_model(base, tool, config, seed);
                 FlatScene scene = flatten(m.tree);
-                std::vector<Ray> rays = view_rays(m, scene, seed * 31 + 7);
+                std::vector<Ray> rays = view_rays(m, scene, seed * 31 + 7, 28, 21);
                 OracleRenderer oracle(scene);
                 std::vector<RayHit> truth = test::trace_with(oracle, rays);
                 std::unique_ptr<GpuRenderer> r;
