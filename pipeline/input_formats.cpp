@@ -49,6 +49,8 @@ Status read_json(const std::string& path, const LoadOptions& o, Tree& out, Diagn
 Status read_fcstd(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
     freecad::FcstdReadOptions fc;
     fc.limits = o.limits;
+    fc.mesh.cache_dir = o.brep_cache_dir;
+    fc.mesh.progress = true;  // the OpenCASCADE phase reports on stderr once it takes over a second
     return freecad::read_fcstd_file(path, out, &diagnostics, fc);
 }
 

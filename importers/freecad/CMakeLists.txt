@@ -7,8 +7,11 @@ find_package(pugixml REQUIRED)
 find_package(OpenCASCADE REQUIRED)
 
 add_library(csgray_freecad STATIC
+  brep_cache.cpp
   brep_isolation.cpp
   brep_mesh.cpp
+  brep_pool.cpp
+  fcstd_breps.cpp
   fcstd_archive.cpp
   fcstd_document.cpp
   fcstd_graph.cpp

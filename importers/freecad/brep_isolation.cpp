@@ -1,26 +1,47 @@
 // OpenCASCADE trusts its input: a damaged PartShapeN.brp can make BRepTools::Read dereference
-// null (found by fuzz/, see fuzz/README.md). A FreeCAD file is a stranger's file, so the shape is
+// null (found by fuzz/, see fuzz/README.md). A FreeCAD file is a stranger's file, so each shape is
 // read and tessellated in a forked child that sends the mesh back through a pipe; a child that
-// dies or hangs is an error about that object, and the viewer or converter carries on.
-#include <poll.h>
+// dies or hangs is an error about that object, and the viewer or converter carries on. The pool
+// (brep_pool.cpp) runs several of these at once.
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
 #include <string>
 
 #include "core/byte_io.h"
-#include "importers/freecad/brep_mesh.h"
+#include "importers/freecad/brep_worker.h"
 
 namespace csgray::freecad {
 namespace {
 
-// The child's answer, in this machine's byte order (both ends are the same program).
-std::string encode(const Status& st, const TriangleMesh& mesh, const BrepInfo& info) {
+bool write_all(int fd, const std::string& bytes) {
+    size_t done = 0;
+    while (done < bytes.size()) {
+        ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += size_t(n);
+    }
+    return true;
+}
+
+void reap(pid_t pid, int& status) {
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+}
+
+}  // namespace
+
+// The child's answer, in this machine's byte order (both ends are the same program; the disk
+// cache keys its files by this format's version).
+std::string encode_brep_result(const Status& st, const TriangleMesh& mesh, const BrepInfo& info) {
     std::string out;
+    out.reserve(64 + st.message.size() + mesh.vertices.size() * 24 + mesh.triangles.size() * 12);
     append_bytes(out, uint8_t(st.ok));
     append_bytes(out, uint64_t(st.message.size()));
     out += st.message;
@@ -34,7 +55,10 @@ std::string encode(const Status& st, const TriangleMesh& mesh, const BrepInfo& i
     return out;
 }
 
-bool decode(const std::string& bytes, const SourceLocation& where, Status& st, TriangleMesh& mesh, BrepInfo& info) {
+bool decode_brep_result(const std::string& bytes, const SourceLocation& where, Status& st, TriangleMesh& mesh,
+                        BrepInfo& info) {
+    mesh = {};
+    info = {};
     ByteReader r(bytes);
     uint8_t ok = 0, solid = 0;
     uint64_t message_size = 0, open = 0, nv = 0, nt = 0;
@@ -47,33 +71,25 @@ bool decode(const std::string& bytes, const SourceLocation& where, Status& st, T
         if (!r.get(v.x) || !r.get(v.y) || !r.get(v.z)) return false;
     if (!r.get(nt) || !r.fits(nt, 12)) return false;
     mesh.triangles.resize(nt);
-    for (auto& t : mesh.triangles)
+    for (auto& t : mesh.triangles) {
         if (!r.get(t[0]) || !r.get(t[1]) || !r.get(t[2])) return false;
+        // A cache file is read back too, and a damaged one must not index past the vertices.
+        if (t[0] >= nv || t[1] >= nv || t[2] >= nv) return false;
+    }
+    if (r.remaining() != 0) return false;
     info.has_solid = solid != 0;
     info.open_edges = size_t(open);
     st = ok ? Status::success() : Status::error(where, message);
     return true;
 }
 
-bool write_all(int fd, const std::string& bytes) {
-    size_t done = 0;
-    while (done < bytes.size()) {
-        ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return false;
-        done += size_t(n);
-    }
-    return true;
-}
-
-}  // namespace
-
-Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
-                    TriangleMesh& mesh, BrepInfo& info, bool binary) {
-    mesh = {};
-    info = {};
+Status start_brep_worker(const std::string& brep, bool binary, const SourceLocation& where,
+                         const BrepMeshOptions& options, BrepWorker& out) {
+    out = {};
     int fds[2];
-    if (pipe(fds) != 0) return Status::error(where, std::string("cannot read the stored shape: pipe: ") + std::strerror(errno));
+    if (pipe2(fds, O_CLOEXEC) != 0)
+        return Status::error(where, std::string("cannot read the stored shape: pipe: ") + std::strerror(errno));
+    const pid_t parent = getpid();
     const pid_t child = fork();
     if (child < 0) {
         close(fds[0]), close(fds[1]);
@@ -81,54 +97,55 @@ Status brep_to_mesh(const std::string& brep, const SourceLocation& where, const 
     }
     if (child == 0) {
         close(fds[0]);
+        // A worker never outlives csgray: the kernel kills it when the thread that forked it
+        // ends (a kill -9 of csgray included). The parent may have died between fork() and
+        // prctl(), in which case the child already belongs to another process: getppid() tells.
+        if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(4);
         // The default actions, so a crash in OCCT ends the child by its signal, which the
         // parent reports, instead of running handlers inherited from the parent (a sanitizer's
-        // or libFuzzer's, which would report OCCT's crash as this program's).
-        for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(sig, SIG_DFL);
+        // or libFuzzer's, which would report OCCT's crash as this program's, or csgray's own
+        // clean-up on SIGINT/SIGTERM, which is the parent's job).
+        for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGINT, SIGTERM, SIGHUP, SIGPIPE}) signal(sig, SIG_DFL);
         TriangleMesh m;
         BrepInfo i;
         Status st = brep_to_mesh_in_process(brep, where, options, m, i, binary);
         // _exit: the parent's atexit handlers and stdio buffers are not the child's to run.
-        _exit(write_all(fds[1], encode(st, m, i)) ? 0 : 3);
+        _exit(write_all(fds[1], encode_brep_result(st, m, i)) ? 0 : 3);
     }
     close(fds[1]);
-    std::string bytes;
-    bool timed_out = false;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(options.timeout_seconds);
-    char buf[1 << 16];
-    for (;;) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            timed_out = true;
-            break;
-        }
-        pollfd p{fds[0], POLLIN, 0};
-        int ready = poll(&p, 1, int(left.count()));
-        if (ready < 0 && errno == EINTR) continue;
-        if (ready <= 0) continue;  // the deadline check above ends it
-        ssize_t n = read(fds[0], buf, sizeof buf);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;  // EOF: the child is done (or dead)
-        bytes.append(buf, size_t(n));
-    }
-    close(fds[0]);
-    if (timed_out) kill(child, SIGKILL);
+    out.pid = child;
+    out.fd = fds[0];
+    return Status::success();
+}
+
+Status finish_brep_worker(BrepWorker& w, const SourceLocation& where, TriangleMesh& mesh, BrepInfo& info) {
+    mesh = {};
+    info = {};
+    if (w.fd >= 0) close(w.fd), w.fd = -1;
     int status = 0;
-    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (timed_out)
-        return Status::error(where, "OpenCASCADE did not finish reading the stored shape in " +
-                                        std::to_string(options.timeout_seconds) + " s; the shape is left out");
+    reap(w.pid, status);
+    w.pid = -1;
     if (WIFSIGNALED(status))
         return Status::error(where, "OpenCASCADE crashed reading the stored shape (signal " + std::to_string(WTERMSIG(status)) +
                                         "): the BRep is malformed");
     Status st;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !decode(bytes, where, st, mesh, info)) {
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !decode_brep_result(w.bytes, where, st, mesh, info)) {
         mesh = {};
         info = {};
         return Status::error(where, "reading the stored shape failed in its worker process");
     }
+    w.bytes.clear();
     return st;
+}
+
+void kill_brep_worker(BrepWorker& w) {
+    if (w.fd >= 0) close(w.fd), w.fd = -1;
+    if (w.pid > 0) {
+        kill(w.pid, SIGKILL);
+        int status = 0;
+        reap(w.pid, status);
+        w.pid = -1;
+    }
 }
 
 }  // namespace csgray::freecad

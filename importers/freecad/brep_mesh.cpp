@@ -11,12 +11,14 @@
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
 #include <Poly_Triangulation.hxx>
+#include <Precision.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -118,13 +120,26 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
 
         Bnd_Box box;
         BRepBndLib::Add(shape, box);
+        box.SetGap(0.0);  // as FreeCAD measures it before choosing the deflection
         double x0, y0, z0, x1, y1, z1;
         box.Get(x0, y0, z0, x1, y1, z1);
         double diag = std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0));
         if (!std::isfinite(diag) || diag <= 0) return Status::error(where, "stored shape has no finite extent");
+        const BrepTolerance& tol = options.tolerance;
+        if (!(tol.deviation > 0) || !(tol.angular_deflection > 0) || !std::isfinite(tol.deviation) ||
+            !std::isfinite(tol.angular_deflection))
+            return Status::error(where, "tessellation tolerance must be positive (Deviation " + std::to_string(tol.deviation) +
+                                            " %, AngularDeflection " + std::to_string(tol.angular_deflection) + " deg)");
+        // FreeCAD's deflection (ViewProviderPartExt::updateVisual); OCCT 7.6 refuses 0, which a
+        // flat shape of one vertex would give.
+        double chord = std::max(tol.chord(x1 - x0, y1 - y0, z1 - z0), Precision::Confusion());
+        // A triangulation saved in the file (the GUI may store one) is dropped, as FreeCAD does
+        // before meshing: the picture comes from the geometry at this tolerance, not from
+        // whatever mesh a file carries.
+        BRepTools::Clean(shape, Standard_True);
         // OCCT: fills each face's Poly_Triangulation; edges shared by faces get one polygon.
-        BRepMesh_IncrementalMesh mesher(shape, options.relative_deflection * diag, false, options.angular_deflection,
-                                        false);
+        BRepMesh_IncrementalMesh mesher(shape, chord, Standard_False, tol.angular_deflection * M_PI / 180.0,
+                                        options.in_parallel ? Standard_True : Standard_False);
         Welder weld{1e-7 * diag, {}, mesh};
         size_t untriangulated = 0;
         for (; solids.More(); solids.Next()) {

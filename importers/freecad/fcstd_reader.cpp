@@ -10,26 +10,13 @@ namespace csgray::freecad {
 
 namespace reading {
 
-namespace {
-
-bool is_binary_shape(const std::string& file) {
-    return file.size() > 4 && file.compare(file.size() - 4, 4, ".bin") == 0;
-}
-
-}  // namespace
-
 void Reader::check_stored_shape(size_t i, double parameter_volume) {
     // A primitive used by several booleans is built once per use; its stored shape is read once.
     if (!stored_shape_checked.insert(i).second) return;
-    std::string file = shape_file(doc.objects[i]);
-    if (file.empty() || !archive.has(file)) return;
-    std::string brep;
-    if (!archive.read(file, brep).ok || brep.empty()) return;
     TriangleMesh none;
     BrepInfo info;
-    BrepMeshOptions measure = options.mesh;
-    measure.tessellate = false;
-    if (!brep_to_mesh(brep, where(i), measure, none, info, is_binary_shape(file)).ok || !info.has_solid) return;
+    bool empty = false;
+    if (!stored_brep(i, false, none, info, empty).ok || !info.has_solid) return;
     // FreeCAD's ellipsoid is a sphere under a non-uniform GTransform, which OCCT approximates by
     // B-splines whose volume is off by up to about 1% (sectors worst); other shapes are exact.
     double tolerance = doc.objects[i].type == "Part::Ellipsoid" ? 2e-2 : 1e-4;
@@ -45,23 +32,14 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
     if (cached != mesh_of.end()) {
         shape = cached->second;
     } else {
-        std::string file = shape_file(doc.objects[i]);
-        if (file.empty()) return Status::error(where(i), "has no stored shape (Shape property without a file)");
-        // Archive::read refuses such a name too, but only after has() reports it missing; this
-        // names the object and the reason.
-        if (!safe_entry_name(file))
-            return Status::error(where(i), "refusing archive entry name '" + file + "' (absolute or '..' path)");
-        if (!archive.has(file)) return Status::error(where(i), "stored shape '" + file + "' is missing from the archive");
-        std::string brep;
-        Status st = archive.read(file, brep);
-        if (!st.ok) return st;
         TriangleMesh mesh;
         BrepInfo info;
-        st = brep_to_mesh(brep, where(i), options.mesh, mesh, info, is_binary_shape(file));
+        bool empty = false;
+        Status st = stored_brep(i, true, mesh, info, empty);
         if (!st.ok) return st;
         if (st = check_mesh_triangles(options.limits, mesh.triangles.size(), where(i)); !st.ok) return st;
         if (!info.has_solid || mesh.triangles.empty()) {
-            if (!brep.empty() && nodes[i].role != Role::Body) warn(i, "stored shape has no solid; nothing to show");
+            if (!empty && nodes[i].role != Role::Body) warn(i, "stored shape has no solid; nothing to show");
             mesh_of[i] = kNoIndex;
             return Status::success();
         }
@@ -198,6 +176,8 @@ Status read_fcstd(Archive& archive, Tree& out, Diagnostics* warnings, const Fcst
             for (const std::string& target : read_links(r.doc.objects[i], prop))
                 consumers[r.doc.index.at(target)].push_back(i);
     }
+    // Every stored shape the shown objects need, read in parallel (fcstd_breps.cpp).
+    r.read_shapes_ahead(consumers);
     std::vector<uint32_t> roots;
     for (size_t i = 0; i < r.doc.objects.size(); ++i) {
         if (!r.shown(i, consumers)) continue;

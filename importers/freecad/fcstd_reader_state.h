@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "importers/freecad/fcstd_breps.h"
 #include "importers/freecad/fcstd_reader.h"
 #include "importers/freecad/part_primitives.h"
 
@@ -58,6 +59,14 @@ struct Reader {
     Status build(size_t root, const Affine& frame, uint32_t& node);
     Status shape_leaf(size_t i, const Affine& frame, uint32_t& node);
     void check_stored_shape(size_t i, double parameter_volume);
+
+    // Stored BReps through the worker pool (fcstd_breps.cpp).
+    StoredShapes stored_shapes;
+    void read_shapes_ahead(const std::vector<std::vector<size_t>>& consumers);
+    Status stored_brep(size_t i, bool tessellate, TriangleMesh& mesh, BrepInfo& info, bool& empty_brep);
+    Status stored_brep_bytes(size_t i, std::string& brep, bool& binary);
+    BrepTolerance tolerance_of(size_t i);
+    BrepClock::time_point brep_file_deadline();
 };
 
 }  // namespace csgray::freecad::reading

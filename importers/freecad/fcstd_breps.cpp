@@ -1,0 +1,149 @@
+// Stored shapes for the tree builder (fcstd_reader.cpp): read ahead in one batch by the worker
+// pool, so a document of many BRep objects uses every core, each at the tolerance FreeCAD's view
+// provider would tessellate it with. A shape the read-ahead did not foresee (an unmapped
+// primitive's mesh) is read on demand, under the same per-file deadline.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "importers/freecad/fcstd_reader_state.h"
+
+namespace csgray::freecad::reading {
+
+namespace {
+
+bool is_binary_shape(const std::string& file) {
+    return file.size() > 4 && file.compare(file.size() - 4, 4, ".bin") == 0;
+}
+
+// FreeCAD's own bounds for the two properties (ViewProviderPartExt::tessRange and
+// angDeflectionRange); a file asking for less would make OCCT produce billions of triangles.
+constexpr double kMinDeviation = 0.01, kMaxDeviation = 100.0;
+constexpr double kMinAngle = 1.0, kMaxAngle = 180.0;
+
+bool read_float_child(pugi::xml_node property, double& out) {
+    pugi::xml_attribute v = property.child("Float").attribute("value");
+    if (!v) return false;
+    double x = v.as_double(std::nan(""));
+    if (!std::isfinite(x)) return false;
+    out = x;
+    return true;
+}
+
+}  // namespace
+
+BrepTolerance Reader::tolerance_of(size_t i) {
+    if (!stored_shapes.tolerances_read) {
+        stored_shapes.tolerances_read = true;
+        std::string text;
+        pugi::xml_document gui;
+        // GuiDocument.xml is optional and read_colors() warns when it is damaged; here a
+        // damaged one only means FreeCAD's default tolerance.
+        if (archive.has("GuiDocument.xml") && archive.read("GuiDocument.xml", text).ok &&
+            gui.load_buffer(text.data(), text.size())) {
+            for (pugi::xml_node vp : gui.child("Document").child("ViewProviderData").children("ViewProvider")) {
+                BrepTolerance t = options.mesh.tolerance;
+                bool any = false;
+                for (pugi::xml_node p : vp.child("Properties").children("Property")) {
+                    const std::string name = p.attribute("name").value();
+                    if (name == "Deviation" && read_float_child(p, t.deviation)) any = true;
+                    if (name == "AngularDeflection" && read_float_child(p, t.angular_deflection)) any = true;
+                }
+                if (!any) continue;
+                t.deviation = std::clamp(t.deviation, kMinDeviation, kMaxDeviation);
+                t.angular_deflection = std::clamp(t.angular_deflection, kMinAngle, kMaxAngle);
+                stored_shapes.tolerances[vp.attribute("name").value()] = t;
+            }
+        }
+    }
+    auto it = stored_shapes.tolerances.find(doc.objects[i].name);
+    return it != stored_shapes.tolerances.end() ? it->second : options.mesh.tolerance;
+}
+
+BrepClock::time_point Reader::brep_file_deadline() {
+    if (!stored_shapes.deadline) stored_shapes.deadline = brep_deadline(options.mesh);
+    return *stored_shapes.deadline;
+}
+
+Status Reader::stored_brep_bytes(size_t i, std::string& brep, bool& binary) {
+    std::string file = shape_file(doc.objects[i]);
+    if (file.empty()) return Status::error(where(i), "has no stored shape (Shape property without a file)");
+    // Archive::read refuses such a name too, but only after has() reports it missing; this
+    // names the object and the reason.
+    if (!safe_entry_name(file))
+        return Status::error(where(i), "refusing archive entry name '" + file + "' (absolute or '..' path)");
+    if (!archive.has(file)) return Status::error(where(i), "stored shape '" + file + "' is missing from the archive");
+    binary = is_binary_shape(file);
+    return archive.read(file, brep);
+}
+
+void Reader::read_shapes_ahead(const std::vector<std::vector<size_t>>& consumers) {
+    // The objects build() will reach: from every shown object down through boolean inputs.
+    std::vector<std::pair<size_t, bool>> wanted;
+    std::set<size_t> seen;
+    for (size_t root = 0; root < doc.objects.size(); ++root) {
+        if (!shown(root, consumers)) continue;
+        std::vector<size_t> stack{root};
+        while (!stack.empty()) {
+            size_t o = stack.back();
+            stack.pop_back();
+            if (!seen.insert(o).second) continue;
+            const Node& n = nodes[o];
+            // A primitive's stored shape is only measured (check_stored_shape); the few
+            // primitives without an exact form get their mesh on demand.
+            if (n.role == Role::Shape || n.role == Role::Body) wanted.emplace_back(o, true);
+            else if (n.role == Role::Primitive) wanted.emplace_back(o, false);
+            else if (n.role == Role::Boolean) stack.insert(stack.end(), n.inputs.begin(), n.inputs.end());
+        }
+    }
+    std::vector<BrepJob> jobs;
+    std::vector<std::pair<size_t, bool>> owners;
+    for (const auto& [o, tessellate] : wanted) {
+        BrepJob job;
+        // A shape whose entry is missing or empty is left to stored_brep(), which says why.
+        if (!stored_brep_bytes(o, job.brep, job.binary).ok || job.brep.empty()) continue;
+        job.where = where(o);
+        job.tessellate = tessellate;
+        job.tolerance = tolerance_of(o);
+        jobs.push_back(std::move(job));
+        owners.emplace_back(o, tessellate);
+    }
+    if (jobs.empty()) return;
+    std::vector<BrepResult> results;
+    read_breps(jobs, options.mesh, brep_file_deadline(), archive.path(), results);
+    for (size_t k = 0; k < owners.size(); ++k) stored_shapes.read[owners[k]] = {std::move(results[k]), false};
+}
+
+Status Reader::stored_brep(size_t i, bool tessellate, TriangleMesh& mesh, BrepInfo& info, bool& empty_brep) {
+    mesh = {};
+    info = {};
+    empty_brep = false;
+    auto ahead = stored_shapes.read.find({i, tessellate});
+    if (ahead != stored_shapes.read.end()) {
+        StoredShapes::Entry e = std::move(ahead->second);
+        stored_shapes.read.erase(ahead);
+        mesh = std::move(e.result.mesh);
+        info = e.result.info;
+        empty_brep = e.empty_brep;
+        return e.result.status;
+    }
+    std::string brep;
+    bool binary = false;
+    Status st = stored_brep_bytes(i, brep, binary);
+    if (!st.ok) return st;
+    empty_brep = brep.empty();
+    if (empty_brep) return Status::success();  // an empty shape (a body without features)
+    std::vector<BrepJob> jobs(1);
+    jobs[0].brep = std::move(brep);
+    jobs[0].binary = binary;
+    jobs[0].where = where(i);
+    jobs[0].tessellate = tessellate;
+    jobs[0].tolerance = tolerance_of(i);
+    std::vector<BrepResult> results;
+    read_breps(jobs, options.mesh, brep_file_deadline(), archive.path(), results);
+    mesh = std::move(results[0].mesh);
+    info = results[0].info;
+    return results[0].status;
+}
+
+}  // namespace csgray::freecad::reading
