@@ -141,14 +141,20 @@ TEST(BrepPool, DocumentOfStallingShapesEndsAtTheFileDeadline) {
                    {{"PartShape.brp", slow}, {"PartShape1.brp", slow}, {"PartShape2.brp", slow}});
     freecad::FcstdReadOptions o;
     o.mesh.workers = 1;
-    o.mesh.timeout_seconds = 1;
+    o.mesh.timeout_seconds = 2;
+    o.mesh.progress = true;
     freecad::BrepPoolStats stats;
     o.mesh.stats = &stats;
     Tree tree;
+    testing::internal::CaptureStderr();
     Status st = freecad::read_fcstd_file(path, tree, nullptr, o);
+    const std::string progress = testing::internal::GetCapturedStderr();
     ASSERT_FALSE(st.ok);
     EXPECT_EQ(st.where.object, "A");
-    EXPECT_NE(st.message.find("did not finish reading the stored shape within 1 s"), std::string::npos) << st.to_string();
+    EXPECT_NE(st.message.find("did not finish reading the stored shape within 2 s"), std::string::npos) << st.to_string();
+    // Past a second, a line names what it is waiting for.
+    EXPECT_NE(progress.find("csgray: OpenCASCADE: 0/3 shapes of " + path + ", 1 running (longest: A"), std::string::npos)
+        << progress;
     EXPECT_EQ(stats.shapes, 3u);  // all three went to the pool in one batch
     EXPECT_EQ(stats.forked, 1u);
 }
