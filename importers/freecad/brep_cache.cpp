@@ -56,6 +56,7 @@ std::string brep_cache_key(const std::string& brep, bool binary, const BrepMeshO
     d.value(uint32_t(OCC_VERSION_HEX));
     d.value(uint8_t(binary));
     d.value(uint8_t(options.tessellate));
+    d.value(uint8_t(options.tessellate && options.measure_volume));
     if (options.tessellate) d.value(options.tolerance.deviation), d.value(options.tolerance.angular_deflection);
     d.value(uint64_t(brep.size()));
     d.bytes(brep.data(), brep.size());

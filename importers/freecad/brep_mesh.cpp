@@ -112,10 +112,12 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
         TopExp_Explorer solids(shape, TopAbs_SOLID);
         info.has_solid = solids.More();
         if (!info.has_solid) return Status::success();
-        GProp_GProps props;
-        // OCCT: exact volume from the analytic surfaces, for the stale-shape check and tests.
-        BRepGProp::VolumeProperties(shape, props);
-        info.volume = props.Mass();
+        if (!options.tessellate || options.measure_volume) {
+            GProp_GProps props;
+            // OCCT: exact volume from the analytic surfaces, for the stale-shape check and tests.
+            BRepGProp::VolumeProperties(shape, props);
+            info.volume = props.Mass();
+        }
         if (!options.tessellate) return Status::success();
 
         Bnd_Box box;

@@ -11,7 +11,7 @@ namespace csgray::freecad {
 
 struct BrepInfo {
     bool has_solid = false;
-    double volume = 0;          // OCCT's exact volume of the solids (GProp)
+    double volume = 0;          // OCCT's exact volume of the solids (GProp), when measured
     size_t open_edges = 0;      // after welding; 0 for a closed mesh
 };
 
@@ -31,6 +31,10 @@ struct BrepPoolStats;
 struct BrepMeshOptions {
     BrepTolerance tolerance;  // for objects whose GuiDocument.xml entry sets none
     bool tessellate = true;   // false: only read and measure
+    // OCCT's exact volume (BrepInfo::volume) of a shape that is tessellated too; a shape only
+    // read is always measured. Off by default: integrating B-spline faces can cost more than
+    // meshing them, and only the stale-primitive check (which does not tessellate) needs it.
+    bool measure_volume = false;
     bool in_parallel = false; // OCCT meshes the faces of one shape on several threads
     // How long all the shapes of one document may take together in the worker processes
     // before the ones still running are killed as hangs (OCCT can loop on a damaged shape; the

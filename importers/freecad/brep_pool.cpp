@@ -168,9 +168,12 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
                          seconds_since(oldest.started), seconds_since(start), budget.c_str());
         }
     }
+    for (const BrepResult& r : results) local.triangles += r.mesh.triangles.size();
     if (options.progress && seconds_since(start) > 1.0)
-        std::fprintf(stderr, "csgray: OpenCASCADE: %zu shapes of %s in %.1f s (%zu from the cache, %zu failed, %zu workers at once)\n",
-                     n, what.c_str(), seconds_since(start), local.from_cache, local.failed, local.peak_workers);
+        std::fprintf(stderr,
+                     "csgray: OpenCASCADE: %zu shapes of %s, %zu triangles, in %.1f s (%zu from the cache, %zu failed, %zu workers at "
+                     "once)\n",
+                     n, what.c_str(), local.triangles, seconds_since(start), local.from_cache, local.failed, local.peak_workers);
     if (options.stats) {
         BrepPoolStats& s = *options.stats;
         s.shapes += local.shapes;
@@ -178,6 +181,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
         s.stored += local.stored;
         s.forked += local.forked;
         s.failed += local.failed;
+        s.triangles += local.triangles;
         s.peak_workers = std::max(s.peak_workers, local.peak_workers);
     }
 }

@@ -35,6 +35,7 @@ struct BrepPoolStats {
     size_t forked = 0;      // worker processes started
     size_t failed = 0;      // crashed, timed out, or OpenCASCADE refused the shape
     size_t peak_workers = 0;
+    size_t triangles = 0;   // in the meshes handed back
 };
 
 using BrepClock = std::chrono::steady_clock;

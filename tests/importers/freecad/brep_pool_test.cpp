@@ -48,6 +48,7 @@ TEST(BrepPool, GivesTheSameMeshesAsReadingOneAfterAnother) {
         for (const auto& [name, brep] : shapes) jobs.push_back(job(brep, name + "#" + std::to_string(copy)));
     freecad::BrepMeshOptions o;
     o.workers = 3;
+    o.measure_volume = true;
     freecad::BrepPoolStats stats;
     o.stats = &stats;
     std::vector<freecad::BrepResult> pooled;

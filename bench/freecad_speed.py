@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""csgray against FreeCAD on .FCStd documents: whole-process `csgray render DOC -o x.png`, cold
+(empty cache folder) and warm (the same folder again), beside freecadcmd opening the document
+and tessellating every shape it would show at its view providers' tolerance
+(bench/freecad_tessellate.py). Documents: what the installed FreeCAD ships
+(find /usr/share/freecad -name '*.FCStd'), the importer's fixtures, and BRep-heavy ones made here
+by freecadcmd (bench/make_freecad_speed_docs.py). Writes the table to bench/freecad_speed.md
+(or --out) and prints it.
+
+    bench/freecad_speed.py [--csgray build/bin/csgray] [--runs 2] [--out bench/freecad_speed.md] [--note TEXT]
+
+Each time is the best of --runs runs. One document at a time, never two programs at once.
+"""
+import argparse
+import glob
+import math
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+HEADER = """# csgray against FreeCAD on .FCStd documents
+
+Written by `bench/freecad_speed.py` (rerun it to refresh). Whole-process wall times, the best of
+its runs: `csgray render DOC -o x.png` (800x600, cpu tracer) *cold* (an empty `CSGRAY_CACHE_DIR`)
+and *warm* (the same folder again, the tessellations now on disk), beside `freecadcmd` opening the
+document and tessellating every shape it would show with its view providers' parameters
+(`bench/freecad_tessellate.py`: BRepMesh at Deviation 0.5 %, AngularDeflection 28.5 deg, through
+`MeshPart.meshFromShape`, which makes the very call `ViewProviderPartExt` makes; csgray's BRep
+triangle counts equal FreeCAD's where both are shown). csgray's time includes tracing the frame;
+FreeCAD's includes no drawing at all. Documents csgray refuses are listed with its message and
+left out of the means.
+"""
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def timed(cmd, env, timeout=600):
+    start = time.perf_counter()
+    try:
+        p = subprocess.run(cmd, env=env, capture_output=True, text=True, errors="replace", timeout=timeout)
+        return time.perf_counter() - start, p.returncode, p.stdout + p.stderr
+    except subprocess.TimeoutExpired:
+        return time.perf_counter() - start, 124, "timed out after %d s" % timeout
+
+
+def first_error(text):
+    for line in text.splitlines():
+        if line.startswith("csgray: ") and not line.startswith("csgray: OpenCASCADE") and "warning" not in line:
+            return line[len("csgray: "):]
+    return text.strip().splitlines()[-1] if text.strip() else "failed"
+
+
+def brep_triangles(text):
+    for line in text.splitlines():
+        if line.startswith("csgray: OpenCASCADE: ") and " triangles, in " in line:
+            return int(line.split(", ")[1].split()[0])
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--csgray", default=os.path.join(ROOT, "build/bin/csgray"))
+    ap.add_argument("--freecadcmd", default="freecadcmd")
+    ap.add_argument("--runs", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(HERE, "freecad_speed.md"))
+    ap.add_argument("--note", default="", help="what else ran on the machine at the time")
+    args = ap.parse_args()
+
+    work = tempfile.mkdtemp(prefix="csgray-fcbench-")
+    try:
+        home = os.path.join(work, "home")
+        docs_dir = os.path.join(work, "docs")
+        os.makedirs(home)
+        os.makedirs(docs_dir)
+        env = dict(os.environ, HOME=home, CSGRAY_BENCH_DIR=docs_dir)
+        _, rc, out = timed([args.freecadcmd, os.path.join(HERE, "make_freecad_speed_docs.py")], env)
+        if rc != 0 or "Exception" in out:
+            sys.exit("making the bench documents failed:\n" + out[-2000:])
+        docs = [("made here", p) for p in sorted(glob.glob(os.path.join(docs_dir, "*.FCStd")))]
+        docs += [("fixture", p) for p in sorted(glob.glob(os.path.join(ROOT, "tests/importers/freecad/fixtures/*.FCStd")))]
+        shipped = subprocess.run(["find", "/usr/share/freecad", "-name", "*.FCStd"], capture_output=True, text=True).stdout.split()
+        docs += [("shipped", p) for p in sorted(shipped)]
+
+        rows = []
+        for kind, doc in docs:
+            name = os.path.relpath(doc, "/usr/share/freecad/Mod") if kind == "shipped" else os.path.basename(doc)
+            png = os.path.join(work, "x.png")
+            cold = warm = fc = None
+            c_rc = f_rc = 0
+            c_out = f_out = ""
+            for _ in range(args.runs):
+                cache = os.path.join(work, "cache")
+                shutil.rmtree(cache, ignore_errors=True)
+                cenv = dict(os.environ, CSGRAY_CACHE_DIR=cache)
+                t, c_rc, c_out = timed([args.csgray, "render", doc, "-o", png], cenv)
+                cold = t if cold is None else min(cold, t)
+                t, _, _ = timed([args.csgray, "render", doc, "-o", png], cenv)
+                warm = t if warm is None else min(warm, t)
+                fenv = dict(os.environ, HOME=home, CSGRAY_BENCH_DOC=doc)
+                t, f_rc, f_out = timed([args.freecadcmd, os.path.join(HERE, "freecad_tessellate.py")], fenv)
+                fc = t if fc is None else min(fc, t)
+            fc_line = [l for l in f_out.splitlines() if "CSGRAY_BENCH" in l]
+            fc_ok = f_rc == 0 and bool(fc_line) and "Exception" not in f_out
+            fc_stats = dict(kv.split("=") for kv in fc_line[-1].split("CSGRAY_BENCH", 1)[1].split()) if fc_line else {}
+            rows.append({
+                "kind": kind, "name": name, "cold": cold, "warm": warm, "freecad": fc,
+                "csgray_ok": c_rc == 0, "csgray_error": "" if c_rc == 0 else first_error(c_out),
+                "freecad_ok": fc_ok, "freecad_shapes": fc_stats.get("shapes", "-"),
+                "freecad_triangles": fc_stats.get("triangles", "-"), "csgray_triangles": brep_triangles(c_out),
+            })
+            print("%-60s cold %6.2f warm %6.2f freecad %6.2f %s" % (name, cold, warm, fc,
+                                                                  "" if c_rc == 0 else rows[-1]["csgray_error"][:80]), flush=True)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+    both = [r for r in rows if r["csgray_ok"] and r["freecad_ok"]]
+
+    def gmean(xs):
+        return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else float("nan")
+
+    g_cold = gmean([r["freecad"] / r["cold"] for r in both])
+    g_warm = gmean([r["freecad"] / r["warm"] for r in both])
+    cores = os.cpu_count()
+    lines = [
+        "| document | source | csgray cold s | csgray warm s | freecadcmd s | speed-up cold | speed-up warm | FreeCAD shapes / triangles | csgray |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for r in rows:
+        ok = r["csgray_ok"] and r["freecad_ok"]
+        note = "renders" if r["csgray_ok"] else "refused: " + r["csgray_error"].replace("|", "\\|")[:140]
+        if r["csgray_ok"] and r["csgray_triangles"]:
+            note += " (%d BRep triangles)" % r["csgray_triangles"]
+        if not r["freecad_ok"]:
+            note += "; freecadcmd cannot open it either" if not r["csgray_ok"] else "; freecadcmd failed"
+        lines.append("| %s | %s | %.2f | %.2f | %.2f | %s | %s | %s / %s | %s |" % (
+            r["name"], r["kind"], r["cold"], r["warm"], r["freecad"],
+            "%.1fx" % (r["freecad"] / r["cold"]) if ok else "-", "%.1fx" % (r["freecad"] / r["warm"]) if ok else "-",
+            r["freecad_shapes"], r["freecad_triangles"], note))
+    lines.append("")
+    lines.append("Geometric mean speed-up over the %d documents both programs read: **%.1fx cold, %.1fx warm**; "
+                 "csgray faster on %d of %d cold." % (len(both), g_cold, g_warm,
+                                                     sum(1 for r in both if r["cold"] < r["freecad"]), len(both)))
+    machine = "%s, %d hardware threads, Python %s; %s" % (platform.platform(), cores, platform.python_version(),
+                                                           args.note or "nothing else noted")
+    table = "\n".join(lines)
+    print(table)
+    print(machine)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(HEADER + "\n" + table + "\n\nMachine: " + machine + "\n")
+        print("written to " + args.out)
+
+if __name__ == "__main__":
+    main()
