@@ -16,6 +16,7 @@ import glob
 import math
 import os
 import platform
+import resource
 import shutil
 import subprocess
 import sys
@@ -32,19 +33,38 @@ document and tessellating every shape it would show with its view providers' par
 `MeshPart.meshFromShape`, which makes the very call `ViewProviderPartExt` makes; csgray's BRep
 triangle counts equal FreeCAD's where both are shown). csgray's time includes tracing the frame;
 FreeCAD's includes no drawing at all. Documents csgray refuses are listed with its message and
-left out of the means.
+left out of the means. CPU s is user + system time of the whole process tree (csgray's BRep
+workers included): what the work costs, whatever else the machine was running.
+"""
+FOOTER = """
+Reading it: cold, csgray runs the very OCCT call FreeCAD makes, on the same shapes at the same
+tolerance, so the BRep work costs about the same CPU in both (compare the CPU columns of the
+BRep-heavy documents); csgray's cold lead comes from a shorter start and from its workers running
+shapes side by side, which needs free cores. Warm, the tessellations come from the disk cache and
+only the start, the read of Document.xml and the frame remain. The goal of issue 17 (faster on
+every document, 2x in geometric mean) is judged on wall time; a machine with idle cores is the
+fair place to rerun this.
 """
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
 
+def cpu_of_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def timed(cmd, env, timeout=600):
+    """Wall seconds, exit code, output, and CPU seconds of the whole process tree (a program's
+    own children count once it has waited for them, as csgray does for its BRep workers)."""
+    cpu = cpu_of_children()
     start = time.perf_counter()
     try:
         p = subprocess.run(cmd, env=env, capture_output=True, text=True, errors="replace", timeout=timeout)
-        return time.perf_counter() - start, p.returncode, p.stdout + p.stderr
+        rc, out = p.returncode, p.stdout + p.stderr
     except subprocess.TimeoutExpired:
-        return time.perf_counter() - start, 124, "timed out after %d s" % timeout
+        rc, out = 124, "timed out after %d s" % timeout
+    return time.perf_counter() - start, rc, out, cpu_of_children() - cpu
 
 
 def first_error(text):
@@ -77,7 +97,7 @@ def main():
         os.makedirs(home)
         os.makedirs(docs_dir)
         env = dict(os.environ, HOME=home, CSGRAY_BENCH_DIR=docs_dir)
-        _, rc, out = timed([args.freecadcmd, os.path.join(HERE, "make_freecad_speed_docs.py")], env)
+        _, rc, out, _ = timed([args.freecadcmd, os.path.join(HERE, "make_freecad_speed_docs.py")], env)
         if rc != 0 or "Exception" in out:
             sys.exit("making the bench documents failed:\n" + out[-2000:])
         docs = [("made here", p) for p in sorted(glob.glob(os.path.join(docs_dir, "*.FCStd")))]
@@ -90,24 +110,26 @@ def main():
             name = os.path.relpath(doc, "/usr/share/freecad/Mod") if kind == "shipped" else os.path.basename(doc)
             png = os.path.join(work, "x.png")
             cold = warm = fc = None
+            cold_cpu = warm_cpu = fc_cpu = None
             c_rc = f_rc = 0
             c_out = f_out = ""
             for _ in range(args.runs):
                 cache = os.path.join(work, "cache")
                 shutil.rmtree(cache, ignore_errors=True)
                 cenv = dict(os.environ, CSGRAY_CACHE_DIR=cache)
-                t, c_rc, c_out = timed([args.csgray, "render", doc, "-o", png], cenv)
-                cold = t if cold is None else min(cold, t)
-                t, _, _ = timed([args.csgray, "render", doc, "-o", png], cenv)
-                warm = t if warm is None else min(warm, t)
+                t, c_rc, c_out, c = timed([args.csgray, "render", doc, "-o", png], cenv)
+                cold, cold_cpu = (t, c) if cold is None or t < cold else (cold, cold_cpu)
+                t, _, _, c = timed([args.csgray, "render", doc, "-o", png], cenv)
+                warm, warm_cpu = (t, c) if warm is None or t < warm else (warm, warm_cpu)
                 fenv = dict(os.environ, HOME=home, CSGRAY_BENCH_DOC=doc)
-                t, f_rc, f_out = timed([args.freecadcmd, os.path.join(HERE, "freecad_tessellate.py")], fenv)
-                fc = t if fc is None else min(fc, t)
+                t, f_rc, f_out, c = timed([args.freecadcmd, os.path.join(HERE, "freecad_tessellate.py")], fenv)
+                fc, fc_cpu = (t, c) if fc is None or t < fc else (fc, fc_cpu)
             fc_line = [l for l in f_out.splitlines() if "CSGRAY_BENCH" in l]
             fc_ok = f_rc == 0 and bool(fc_line) and "Exception" not in f_out
             fc_stats = dict(kv.split("=") for kv in fc_line[-1].split("CSGRAY_BENCH", 1)[1].split()) if fc_line else {}
             rows.append({
                 "kind": kind, "name": name, "cold": cold, "warm": warm, "freecad": fc,
+                "cold_cpu": cold_cpu, "warm_cpu": warm_cpu, "freecad_cpu": fc_cpu,
                 "csgray_ok": c_rc == 0, "csgray_error": "" if c_rc == 0 else first_error(c_out),
                 "freecad_ok": fc_ok, "freecad_shapes": fc_stats.get("shapes", "-"),
                 "freecad_triangles": fc_stats.get("triangles", "-"), "csgray_triangles": brep_triangles(c_out),
@@ -124,9 +146,10 @@ def main():
 
     g_cold = gmean([r["freecad"] / r["cold"] for r in both])
     g_warm = gmean([r["freecad"] / r["warm"] for r in both])
+    g_cpu = gmean([r["freecad_cpu"] / r["cold_cpu"] for r in both if r["cold_cpu"] > 0])
     cores = os.cpu_count()
     lines = [
-        "| document | source | csgray cold s | csgray warm s | freecadcmd s | speed-up cold | speed-up warm | FreeCAD shapes / triangles | csgray |",
+        "| document | source | csgray cold s (CPU s) | csgray warm s (CPU s) | freecadcmd s (CPU s) | speed-up cold | speed-up warm | FreeCAD shapes / triangles | csgray |",
         "|---|---|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in rows:
@@ -136,14 +159,15 @@ def main():
             note += " (%d BRep triangles)" % r["csgray_triangles"]
         if not r["freecad_ok"]:
             note += "; freecadcmd cannot open it either" if not r["csgray_ok"] else "; freecadcmd failed"
-        lines.append("| %s | %s | %.2f | %.2f | %.2f | %s | %s | %s / %s | %s |" % (
-            r["name"], r["kind"], r["cold"], r["warm"], r["freecad"],
+        lines.append("| %s | %s | %.2f (%.2f) | %.2f (%.2f) | %.2f (%.2f) | %s | %s | %s / %s | %s |" % (
+            r["name"], r["kind"], r["cold"], r["cold_cpu"], r["warm"], r["warm_cpu"], r["freecad"], r["freecad_cpu"],
             "%.1fx" % (r["freecad"] / r["cold"]) if ok else "-", "%.1fx" % (r["freecad"] / r["warm"]) if ok else "-",
             r["freecad_shapes"], r["freecad_triangles"], note))
     lines.append("")
-    lines.append("Geometric mean speed-up over the %d documents both programs read: **%.1fx cold, %.1fx warm**; "
-                 "csgray faster on %d of %d cold." % (len(both), g_cold, g_warm,
-                                                     sum(1 for r in both if r["cold"] < r["freecad"]), len(both)))
+    lines.append("Geometric mean speed-up (wall time) over the %d documents both programs read: **%.1fx cold, %.1fx warm**; "
+                 "csgray faster on %d of %d cold, %d of %d warm. In CPU time, cold: %.1fx." % (
+                     len(both), g_cold, g_warm, sum(1 for r in both if r["cold"] < r["freecad"]), len(both),
+                     sum(1 for r in both if r["warm"] < r["freecad"]), len(both), g_cpu))
     machine = "%s, %d hardware threads, Python %s; %s" % (platform.platform(), cores, platform.python_version(),
                                                            args.note or "nothing else noted")
     table = "\n".join(lines)
@@ -151,7 +175,7 @@ def main():
     print(machine)
     if args.out:
         with open(args.out, "w") as f:
-            f.write(HEADER + "\n" + table + "\n\nMachine: " + machine + "\n")
+            f.write(HEADER + "\n" + table + "\n\nMachine: " + machine + "\n" + FOOTER)
         print("written to " + args.out)
 
 if __name__ == "__main__":

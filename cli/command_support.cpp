@@ -80,7 +80,8 @@ void add_model_options(CLI::App& cmd, pipeline::LoadOptions& load, const std::st
     load.brep_cache_dir = ground_truth::default_cache_dir() + "/breps";
     cmd.add_flag_callback("--no-cache", [&load] { load.subtree_cache_dir.clear(), load.brep_cache_dir.clear(); },
                           "For .csg/.scad input: evaluate every subtree again; for .FCStd input: tessellate every "
-                          "stored shape again; instead of reading what an earlier run kept in the cache ($CSGRAY_CACHE_DIR, else $XDG_CACHE_HOME/csgray, else ~/.cache/csgray)");
+                          "stored shape again; instead of reading what an earlier run kept in the cache "
+                          "($CSGRAY_CACHE_DIR, else $XDG_CACHE_HOME/csgray, else ~/.cache/csgray)");
 }
 
 std::string model_argument_help(bool paper_scenes) {
