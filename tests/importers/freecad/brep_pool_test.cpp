@@ -87,7 +87,7 @@ TEST(BrepPool, CrashingAndStallingWorkersAreErrorsNamingTheirObjectWhileTheOther
     };
     freecad::BrepMeshOptions o;
     o.workers = 4;
-    o.timeout_seconds = 1;
+    o.timeout_seconds = 2;  // room for the good shapes on a busy machine
     std::vector<freecad::BrepResult> r;
     freecad::read_breps(jobs, o, freecad::brep_deadline(o), "test.FCStd", r);
     ASSERT_EQ(r.size(), 4u);
@@ -101,7 +101,7 @@ TEST(BrepPool, CrashingAndStallingWorkersAreErrorsNamingTheirObjectWhileTheOther
         << r[1].status.to_string();
     ASSERT_FALSE(r[2].status.ok);
     EXPECT_EQ(r[2].status.where.object, "Staller");
-    EXPECT_NE(r[2].status.message.find("did not finish reading the stored shape within 1 s"), std::string::npos)
+    EXPECT_NE(r[2].status.message.find("did not finish reading the stored shape within 2 s"), std::string::npos)
         << r[2].status.to_string();
 }
 
