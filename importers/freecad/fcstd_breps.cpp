@@ -89,10 +89,17 @@ void Reader::read_shapes_ahead(const std::vector<std::vector<size_t>>& consumers
             stack.pop_back();
             if (!seen.insert(o).second) continue;
             const Node& n = nodes[o];
-            // A primitive's stored shape is only measured (check_stored_shape); the few
-            // primitives without an exact form get their mesh on demand.
-            if (n.role == Role::Shape || n.role == Role::Body) wanted.emplace_back(o, true);
-            else if (n.role == Role::Primitive) wanted.emplace_back(o, false);
+            if (n.role == Role::Shape || n.role == Role::Body) {
+                wanted.emplace_back(o, true);
+            } else if (n.role == Role::Primitive) {
+                // A primitive with an exact form only has its stored shape measured
+                // (check_stored_shape); one without (a partial torus tube, slanted ends) is a
+                // mesh. Which it is depends on its parameters alone: build it into a scratch tree.
+                Tree scratch;
+                LeafMaker maker{scratch};
+                PrimitiveResult r;
+                if (build_primitive(doc.objects[o], Affine{}, where(o), maker, r).ok) wanted.emplace_back(o, !r.mapped);
+            }
             else if (n.role == Role::Boolean) stack.insert(stack.end(), n.inputs.begin(), n.inputs.end());
         }
     }

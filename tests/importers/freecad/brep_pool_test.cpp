@@ -160,6 +160,21 @@ TEST(BrepPool, DocumentOfStallingShapesEndsAtTheFileDeadline) {
     EXPECT_EQ(stats.forked, 1u);
 }
 
+TEST(BrepPool, EveryShownShapeGoesInOneBatchAndIsReadOnce) {
+    // sectors.FCStd: nine primitives, one of them (TorusProfile, a partial tube) without an exact
+    // form, so its stored shape is a mesh; the others' are only measured. All in one batch, one
+    // worker each: the unmapped one is not measured first and tessellated later.
+    freecad::FcstdReadOptions o;
+    freecad::BrepPoolStats stats;
+    o.mesh.stats = &stats;
+    Tree tree;
+    Status st = freecad::read_fcstd_file(test::source_path("tests/importers/freecad/fixtures/sectors.FCStd"), tree, nullptr, o);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.shapes, 9u);
+    EXPECT_EQ(stats.forked, 9u);
+    EXPECT_EQ(tree.meshes.size(), 1u);
+}
+
 // Every process whose parent is `parent` (from /proc; the worker is a grandchild of this test).
 std::vector<pid_t> children_of(pid_t parent) {
     std::vector<pid_t> out;
