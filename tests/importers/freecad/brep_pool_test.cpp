@@ -238,5 +238,47 @@ TEST(BrepPool, WorkerDiesWhenItsParentIsKilled) {
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 }
 
+TEST(BrepPool, KillingCsgrayLeavesNoWorkerRunning) {
+    // Issue 20: `kill -9` of csgray during a BRep read left the worker spinning. The binary, a
+    // document whose shape stalls OCCT, SIGKILL while the worker runs.
+    const std::string slow = fuzz_case_brep("occt-slow-shape.bin");
+    test::TempDir dir;
+    const std::string path = dir.file("stall.FCStd");
+    write_document(path, {{"Part::Feature", "Stall", shape_property("PartShape.brp")}}, {{"PartShape.brp", slow}});
+    ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+    const std::string binary = test::csgray_binary();
+    const pid_t csgray = fork();
+    ASSERT_GE(csgray, 0);
+    if (csgray == 0) {
+        freopen("/dev/null", "w", stderr);
+        execl(binary.c_str(), binary.c_str(), "info", "--no-cache", path.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    std::vector<pid_t> workers;
+    for (int i = 0; i < 500 && workers.empty(); ++i) {
+        workers = children_of(csgray);
+        if (workers.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    kill(csgray, SIGKILL);
+    int status = 0;
+    waitpid(csgray, &status, 0);
+    bool ended = true;
+    for (pid_t w : workers) {
+        bool gone = false;
+        for (int i = 0; i < 300 && !gone; ++i) {
+            if (waitpid(w, &status, WNOHANG) == w) gone = true;
+            else std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        if (!gone) {
+            kill(w, SIGKILL);
+            waitpid(w, &status, 0);
+            ended = false;
+        }
+    }
+    prctl(PR_SET_CHILD_SUBREAPER, 0);
+    ASSERT_EQ(workers.size(), 1u) << "csgray did not start its worker";
+    EXPECT_TRUE(ended) << "the worker outlived csgray";
+}
+
 }  // namespace
 }  // namespace csgray
