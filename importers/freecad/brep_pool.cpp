@@ -54,12 +54,13 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
     std::iota(order.begin(), order.end(), size_t(0));
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return jobs[a].brep.size() > jobs[b].brep.size(); });
 
-    auto job_options = [&](size_t j) {
+    auto job_options = [&](size_t j, size_t queued) {
         BrepMeshOptions o = options;
         o.tolerance = jobs[j].tolerance;
         o.tessellate = jobs[j].tessellate;
-        // Fewer shapes than cores: OCCT may spread the faces of each over threads of its own.
-        o.in_parallel = options.in_parallel || n < workers;
+        // Once fewer shapes wait than there are workers, cores will fall idle as the last ones
+        // finish: OCCT may then spread the faces of each over threads of its own.
+        o.in_parallel = options.in_parallel || queued < workers;
         o.stats = nullptr;
         return o;
     };
@@ -79,7 +80,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
         expired = expired || BrepClock::now() >= deadline;
         while (next < n && (running.size() < workers || expired)) {
             const size_t j = order[next++];
-            const BrepMeshOptions o = job_options(j);
+            const BrepMeshOptions o = job_options(j, n - next);
             if (!options.cache_dir.empty()) {
                 keys[j] = brep_cache_key(jobs[j].brep, jobs[j].binary, o);
                 if (load_cached_brep(options.cache_dir, keys[j], jobs[j].where, results[j].mesh, results[j].info)) {
