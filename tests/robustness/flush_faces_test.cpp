@@ -367,9 +367,7 @@ TEST(FlushFaces, WithoutTheToleranceTheKernelShowsMembranes) {
 // flush with its flat top and bottom: the exact bore through a tessellated BRep of the issue.
 TEST(FlushFaces, BrepMeshWithEveryToolMatchesTheOracle) {
     Tree doc;
-    freecad::FcstdReadOptions coarse;  // fewer triangles for the oracle; the flat faces stay flat
-    coarse.mesh.relative_deflection = 5e-3;
-    coarse.mesh.angular_deflection = 0.5;
+    freecad::FcstdReadOptions coarse;  // FreeCAD's own view tolerances: few triangles for the oracle
     Status st = freecad::read_fcstd_file(test::source_path("tests/importers/freecad/fixtures/breps.FCStd"), doc,
                                          nullptr, coarse);
     ASSERT_TRUE(st.ok) << st.to_string();
