@@ -13,6 +13,7 @@ add_library(csgray_freecad STATIC
   fcstd_document.cpp
   fcstd_graph.cpp
   fcstd_reader.cpp
+  fcstd_show.cpp
   part_primitives.cpp
 )
 target_include_directories(csgray_freecad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

@@ -151,18 +151,29 @@ Affine placement_to_affine(double px, double py, double pz, double x, double y, 
     return a;
 }
 
-Status read_placement(const FcObject& o, const SourceLocation& where, Affine& out) {
+Status read_vector_or(const FcObject& o, const std::string& prop, const SourceLocation& where, Vec3 fallback, Vec3& out) {
+    out = fallback;
+    auto it = o.properties.find(prop);
+    if (it == o.properties.end()) return Status::success();
+    pugi::xml_node v = it->second.child("PropertyVector");
+    if (!parse_number(v.attribute("valueX").value(), out.x) || !parse_number(v.attribute("valueY").value(), out.y) ||
+        !parse_number(v.attribute("valueZ").value(), out.z))
+        return Status::error(where, "property '" + prop + "' is not a vector of finite numbers");
+    return Status::success();
+}
+
+Status read_placement(const FcObject& o, const SourceLocation& where, Affine& out, const std::string& prop) {
     out = Affine{};
-    auto it = o.properties.find("Placement");
+    auto it = o.properties.find(prop);
     if (it == o.properties.end()) return Status::success();
     pugi::xml_node p = it->second.child("PropertyPlacement");
     double v[7];
     const char* names[7] = {"Px", "Py", "Pz", "Q0", "Q1", "Q2", "Q3"};
     for (int i = 0; i < 7; ++i)
         if (!parse_number(p.attribute(names[i]).value(), v[i]))
-            return Status::error(where, std::string("Placement has no finite ") + names[i]);
+            return Status::error(where, prop + " has no finite " + names[i]);
     if (v[3] == 0 && v[4] == 0 && v[5] == 0 && v[6] == 0)
-        return Status::error(where, "Placement rotation is the zero quaternion");
+        return Status::error(where, prop + " rotation is the zero quaternion");
     out = placement_to_affine(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
     return Status::success();
 }

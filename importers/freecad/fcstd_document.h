@@ -52,8 +52,10 @@ Status read_float_or(const FcObject& o, const std::string& prop, const SourceLoc
 Status read_int(const FcObject& o, const std::string& prop, const SourceLocation& where, long& out);
 bool read_bool_or(const FcObject& o, const std::string& prop, bool fallback);
 // FreeCAD's Placement (position + quaternion Q0..Q3, Q3 the scalar part) as an affine map;
-// identity when the object has none.
-Status read_placement(const FcObject& o, const SourceLocation& where, Affine& out);
+// identity when the object has none. `prop` names another placement property (LinkPlacement).
+Status read_placement(const FcObject& o, const SourceLocation& where, Affine& out, const std::string& prop = "Placement");
+// An App::PropertyVector (valueX, valueY, valueZ); `fallback` when the object has none.
+Status read_vector_or(const FcObject& o, const std::string& prop, const SourceLocation& where, Vec3 fallback, Vec3& out);
 // Names an App::PropertyLink / LinkList / LinkSub / LinkSubList / XLink (same file) points to,
 // in order; empty names (an unset link) are left out.
 std::vector<std::string> read_links(const FcObject& o, const std::string& prop);

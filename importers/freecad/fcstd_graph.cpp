@@ -1,5 +1,5 @@
-// The .FCStd object graph: each object's role, colours from GuiDocument.xml, cycle and container
-// checks, and which objects FreeCAD shows (the roots the tree is built from).
+// The .FCStd object graph: each object's role, Visibility and colours (GuiDocument.xml), the
+// types skipped for want of geometry, cycle and container checks.
 #include <algorithm>
 #include <set>
 
@@ -9,30 +9,27 @@ namespace csgray::freecad::reading {
 
 namespace {
 
-// Types that carry no solid of their own: datums, sketches (wires), spreadsheets, notes.
-const std::set<std::string>& ignored_types() {
-    static const std::set<std::string> t = {
-        "App::Origin", "App::Line", "App::Plane", "App::Point", "App::TextDocument", "App::Annotation",
-        "App::AnnotationLabel", "App::VarSet", "App::MaterialObjectPython", "App::FeatureTest",
-        "Sketcher::SketchObject", "Sketcher::SketchObjectPython", "Spreadsheet::Sheet",
-        "PartDesign::Plane", "PartDesign::Line", "PartDesign::Point", "PartDesign::CoordinateSystem"};
+// Structure without geometry of its own, never worth a mention: the origin and its axes and planes.
+const std::set<std::string>& structural_types() {
+    static const std::set<std::string> t = {"App::Origin", "App::Line", "App::Plane", "App::Point"};
     return t;
 }
 
-}  // namespace
-
-const std::vector<std::string>& consuming_properties() {
-    static const std::vector<std::string> p = {"Base", "Tool", "Shapes", "Source", "Sections", "Links",
-                                               "Objects", "Spine", "Profile", "BaseFeature"};
-    return p;
+bool is_link_type(const std::string& t) {
+    return t == "App::Link" || t == "App::LinkPython" || t == "App::LinkElement" || t == "App::LinkElementPython";
 }
+
+}  // namespace
 
 Status Reader::classify() {
     nodes.resize(doc.objects.size());
     for (size_t i = 0; i < doc.objects.size(); ++i) {
         const FcObject& o = doc.objects[i];
         Node& n = nodes[i];
-        n.visible = read_bool_or(o, "Visibility", true);
+        // FreeCAD 0.19 and later keep Visibility in Document.xml; older documents only in the
+        // view provider (GuiDocument.xml). Neither: FreeCAD shows the object.
+        if (o.has("Visibility")) n.visible = read_bool_or(o, "Visibility", true);
+        else if (auto g = gui_visible.find(o.name); g != gui_visible.end()) n.visible = g->second;
         // Every link must name an object of this document (XLinks to other files excepted).
         // Every property is checked, whatever its declared type: the readers below follow
         // Link elements by property name, and a damaged file may declare any type (found by
@@ -66,21 +63,45 @@ Status Reader::classify() {
             n.role = Role::Group;
         } else if (t == "PartDesign::Body") {
             n.role = Role::Body;
-        } else if (ignored_types().count(t)) {
-            n.role = Role::Ignored;
-        } else if (o.property_type("Shape") == "Part::PropertyPartShape") {
+        } else if (is_link_type(t)) {
+            n.role = Role::Link;
+        } else if (t == "App::LinkGroup" || t == "App::LinkGroupPython") {
+            n.role = Role::LinkGroup;
+        } else if (shape_file(o).empty() && o.has("Base") && o.has("Count") && o.has("PlacementList")) {
+            // Draft's link arrays (ortho, polar, path arrays with use_link): a link extension
+            // whose LinkedObject is Base and ElementCount Count, with no stored shape.
+            n.role = Role::Link;
+        } else if (o.property_type("Shape") == "Part::PropertyPartShape" && !shape_file(o).empty()) {
+            // Any other type that stores a shape (PartDesign features, Draft arrays and clones,
+            // Part::Mirroring, Compound, Refine, Python features, imported STEP): its shape.
             n.role = Role::Shape;
         } else {
-            return Status::error(where(i), "unknown object type '" + t + "' (no Part shape to fall back on)");
+            // Drawings, analyses, CAM jobs, spreadsheets, property bags, sketches, datums, and
+            // shapes stored empty: nothing to draw.
+            n.role = Role::Ignored;
+            if (!structural_types().count(t)) ++skipped[t];
         }
     }
     return Status::success();
 }
 
+void Reader::note_skipped() const {
+    if (!warnings || skipped.empty()) return;
+    size_t total = 0;
+    std::string list;
+    for (const auto& [type, count] : skipped) {
+        total += count;
+        list += (list.empty() ? "" : ", ") + type + (count > 1 ? " (" + std::to_string(count) + ")" : "");
+    }
+    warnings->push_back(Diagnostic::note({archive.path()}, "skipped " + std::to_string(total) +
+                                                               " object(s) without geometry: " + list));
+}
+
 // GuiDocument.xml (written by the GUI only, never by freecadcmd) holds each view provider's
-// ShapeColor, packed as r << 24 | g << 16 | b << 8 | transparency. It is optional: a damaged
-// one costs the colours and a warning, not the model.
-void Reader::read_colors() {
+// ShapeColor, packed as r << 24 | g << 16 | b << 8 | transparency, and its Visibility (the only
+// copy before FreeCAD 0.19). It is optional: a damaged one costs the colours and a warning, not
+// the model.
+void Reader::read_gui_document() {
     if (!archive.has("GuiDocument.xml")) return;
     std::string text;
     pugi::xml_document gui;
@@ -94,7 +115,13 @@ void Reader::read_colors() {
     }
     for (pugi::xml_node vp : gui.child("Document").child("ViewProviderData").children("ViewProvider")) {
         for (pugi::xml_node p : vp.child("Properties").children("Property")) {
-            if (std::string(p.attribute("name").value()) != "ShapeColor") continue;
+            std::string name = p.attribute("name").value();
+            if (name == "Visibility") {
+                std::string v = p.child("Bool").attribute("value").value();
+                if (v == "true" || v == "false") gui_visible[vp.attribute("name").value()] = v == "true";
+                continue;
+            }
+            if (name != "ShapeColor") continue;
             pugi::xml_attribute v = p.child("PropertyColor").attribute("value");
             if (!v) continue;
             uint32_t packed = v.as_uint();
@@ -145,19 +172,22 @@ Status Reader::check_cycles() const {
 Status Reader::check_containers() {
     for (size_t i = 0; i < doc.objects.size(); ++i) {
         Role r = nodes[i].role;
-        if (r != Role::Container && r != Role::Group && r != Role::Body) continue;
-        for (const std::string& child : read_links(doc.objects[i], "Group")) {
+        // A link array's elements (App::LinkElement) and a LinkGroup's members show through it.
+        const char* holds = r == Role::Container || r == Role::Group || r == Role::Body ? "Group"
+                            : r == Role::Link || r == Role::LinkGroup                 ? "ElementList"
+                                                                                       : nullptr;
+        if (!holds) continue;
+        for (const std::string& child : read_links(doc.objects[i], holds)) {
             size_t c = doc.index.at(child);
-            if (nodes[c].parent == SIZE_MAX) nodes[c].parent = i;
+            if (nodes[c].parent != SIZE_MAX || c == i) continue;  // FreeCAD allows one parent
+            nodes[c].parent = i;
+            nodes[i].children.push_back(c);
         }
     }
-    // Each object's visibility and frame through its containers, memoised so that a chain of a
-    // million nested containers costs a million steps: walk up to the first resolved ancestor,
-    // then resolve the path downwards. An object met again on its own path is a cycle.
+    // Parent chains must end: walk up to the first resolved ancestor, memoised so that a
+    // million nested containers cost a million steps. An object met again on its path is a cycle.
     enum : char { kNew, kOnPath, kDone };
     std::vector<char> state(nodes.size(), kNew);
-    chain_visible.assign(nodes.size(), 1);
-    chain_frame.assign(nodes.size(), Affine{});
     std::vector<size_t> path;
     for (size_t i = 0; i < nodes.size(); ++i) {
         path.clear();
@@ -173,39 +203,9 @@ Status Reader::check_containers() {
             for (auto it = from; it != path.end(); ++it) chain += doc.objects[*it].display() + " -> ";
             return Status::error(where(at), "cyclic container Group: " + chain + doc.objects[at].display());
         }
-        for (auto it = path.rbegin(); it != path.rend(); ++it) {
-            size_t o = *it, p = nodes[o].parent;
-            bool parent_visible = true;
-            Affine parent_frame;
-            if (p != SIZE_MAX) {
-                parent_visible = chain_visible[p] && nodes[p].visible;
-                parent_frame = chain_frame[p];
-                // Groups have no placement and bodies bake theirs into their shape.
-                if (nodes[p].role == Role::Container) {
-                    Affine a;
-                    Status st = read_placement(doc.objects[p], where(p), a);
-                    if (!st.ok) return st;
-                    parent_frame = parent_frame * a;
-                }
-            }
-            chain_visible[o] = parent_visible;
-            chain_frame[o] = parent_frame;
-            state[o] = kDone;
-        }
+        for (size_t o : path) state[o] = kDone;
     }
     return Status::success();
-}
-
-bool Reader::visible_in_containers(size_t i) const { return nodes[i].visible && chain_visible[i]; }
-
-bool Reader::shown(size_t i, const std::vector<std::vector<size_t>>& consumers) const {
-    if (!is_solid(nodes[i].role)) return false;
-    // A body shows its tip through its own shape; its features never show by themselves.
-    if (nodes[i].parent != SIZE_MAX && nodes[nodes[i].parent].role == Role::Body) return false;
-    if (!visible_in_containers(i)) return false;
-    for (size_t c : consumers[i])
-        if (visible_in_containers(c)) return false;
-    return true;
 }
 
 }  // namespace csgray::freecad::reading

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/limits.h"
 #include "importers/freecad/fcstd_reader_state.h"
@@ -46,7 +47,10 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
         shape = cached->second;
     } else {
         std::string file = shape_file(doc.objects[i]);
-        if (file.empty()) return Status::error(where(i), "has no stored shape (Shape property without a file)");
+        if (file.empty()) {  // FreeCAD writes no file for an empty shape (an empty body)
+            mesh_of[i] = kNoIndex;
+            return Status::success();
+        }
         // Archive::read refuses such a name too, but only after has() reports it missing; this
         // names the object and the reason.
         if (!safe_entry_name(file))
@@ -138,6 +142,16 @@ Status Reader::build(size_t root, const Affine& root_frame, uint32_t& result) {
             if (!st.ok) return st;
             finish(node);
         } else if (n.role == Role::Boolean) {
+            if (f.next == 0 && !shape_file(doc.objects[i]).empty() &&
+                std::any_of(n.inputs.begin(), n.inputs.end(), [&](size_t c) { return !is_solid(nodes[c].role); })) {
+                // An operand csgray cannot build (a link, a shape stored empty): the boolean's
+                // own stored result, which carries its placement.
+                uint32_t node;
+                Status st = shape_leaf(i, f.frame, node);
+                if (!st.ok) return st;
+                finish(node);
+                continue;
+            }
             if (f.next < n.inputs.size()) {
                 size_t c = n.inputs[f.next++];
                 if (!is_solid(nodes[c].role))
@@ -169,51 +183,46 @@ Status Reader::build(size_t root, const Affine& root_frame, uint32_t& result) {
 
 }  // namespace reading
 
-using reading::Reader;
-using reading::Role;
-using reading::consuming_properties;
+namespace reading {
 
-Status read_fcstd(Archive& archive, Tree& out, Diagnostics* warnings, const FcstdReadOptions& options) {
-    out = Tree{};
+Status Reader::load() {
     if (!archive.has("Document.xml"))
         return Status::error({archive.path()}, "archive has no Document.xml: not a FreeCAD document");
     std::string xml;
     Status st = archive.read("Document.xml", xml);
     if (!st.ok) return st;
-    Reader r{archive, options, warnings, out, {}, {}};
-    st = parse_document(xml, archive.path(), options.limits, options.document, r.doc);
+    st = parse_document(xml, archive.path(), options.limits, options.document, doc);
     if (!st.ok) return st;
-    st = r.classify();
-    if (!st.ok) return st;
-    r.read_colors();
-    st = r.check_cycles();
-    if (!st.ok) return st;
-    st = r.check_containers();
-    if (!st.ok) return st;
+    read_gui_document();  // first: documents before FreeCAD 0.19 keep Visibility only there
+    if (st = classify(); !st.ok) return st;
+    if (st = check_cycles(); !st.ok) return st;
+    if (st = check_containers(); !st.ok) return st;
+    note_skipped();
+    return Status::success();
+}
 
-    std::vector<std::vector<size_t>> consumers(r.doc.objects.size());
-    for (size_t i = 0; i < r.doc.objects.size(); ++i) {
-        if (r.nodes[i].role == Role::Ignored) continue;
-        for (const std::string& prop : consuming_properties())
-            for (const std::string& target : read_links(r.doc.objects[i], prop))
-                consumers[r.doc.index.at(target)].push_back(i);
-    }
+}  // namespace reading
+
+using reading::LinkHop;
+using reading::Reader;
+using reading::Session;
+
+Status read_fcstd(Archive& archive, Tree& out, Diagnostics* warnings, const FcstdReadOptions& options) {
+    out = Tree{};
+    Session session{options, warnings, out};
+    // Known to the session under its canonical path, so a link from another document back to
+    // this one finds it (and a cycle through it is seen).
+    std::error_code ec;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(archive.path(), ec);
+    auto owned = std::make_unique<Reader>(session, archive);
+    Reader& r = *owned;
+    session.documents[ec ? archive.path() : canonical.string()] = std::move(owned);
+    Status st = r.load();
+    if (!st.ok) return st;
+    std::vector<LinkHop> path;
     std::vector<uint32_t> roots;
-    for (size_t i = 0; i < r.doc.objects.size(); ++i) {
-        if (!r.shown(i, consumers)) continue;
-        uint32_t node;
-        size_t first_leaf = out.primitives.size();
-        st = r.build(i, r.chain_frame[i], node);
-        if (!st.ok) return st;
-        if (node != kNoIndex) roots.push_back(node);
-        // FreeCAD draws a shown object in its own colour, whatever its inputs' colours were.
-        auto color = r.colors.find(r.doc.objects[i].name);
-        if (color != r.colors.end())
-            for (size_t p = first_leaf; p < out.primitives.size(); ++p) {
-                out.primitives[p].color = color->second;
-                out.primitives[p].has_color = true;
-            }
-    }
+    st = r.show_document(path, roots);
+    if (!st.ok) return st;
     if (roots.size() == 1) out.root = roots[0];
     else if (roots.size() > 1) out.root = out.add_operation(NodeKind::Union, roots);
     return Status::success();

@@ -1,9 +1,11 @@
-// The .FCStd reader's working state, shared by its two halves: fcstd_graph.cpp reads the object
-// graph (roles, colours, cycles, containers, what is shown) and fcstd_reader.cpp builds the
-// tree from it. Private to importers/freecad/.
+// The .FCStd reader's working state, shared by its parts: fcstd_graph.cpp reads the object
+// graph (roles, colours, visibility, cycles, containers), fcstd_show.cpp walks what FreeCAD shows
+// (containers, bodies, links, other documents) and fcstd_reader.cpp builds the tree of each shown
+// solid. Private to importers/freecad/.
 #pragma once
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,10 +15,11 @@
 
 namespace csgray::freecad::reading {
 
-enum class Role { Primitive, Boolean, Container, Group, Body, Shape, Ignored };
-
-// Properties through which a feature uses (and FreeCAD's GUI hides) other objects.
-const std::vector<std::string>& consuming_properties();
+// Container: App::Part (its Placement moves its Group). Group: App::DocumentObjectGroup (no
+// placement; members show by their own Visibility). Link: App::Link / LinkElement (an instance
+// of another object, maybe in another file, maybe an array). LinkGroup: App::LinkGroup (its
+// ElementList under its Placement).
+enum class Role { Primitive, Boolean, Container, Group, Body, Shape, Link, LinkGroup, Ignored };
 
 // Roles that stand for a solid: what a boolean may take as input and what may show.
 inline bool is_solid(Role r) { return r == Role::Primitive || r == Role::Boolean || r == Role::Body || r == Role::Shape; }
@@ -25,18 +28,42 @@ struct Node {
     Role role = Role::Ignored;
     NodeKind op = NodeKind::Union;     // Boolean
     std::vector<size_t> inputs;        // Boolean: operands in order (Difference: base first)
-    size_t parent = SIZE_MAX;          // the container holding it
-    bool visible = true;               // its own Visibility property
+    size_t parent = SIZE_MAX;          // the container (or link array) holding it
+    std::vector<size_t> children;      // what it holds, when it is its parent (in Group order)
+    bool visible = true;               // its own Visibility (Document.xml, else GuiDocument.xml)
 };
 
+struct Reader;
+
+// Everything one `read_fcstd` call shares across the documents it opens through links: the tree,
+// the leaf numbering, and each document read once (by canonical path).
+struct Session {
+    const FcstdReadOptions& options;
+    Diagnostics* warnings;
+    Tree& tree;
+    LeafMaker maker{tree};
+    std::map<std::string, std::unique_ptr<Archive>> archives;
+    std::map<std::string, std::unique_ptr<Reader>> documents;
+
+    // The document at `path` (already canonical), opened and classified on first use.
+    Status open(const std::string& path, const SourceLocation& asked_by, Reader*& out);
+};
+
+// One link followed on the way to the object being shown, for cycle messages.
+struct LinkHop {
+    const Reader* doc;
+    size_t object;
+};
 struct Reader {
+    Reader(Session& s, Archive& a) : session(s), archive(a), options(s.options), warnings(s.warnings), tree(s.tree), maker(s.maker) {}
+    Session& session;
     Archive& archive;
     const FcstdReadOptions& options;
     Diagnostics* warnings;
     Tree& tree;
+    LeafMaker& maker;
     FcDocument doc;
     std::vector<Node> nodes;
-    LeafMaker maker{tree};
     std::map<size_t, uint32_t> mesh_of;  // object -> Tree::meshes index, tessellated once
     std::set<size_t> stored_shape_checked;  // primitives whose stored shape was compared once
 
@@ -45,16 +72,30 @@ struct Reader {
         if (warnings) warnings->push_back(Diagnostic::warning(where(i), std::move(message)));
     }
 
-    std::map<std::string, Color> colors;  // ShapeColor per object, from GuiDocument.xml
-    std::vector<char> chain_visible;      // every container above the object is visible
-    std::vector<Affine> chain_frame;      // the App::Part placements above it, outermost first
+    std::map<std::string, Color> colors;       // ShapeColor per object, from GuiDocument.xml
+    std::map<std::string, bool> gui_visible;   // Visibility per object, from GuiDocument.xml
+    std::map<std::string, size_t> skipped;     // types without geometry, how many of each
 
-    void read_colors();
+    // Document.xml parsed, GuiDocument.xml read, roles assigned, graph checked.
+    Status load();
+    void read_gui_document();
     Status classify();
     Status check_cycles() const;
     Status check_containers();
-    bool shown(size_t i, const std::vector<std::vector<size_t>>& consumers) const;
-    bool visible_in_containers(size_t i) const;
+    void note_skipped() const;
+
+    // fcstd_show.cpp: the document's shown solids as roots (each a union operand).
+    Status show_document(std::vector<LinkHop>& path, std::vector<uint32_t>& roots);
+    // Shows object `i` and what it holds, placed in `frame` (its parent's frame), whatever its
+    // own Visibility (the caller checked it; a link shows its target even when hidden). `path`:
+    // the links followed to get here, for cycles across files.
+    Status show(size_t i, const Affine& frame, std::vector<LinkHop>& path, std::vector<uint32_t>& roots);
+    Status show_link(size_t i, const Affine& frame, std::vector<LinkHop>& path, std::vector<uint32_t>& roots);
+    // LinkedObject: its document, the object it names, the object shown (inside it when the link
+    // has a sub-name) and the placements of the objects between those two.
+    Status resolve_link(size_t i, Reader*& target_doc, size_t& linked, size_t& target, Affine& sub_frame);
+    Status show_solid(size_t i, const Affine& frame, std::vector<uint32_t>& roots);
+
     Status build(size_t root, const Affine& frame, uint32_t& node);
     Status shape_leaf(size_t i, const Affine& frame, uint32_t& node);
     void check_stored_shape(size_t i, double parameter_volume);

@@ -32,10 +32,12 @@ TEST(FreecadDeepDocuments, HundredThousandNestedContainers) {
 
 TEST(FreecadDeepDocuments, FiftyThousandDeepBooleanChain) {
     const int n = 50000;
-    std::vector<Obj> objects{{"Part::Box", "Box", box_properties()}, {"Part::Box", "F0", box_properties()}};
+    // Every operand hidden, as FreeCAD's GUI leaves them: only the last fuse shows.
+    std::vector<Obj> objects{{"Part::Box", "Box", box_properties() + visibility(false)},
+                             {"Part::Box", "F0", box_properties() + visibility(false)}};
     for (int i = 1; i <= n; ++i)
         objects.push_back({"Part::Fuse", "F" + std::to_string(i),
-                           link("Base", "F" + std::to_string(i - 1)) + link("Tool", "Box")});
+                           link("Base", "F" + std::to_string(i - 1)) + link("Tool", "Box") + visibility(i == n)});
     test::TempDir dir;
     Tree tree;
     Status st = import(dir, {{"Document.xml", document(objects)}}, &tree);

@@ -59,10 +59,101 @@ TEST(FreecadErrors, XmlNestedTooDeep) {
     expect_error(import(dir, {{"Document.xml", xml + "</Document>"}}), "nests elements deeper than 64");
 }
 
-TEST(FreecadErrors, UnknownTypeIsNamed) {
+TEST(FreecadImport, ObjectsWithoutGeometryAreSkippedWithOneNote) {
+    // A drawing, a FEM analysis, a mesh feature, a spreadsheet: skipped, named once by type;
+    // the origin is structure and not worth naming. The box still imports.
     test::TempDir dir;
-    expect_error(import(dir, {{"Document.xml", document({{"Mesh::Feature", "Scan", ""}})}}),
-                 "unknown object type 'Mesh::Feature'", "Scan");
+    Tree tree;
+    Diagnostics notes;
+    Status st = import(dir, {{"Document.xml", document({{"TechDraw::DrawPage", "Page", ""}, {"Fem::FemAnalysis", "Analysis", ""},
+                                                        {"Fem::FemAnalysis", "Analysis001", ""}, {"Mesh::Feature", "Scan", ""},
+                                                        {"App::Origin", "Origin", ""}, {"Part::Box", "Box", box_properties()}})}},
+                       &tree, &notes);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(tree.primitives.size(), 1u);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_EQ(notes[0].severity, Diagnostic::Severity::Note);
+    EXPECT_EQ(notes[0].message,
+              "skipped 4 object(s) without geometry: Fem::FemAnalysis (2), Mesh::Feature, TechDraw::DrawPage");
+}
+
+TEST(FreecadImport, AnUnknownTypeWithAStoredShapeUsesIt) {
+    test::TempDir dir;
+    Status st = import(dir, {{"Document.xml", document({{"Some::NewFeature", "New", shape("PartShape.brp")}})}});
+    // Its shape is used: so the missing entry is an error, naming the object.
+    expect_error(st, "stored shape 'PartShape.brp' is missing from the archive", "New");
+}
+
+TEST(FreecadErrors, LinkToAMissingFileNamesIt) {
+    test::TempDir dir;
+    Status st = import(dir, {{"Document.xml", document({{"App::Link", "L", xlink("Box", "parts/gone.FCStd")}})}});
+    expect_error(st, "links to 'Box' in 'parts/gone.FCStd', but '" + dir.file("parts/gone.FCStd") + "' does not exist", "L");
+}
+
+TEST(FreecadErrors, LinkToAnObjectTheOtherFileLacks) {
+    test::TempDir dir;
+    Tree tree;
+    ASSERT_TRUE(import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})}}, &tree, nullptr, "lib.FCStd").ok);
+    Status st = import(dir, {{"Document.xml", document({{"App::Link", "L", xlink("Gone", "lib.FCStd")}})}});
+    expect_error(st, "links to object 'Gone', which '" + dir.file("lib.FCStd") + "' does not have", "L");
+}
+
+TEST(FreecadErrors, LinkCycleAcrossFilesNamesTheChain) {
+    // a.FCStd's link shows b.FCStd's link, which shows a.FCStd's link again.
+    test::TempDir dir;
+    Tree tree;
+    ASSERT_NO_FATAL_FAILURE(write_zip(dir.file("b.FCStd"), {{"Document.xml", document({{"App::Link", "LB", xlink("LA", "a.FCStd")}})}}));
+    Status st = import(dir, {{"Document.xml", document({{"App::Link", "LA", xlink("LB", "b.FCStd")}})}}, &tree, nullptr,
+                       "a.FCStd");
+    ASSERT_FALSE(st.ok);
+    EXPECT_NE(st.message.find("cyclic link: " + dir.file("a.FCStd") + ": LA -> " + dir.file("b.FCStd") + ": LB -> " +
+                              dir.file("a.FCStd") + ": LA"),
+              std::string::npos)
+        << st.to_string();
+}
+
+TEST(FreecadErrors, LinkCycleThroughAContainer) {
+    // A link inside the App::Part it shows.
+    test::TempDir dir;
+    Status st = import(dir, {{"Document.xml", document({{"App::Part", "P", group({"L", "Box"})},
+                                                        {"App::Link", "L", xlink("P")},
+                                                        {"Part::Box", "Box", box_properties()}})}});
+    ASSERT_FALSE(st.ok);
+    EXPECT_NE(st.message.find("cyclic link: " + dir.file("doc.FCStd") + ": L -> " + dir.file("doc.FCStd") + ": L"),
+              std::string::npos)
+        << st.to_string();
+}
+
+TEST(FreecadImport, LinkedDocumentsAreFoundRelativeToTheLinkingOne) {
+    // sub/asm.FCStd links ../lib/part.FCStd, opened from another working directory: the path is
+    // relative to the linking document's folder, as FreeCAD resolves it.
+    test::TempDir dir;
+    ASSERT_EQ(test::run_command("mkdir -p " + dir.file("lib") + " " + dir.file("sub")), 0);
+    Tree tree;
+    ASSERT_TRUE(import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})}}, &tree, nullptr,
+                       "lib/part.FCStd").ok);
+    Status st = import(dir, {{"Document.xml", document({{"App::Link", "L", xlink("Box", "../lib/part.FCStd")}})}}, &tree,
+                       nullptr, "sub/asm.FCStd");
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_EQ(tree.primitives.size(), 1u);
+    EXPECT_EQ(tree.primitives[0].where.file, dir.file("lib/part.FCStd"));
+}
+
+TEST(FreecadImport, VisibilityComesFromGuiDocumentWhenDocumentXmlHasNone) {
+    // FreeCAD 0.18 and older: Visibility only in the view provider.
+    test::TempDir dir;
+    std::string gui =
+        "<Document SchemaVersion=\"1\"><ViewProviderData Count=\"1\"><ViewProvider name=\"Hidden\"><Properties>"
+        "<Property name=\"Visibility\" type=\"App::PropertyBool\"><Bool value=\"false\"/></Property>"
+        "</Properties></ViewProvider></ViewProviderData></Document>";
+    Tree tree;
+    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "Hidden", box_properties()},
+                                                        {"Part::Box", "Shown", box_properties()}})},
+                             {"GuiDocument.xml", gui}},
+                       &tree);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_EQ(tree.primitives.size(), 1u);
+    EXPECT_EQ(tree.primitives[0].where.object, "Shown");
 }
 
 TEST(FreecadErrors, LinkToMissingObject) {
@@ -138,8 +229,8 @@ TEST(FreecadImport, GuiDocumentColoursApplyToTheShownObject) {
         "<Property name=\"ShapeColor\" type=\"App::PropertyColor\"><PropertyColor value=\"4278255360\"/></Property>"
         "</Properties></ViewProvider></ViewProviderData></Document>";  // 0xff00ff00: red and blue full
     Tree tree;
-    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "A", box_properties()},
-                                                        {"Part::Box", "B", box_properties()},
+    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "A", box_properties() + visibility(false)},
+                                                        {"Part::Box", "B", box_properties() + visibility(false)},
                                                         {"Part::Cut", "Cut", link("Base", "A") + link("Tool", "B")}})},
                              {"GuiDocument.xml", gui}},
                        &tree);

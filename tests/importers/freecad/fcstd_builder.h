@@ -48,6 +48,15 @@ inline std::string length(const std::string& prop, double v) {
 inline std::string shape(const std::string& file) {
     return "<Property name=\"Shape\" type=\"Part::PropertyPartShape\"><Part file=\"" + file + "\"/></Property>";
 }
+inline std::string visibility(bool shown) {
+    return std::string("<Property name=\"Visibility\" type=\"App::PropertyBool\"><Bool value=\"") +
+           (shown ? "true" : "false") + "\"/></Property>";
+}
+// An App::Link to `target`, in `file` (empty: this document).
+inline std::string xlink(const std::string& target, const std::string& file = "") {
+    return "<Property name=\"LinkedObject\" type=\"App::PropertyXLink\"><XLink file=\"" + file +
+           "\" stamp=\"\" name=\"" + target + "\" sub=\"\" relative=\"true\"/></Property>";
+}
 inline std::string box_properties() { return length("Length", 1) + length("Width", 2) + length("Height", 3); }
 
 inline std::string document(const std::vector<Obj>& objects) {
@@ -58,11 +67,12 @@ inline std::string document(const std::vector<Obj>& objects) {
     return s + "</ObjectData>\n</Document>\n";
 }
 
-inline Status import(const test::TempDir& dir, const Entries& entries, Tree* tree_out = nullptr) {
-    std::string path = dir.file("doc.FCStd");
+inline Status import(const test::TempDir& dir, const Entries& entries, Tree* tree_out = nullptr,
+                     Diagnostics* warnings = nullptr, const std::string& name = "doc.FCStd") {
+    std::string path = dir.file(name);
     write_zip(path, entries);
     Tree tree;
-    Status st = freecad::read_fcstd_file(path, tree);
+    Status st = freecad::read_fcstd_file(path, tree, warnings);
     if (tree_out) *tree_out = std::move(tree);
     return st;
 }

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -74,8 +75,10 @@ TEST_P(FreecadFixture, VolumeAndMembershipMatchFreeCAD) {
 TEST_P(FreecadFixture, CpuAndOracleRendersAgreePerPixel) {
     if (GetParam() == "breps_binary") GTEST_SKIP() << "the shapes of 'breps', only stored in binary form";
     test::RenderAgreement a;
-    ASSERT_NO_FATAL_FAILURE(test::compare_cpu_and_oracle(fixture(GetParam()), {"64x48", false, true}, a));
-    EXPECT_GT(a.hits, a.pixels / 50);
+    // links.FCStd spreads small instances over a wide assembly: more pixels to see them.
+    const std::string size = GetParam() == "links" ? "128x96" : "64x48";
+    ASSERT_NO_FATAL_FAILURE(test::compare_cpu_and_oracle(fixture(GetParam()), {size, false, true}, a));
+    EXPECT_GT(a.hits, a.pixels / (GetParam() == "links" ? 200 : 50));
     EXPECT_EQ(a.depth_mismatch, 0u) << "of " << a.pixels << " pixels";
     EXPECT_EQ(a.id_mismatch, 0u) << "of " << a.pixels << " pixels";
 }
@@ -116,10 +119,14 @@ TEST(FreecadFixtures, RegeneratedByFreeCADStillMatch) {
 TEST(FreecadImport, ShowsWhatFreeCADShows) {
     Tree tree;
     ASSERT_TRUE(freecad::read_fcstd_file(fixture("visibility"), tree).ok);
-    // Hidden: a hidden box, the inside of a hidden App::Part; a visible Cut consumes its inputs,
-    // a hidden one does not.
+    // Hidden: a hidden box, the inside of a hidden App::Part, the operands the GUI hid. Shown:
+    // what its stored Visibility shows, the operands of a hidden Cut and an operand shown again
+    // beside its Cut (leaves carry their input's name).
     EXPECT_EQ(leaf_objects(tree), (std::set<std::string>{"Shown", "HiddenCutBase", "HiddenCutTool", "VisibleCutBase",
-                                                          "VisibleCutTool"}));
+                                                          "VisibleCutTool", "ShownOperand", "HiddenOperand"}));
+    size_t shown_operand = 0;
+    for (const Primitive& p : tree.primitives) shown_operand += p.where.object == "ShownOperand";
+    EXPECT_EQ(shown_operand, 2u);  // by itself and as the Cut's base
 }
 
 TEST(FreecadImport, LeavesNameTheirObjectAndLabel) {
@@ -167,12 +174,33 @@ TEST(FreecadImport, UnmappedParametersFallBackToTheStoredShapeWithAWarning) {
 }
 
 TEST(FreecadImport, CleanFixturesImportWithoutWarnings) {
-    for (const char* name : {"primitives", "booleans", "containers", "breps", "breps_binary", "visibility"}) {
+    for (const char* name : {"primitives", "booleans", "containers", "breps", "breps_binary", "visibility", "links",
+                             "xlinks", "features", "oldstyle", "nongeometric"}) {
         Tree tree;
-        Diagnostics warnings;
-        ASSERT_TRUE(freecad::read_fcstd_file(fixture(name), tree, &warnings).ok);
-        EXPECT_TRUE(warnings.empty()) << name << ": " << warnings[0].to_string();
+        Diagnostics diagnostics;
+        ASSERT_TRUE(freecad::read_fcstd_file(fixture(name), tree, &diagnostics).ok) << name;
+        for (const Diagnostic& d : diagnostics)  // notes (objects skipped) are fine
+            EXPECT_EQ(d.severity, Diagnostic::Severity::Note) << name << ": " << d.to_string();
     }
+}
+
+TEST(FreecadImport, LinksArraysAndOtherFilesBecomeCopiesOfTheirTargets) {
+    Tree tree;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture("links"), tree).ok);
+    std::map<std::string, int> count;
+    for (const Primitive& p : tree.primitives) ++count[p.where.object];
+    // Plain, Transformed, three shown elements of Array: the hidden box five times. The
+    // cylinder: Scaled, FlatArray's three, GroupLink. The sub-assembly twice.
+    EXPECT_EQ(count["LinkedBox"], 5);
+    EXPECT_EQ(count["LinkedCylinder"], 5);
+    EXPECT_EQ(count["GroupSphere"], 1);
+    EXPECT_EQ(count["SubBox"], 2);
+    EXPECT_EQ(count["SubSphere"], 2);
+    Tree x;
+    ASSERT_TRUE(freecad::read_fcstd_file(fixture("xlinks"), x).ok);
+    std::set<std::string> files;
+    for (const Primitive& p : x.primitives) files.insert(p.where.file);
+    EXPECT_EQ(files, (std::set<std::string>{fixture("xlinks"), test::source_path("tests/importers/freecad/fixtures/lib/parts.FCStd")}));
 }
 
 }  // namespace

@@ -5,6 +5,15 @@
 # sample points with FreeCAD's isInside verdict, kept only where they lie clearly off the surface
 # so that tessellation cannot flip them. The list of shown objects is written here by hand on
 # purpose: the importer decides visibility on its own and the tests compare.
+#
+# freecadcmd has no GUI, so nothing hides a boolean's operands as FreeCAD's GUI does when it
+# makes the boolean: consumed() does that here, and FreeCAD then shows exactly the objects whose
+# stored Visibility is true. Besides the geometry fixtures, some hold what real documents hold:
+# links and link arrays, documents linked from other files (written beside, under lib/ and
+# sub/), objects without geometry, Draft/Part features kept only as stored shapes, and a
+# document in the pre-0.19 form with Visibility only in GuiDocument.xml. FreeCAD's own
+# tessellation of each, shown objects chosen by FreeCAD's rules, is the judge in
+# tests/importers/freecad/corpus_test.cpp (freecad_shapes.py).
 import json
 import math
 import os
@@ -31,11 +40,19 @@ def prim(doc, kind, name, placement=None, **props):
     return o
 
 
+def consumed(*objects):
+    # What FreeCAD's GUI does to a feature's inputs when it makes the feature.
+    for o in objects:
+        o.Visibility = False
+
+
 def world_shape(o):
-    # An object's Shape is in its container's frame; the containers' placements come on top.
-    s = o.Shape.copy()
-    parent = o.getGlobalPlacement().multiply(o.Placement.inverse())
-    s.Placement = parent.multiply(s.Placement)
+    # An object's shape (a link's too: Part.getShape follows it) is in its container's frame;
+    # the containers' placements come on top.
+    s = Part.getShape(o).copy()
+    container = o.getParentGeoFeatureGroup()
+    if container is not None:
+        s.Placement = container.getGlobalPlacement().multiply(s.Placement)
     return s
 
 
@@ -135,6 +152,7 @@ def booleans(doc):
     nc.Base, nc.Tool = j1, j2
     ncut = doc.addObject("Part::Cut", "NestedCut")
     ncut.Base, ncut.Tool = nf, nc
+    consumed(a, b, c, d, e, f, *g, *h, i1, i2, nf, j1, j2, nc)
     return [cut, fuse, common, mf, mc, ncut]
 
 
@@ -160,6 +178,7 @@ def containers(doc):
     cut.Base, cut.Tool = cb, ct
     for o in (cb, ct, cut):
         inner.addObject(o)
+    consumed(cb, ct)
 
     body = doc.addObject("PartDesign::Body", "Body")
     outer.addObject(body)
@@ -185,6 +204,7 @@ def containers(doc):
     pocket.Profile = sk2
     pocket.Length = 2
     doc.recompute()
+    consumed(sk, pad, sk2)  # the body shows its Tip, as PartDesign leaves it
 
     top_body = doc.addObject("PartDesign::Body", "TopBody")
     top_body.Placement = place(-10, 10, 0, (1, 1, 0), 40)
@@ -196,6 +216,7 @@ def containers(doc):
     rev.Profile = sk3
     rev.ReferenceAxis = (sk3, ["V_Axis"])
     rev.Angle = 360
+    consumed(sk3)
     return [box, cut, body, top_body]
 
 
@@ -214,6 +235,7 @@ def breps(doc):
     fil = doc.addObject("Part::Fillet", "Fillet")
     fil.Base = base
     fil.Edges = [(i + 1, 0.6, 0.6) for i in range(12)]
+    consumed(base)
     return [f, g, fil]
 
 
@@ -230,11 +252,19 @@ def visibility(doc):
     d = prim(doc, "Sphere", "VisibleCutTool", place(16, 0, 0), Radius=2)
     vcut = doc.addObject("Part::Cut", "VisibleCut")
     vcut.Base, vcut.Tool = c, d
+    consumed(c, d)
+    # A visible Cut whose base the user shows again: FreeCAD draws both.
+    e = prim(doc, "Box", "ShownOperand", place(24, 0, 0), Length=3, Width=3, Height=3)
+    f = prim(doc, "Sphere", "HiddenOperand", place(24, 0, 0), Radius=2)
+    scut = doc.addObject("Part::Cut", "CutOfShown")
+    scut.Base, scut.Tool = e, f
+    scut.Placement = place(0, 0, 5)
+    consumed(f)
     group = doc.addObject("App::Part", "HiddenPart")
     inside = prim(doc, "Box", "InHiddenPart", place(0, -10, 0), Length=1, Width=1, Height=1)
     group.addObject(inside)
     group.Visibility = False
-    return [shown, a, b, vcut]
+    return [shown, a, b, vcut, e, scut]
 
 
 def stale(doc):
@@ -243,6 +273,210 @@ def stale(doc):
     # as a parameter is set, so only an edited file can hold a stale shape). A recompute
     # rebuilds from the parameters, so the importer trusts them (and warns).
     return [prim(doc, "Box", "StaleBox", Length=2, Width=2, Height=2)]
+
+
+def link(doc, name, target, placement=None, **props):
+    o = doc.addObject("App::Link", name)
+    o.LinkedObject = target
+    if placement is not None:
+        o.Placement = placement
+    for k, v in props.items():
+        setattr(o, k, v)
+    return o
+
+
+def links(doc):
+    # Links within one document: the target's own Placement is replaced by the link's unless
+    # LinkTransform; ScaleVector scales; arrays place each element; a LinkGroup and an App::Part
+    # (an assembly of links) move what they hold.
+    box = prim(doc, "Box", "LinkedBox", place(10, 0, 0, (0, 0, 1), 20), Length=3, Width=2, Height=1)
+    cyl = prim(doc, "Cylinder", "LinkedCylinder", place(0, 40, 0), Radius=1, Height=3)
+    consumed(box, cyl)  # hidden originals: a link shows its target anyway
+    plain = link(doc, "Plain", box, place(0, 0, 0, (1, 0, 0), 30))
+    moved = link(doc, "Transformed", box, LinkTransform=True)
+    moved.LinkPlacement = place(0, 6, 0)
+    scaled = link(doc, "Scaled", cyl, place(0, 12, 0, (0, 1, 0), 45), ScaleVector=V(2, 1, 0.5))
+    arr = link(doc, "Array", box, place(0, 20, 0))
+    arr.ElementCount = 4
+    doc.recompute()
+    for i, e in enumerate(arr.ElementList):
+        e.Placement = place(5 * i, 0, i, (0, 0, 1), 15 * i)
+        e.ScaleVector = V(1, 1, 1 + 0.5 * i)
+    arr.setElementVisible("2", False)
+    flat = link(doc, "FlatArray", cyl, place(20, 30, 0))
+    flat.ShowElement = False
+    flat.ElementCount = 3
+    # Uniform scales: Part.getShape (the judge) builds a non-uniformly scaled cylinder by
+    # OCCT's GTransform into a shape whose box and tessellation miss the true one (a cylinder
+    # of height 3 scaled 3 along its axis comes out 4.3 high, though its volume is right);
+    # FreeCAD's GUI draws the exact scaled tessellation, as csgray does.
+    flat.PlacementList = [place(4 * i, 0, 0, (1, 0, 0), 30 * i) for i in range(3)]
+    flat.ScaleList = [V(1, 1, 1) * (1 + 0.5 * i) for i in range(3)]
+    sphere = prim(doc, "Sphere", "GroupSphere", place(0, 0, 2), Radius=1.5)
+    lg = doc.addObject("App::LinkGroup", "LinkGroup")
+    lg.ElementList = [sphere, link(doc, "GroupLink", cyl, place(4, 0, 0))]
+    lg.Placement = place(-15, 0, 0, (0, 0, 1), 30)
+    # Assembly: an App::Part of links to another App::Part (a sub-assembly), itself placed.
+    sub = doc.addObject("App::Part", "SubAssembly")
+    sub.Placement = place(0, -20, 0)
+    sub.addObject(prim(doc, "Box", "SubBox", place(0, 0, 0), Length=2, Width=2, Height=2))
+    sub.addObject(prim(doc, "Sphere", "SubSphere", place(1, 1, 3), Radius=1))
+    sub.Visibility = False
+    asm = doc.addObject("App::Part", "Assembly")
+    asm.Placement = place(-20, -30, 0, (0, 0, 1), 10)
+    asm.addObject(link(doc, "Instance1", sub, place(0, 0, 0)))
+    asm.addObject(link(doc, "Instance2", sub, place(6, 0, 0, (0, 1, 0), 90), LinkTransform=True))
+    return [plain, moved, scaled, arr, flat, lg, asm]
+
+
+def xlinks(doc):
+    # Links to objects of other files, by relative paths as FreeCAD stores them: lib/parts.FCStd
+    # (a part and a body) and sub/sub.FCStd, itself an assembly linking ../lib/parts.FCStd.
+    os.makedirs(os.path.join(OUT, "lib"), exist_ok=True)
+    os.makedirs(os.path.join(OUT, "sub"), exist_ok=True)
+    lib = App.newDocument("parts")
+    part = lib.addObject("App::Part", "Bracket")
+    part.Placement = place(1, 0, 0)
+    base = prim(lib, "Box", "Plate", Length=6, Width=4, Height=1)
+    hole = prim(lib, "Cylinder", "Hole", place(3, 2, -1), Radius=1, Height=3)
+    cut = lib.addObject("Part::Cut", "Drilled")
+    cut.Base, cut.Tool = base, hole
+    consumed(base, hole)
+    for o in (base, hole, cut):
+        part.addObject(o)
+    peg = prim(lib, "Cylinder", "Peg", place(0, 0, 0, (1, 0, 0), 90), Radius=0.8, Height=4)
+    lib.recompute()
+    lib.saveAs(os.path.join(OUT, "lib", "parts.FCStd"))
+    sub = App.newDocument("sub")
+    sub.saveAs(os.path.join(OUT, "sub", "sub.FCStd"))
+    sasm = sub.addObject("App::Part", "SubAssembly")
+    sasm.addObject(link(sub, "SubBracket", part, place(0, 0, 2, (0, 0, 1), 90)))
+    sasm.addObject(link(sub, "SubPeg", peg, place(0, 0, 0), LinkTransform=True))
+    sub.recompute()
+    sub.save()
+    doc.saveAs(os.path.join(OUT, "xlinks.FCStd"))
+    asm = doc.addObject("App::Part", "Assembly")
+    asm.Placement = place(0, 0, 0, (0, 0, 1), 15)
+    asm.addObject(link(doc, "Bracket1", part, place(0, 0, 0)))
+    asm.addObject(link(doc, "Bracket2", part, place(10, 0, 0, (1, 0, 0), 180)))
+    asm.addObject(link(doc, "Nested", sasm, place(0, 12, 0)))
+    local = prim(doc, "Sphere", "Local", place(-5, 0, 0), Radius=1.5)
+    doc.recompute()
+    return [asm, local]
+
+
+def nongeometric(doc):
+    # What real documents hold beside solids: a drawing page, a FEM analysis with its material,
+    # mesh and result, a CAM job (with its stock and tool controller), a spreadsheet, a
+    # property bag, an unshown sketch. Only the box and the CAM stock... the stock is hidden.
+    import ObjectsFem
+    from PathScripts import PathJob
+    box = prim(doc, "Box", "Solid", Length=4, Width=3, Height=2)
+    doc.addObject("TechDraw::DrawPage", "Page")
+    sheet = doc.addObject("Spreadsheet::Sheet", "Sheet")
+    sheet.set("A1", "42")
+    analysis = ObjectsFem.makeAnalysis(doc, "Analysis")
+    analysis.addObject(ObjectsFem.makeMaterialSolid(doc, "Material"))
+    analysis.addObject(ObjectsFem.makeMeshGmsh(doc, "FEMMesh"))
+    analysis.addObject(ObjectsFem.makeResultMechanical(doc, "Result"))
+    bag = doc.addObject("App::FeaturePython", "Bag")
+    bag.addProperty("App::PropertyString", "Note").Note = "no geometry"
+    sk = doc.addObject("Sketcher::SketchObject", "Sketch")
+    sketch_rectangle(sk, 0, 0, 2, 2)
+    sk.Visibility = False
+    doc.recompute()
+    job = PathJob.Create("Job", [box])
+    doc.recompute()
+    for o in doc.Objects:  # the job's stock and model clone are hidden as the CAM GUI leaves them
+        if o not in (box,) and o.TypeId.startswith("Part::") and o.Visibility:
+            o.Visibility = False
+    return [box]
+
+
+def features(doc):
+    # Features read from their stored shapes: Part::Mirroring whose source stays shown (FreeCAD
+    # draws both), Part::Compound, Part::Refine, a Draft clone and a Draft array.
+    import Draft
+    src = prim(doc, "Box", "MirrorSource", place(1, 0, 0), Length=3, Width=2, Height=2)
+    mirror = doc.addObject("Part::Mirroring", "Mirror")
+    mirror.Source = src
+    mirror.Normal = V(1, 0, 0)
+    a = prim(doc, "Sphere", "CompoundA", place(0, 10, 0), Radius=1.5)
+    b = prim(doc, "Cylinder", "CompoundB", place(3, 10, 0), Radius=1, Height=3)
+    compound = doc.addObject("Part::Compound", "Compound")
+    compound.Links = [a, b]
+    consumed(a, b)
+    c = prim(doc, "Box", "FuseLeft", place(10, 0, 0), Length=2, Width=2, Height=2)
+    d = prim(doc, "Box", "FuseRight", place(12, 0, 0), Length=2, Width=2, Height=2)
+    fuse = doc.addObject("Part::MultiFuse", "Fused")
+    fuse.Shapes = [c, d]
+    consumed(c, d)
+    doc.recompute()
+    refine = doc.addObject("Part::Refine", "Refined")
+    refine.Source = fuse
+    consumed(fuse)
+    e = prim(doc, "Cone", "CloneSource", place(0, 20, 0), Radius1=2, Radius2=0.5, Height=3)
+    doc.recompute()
+    clone = Draft.make_clone(e)
+    clone.Placement = place(6, 20, 0, (1, 0, 0), 40)
+    f = prim(doc, "Box", "ArrayCell", place(10, 10, 0), Length=1, Width=1, Height=1)
+    doc.recompute()
+    array = Draft.make_ortho_array(f, V(3, 0, 0), V(0, 3, 0), V(0, 0, 3), 3, 2, 1)
+    consumed(e, f)
+    return [src, mirror, compound, refine, clone, array]
+
+
+def oldstyle(doc):
+    # Saved as FreeCAD 0.18 and older did: main() moves every Visibility into GuiDocument.xml.
+    shown = prim(doc, "Box", "OldShown", Length=2, Width=2, Height=2)
+    hidden = prim(doc, "Sphere", "OldHidden", place(5, 0, 0), Radius=1)
+    hidden.Visibility = False
+    cut_base = prim(doc, "Box", "OldBase", place(10, 0, 0), Length=3, Width=3, Height=3)
+    cut_tool = prim(doc, "Cylinder", "OldTool", place(11.5, 1.5, -1), Radius=1, Height=5)
+    cut = doc.addObject("Part::Cut", "OldCut")
+    cut.Base, cut.Tool = cut_base, cut_tool
+    consumed(cut_base, cut_tool)
+    return [shown, cut]
+
+
+def make_oldstyle(path):
+    # Document.xml without Visibility (its Properties counts kept right, FreeCAD reads by count)
+    # and a GuiDocument.xml with each view provider's Visibility, as FreeCAD 0.18 wrote them.
+    import re
+    import zipfile
+    with zipfile.ZipFile(path) as z:
+        entries = [(i, z.read(i.filename)) for i in z.infolist()]
+    visibility = {}
+    out = []
+    for info, data in entries:
+        if info.filename == "Document.xml":
+            text = data.decode("utf-8")
+            def strip(m):
+                body = m.group(2)
+                vis = re.search(r'<Property name="Visibility" type="App::PropertyBool"[^>]*>\s*<Bool value="(\w+)"/>\s*</Property>\s*', body)
+                if vis:
+                    visibility[m.group(1)] = vis.group(1)
+                    body = body.replace(vis.group(0), "")
+                    count = len(re.findall(r'<Property name=', body))
+                    body = re.sub(r'<Properties Count="\d+"', '<Properties Count="%d"' % count, body, count=1)
+                return '<Object name="%s"%s</Object>' % (m.group(1), body)
+            data_at = text.index("<ObjectData")
+            text = text[:data_at] + re.sub(r'<Object name="([^"]+)"(.*?)</Object>', strip, text[data_at:], flags=re.S)
+            data = text.encode("utf-8")
+        out.append((info, data))
+    gui = ['<?xml version=\'1.0\' encoding=\'utf-8\'?>', '<Document SchemaVersion="1">',
+           '    <ViewProviderData Count="%d">' % len(visibility)]
+    for name, v in visibility.items():
+        gui += ['        <ViewProvider name="%s" expanded="0">' % name, '            <Properties Count="1">',
+                '                <Property name="Visibility" type="App::PropertyBool" status="1">',
+                '                    <Bool value="%s"/>' % v, '                </Property>', '            </Properties>',
+                '        </ViewProvider>']
+    gui += ['    </ViewProviderData>', '</Document>', '']
+    with zipfile.ZipFile(path + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
+        for info, data in out:
+            z.writestr(info, data)
+        z.writestr("GuiDocument.xml", "\n".join(gui))
+    os.replace(path + ".tmp", path)
 
 
 def make_stale(path):
@@ -270,6 +504,11 @@ FIXTURES = [
     ("breps_binary", breps),  # the same, saved with FreeCAD's SaveBinaryBrep option (.bin shapes)
     ("visibility", visibility),
     ("stale", stale),
+    ("links", links),
+    ("xlinks", xlinks),
+    ("nongeometric", nongeometric),
+    ("features", features),
+    ("oldstyle", oldstyle),
 ]
 
 
@@ -286,6 +525,11 @@ def main():
         prefs.SetBool("SaveBinaryBrep", name.endswith("_binary"))
         doc.saveAs(path)
         prefs.SetBool("SaveBinaryBrep", False)
+        if name == "oldstyle":
+            App.closeDocument(doc.Name)
+            make_oldstyle(path)
+            doc = App.openDocument(path)
+            shown = [doc.getObject(n) for n in ("OldShown", "OldCut")]
         if name == "stale":
             App.closeDocument(doc.Name)
             make_stale(path)
@@ -295,7 +539,8 @@ def main():
                 o.touch()  # an opened document is not recomputed until something is touched
             doc.recompute()
         refs[name] = reference(doc, shown, 1000 + seed)
-        App.closeDocument(doc.Name)
+        for d in list(App.listDocuments().values()):  # xlinks opened its linked documents
+            App.closeDocument(d.Name)
     with open(os.path.join(OUT, "reference.json"), "w") as fh:
         json.dump(refs, fh, indent=1, sort_keys=True)
         fh.write("\n")
