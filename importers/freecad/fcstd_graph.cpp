@@ -15,6 +15,15 @@ const std::set<std::string>& structural_types() {
     return t;
 }
 
+// Types whose stored shape is never a solid (sketches, datums): skipped, never tessellated.
+const std::set<std::string>& no_solid_types() {
+    static const std::set<std::string> t = {
+        "Sketcher::SketchObject", "Sketcher::SketchObjectPython", "PartDesign::Plane", "PartDesign::Line",
+        "PartDesign::Point", "PartDesign::CoordinateSystem", "PartDesign::ShapeBinder", "PartDesign::SubShapeBinder",
+        "Part::Datum", "Part::DatumPlane", "Part::DatumLine", "Part::DatumPoint"};
+    return t;
+}
+
 bool is_link_type(const std::string& t) {
     return t == "App::Link" || t == "App::LinkPython" || t == "App::LinkElement" || t == "App::LinkElementPython";
 }
@@ -67,6 +76,9 @@ Status Reader::classify() {
             n.role = Role::Link;
         } else if (t == "App::LinkGroup" || t == "App::LinkGroupPython") {
             n.role = Role::LinkGroup;
+        } else if (no_solid_types().count(t)) {
+            n.role = Role::Ignored;
+            ++skipped[t];
         } else if (shape_file(o).empty() && o.has("Base") && o.has("Count") && o.has("PlacementList")) {
             // Draft's link arrays (ortho, polar, path arrays with use_link): a link extension
             // whose LinkedObject is Base and ElementCount Count, with no stored shape.

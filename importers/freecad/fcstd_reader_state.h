@@ -44,6 +44,9 @@ struct Session {
     LeafMaker maker{tree};
     std::map<std::string, std::unique_ptr<Archive>> archives;
     std::map<std::string, std::unique_ptr<Reader>> documents;
+    // Link instances expanded so far, bounded like the tree's nodes: arrays of arrays multiply,
+    // and instances of empty targets make no node that would stop them.
+    uint64_t instances = 0;
 
     // The document at `path` (already canonical), opened and classified on first use.
     Status open(const std::string& path, const SourceLocation& asked_by, Reader*& out);

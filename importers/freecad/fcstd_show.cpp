@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/byte_io.h"
+#include "core/limits.h"
 #include "importers/freecad/fcstd_reader_state.h"
 
 namespace csgray::freecad::reading {
@@ -271,6 +272,11 @@ Status Reader::show_link(size_t i, const Affine& frame, std::vector<LinkHop>& pa
             if (s3.x == 0 || s3.y == 0 || s3.z == 0) {
                 warn(i, "a scale of zero shows nothing");
                 return Status::success();
+            }
+            if (++session.instances > options.limits.nodes) {
+                Status lim = check_nodes(options.limits, session.instances, where(i));
+                lim.message = "link instances (arrays of arrays multiply): " + lim.message;
+                return lim;
             }
             return td->show(target, at * Affine::scaling(s3) * fix, path, roots);
         };

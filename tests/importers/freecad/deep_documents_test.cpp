@@ -49,5 +49,26 @@ TEST(FreecadDeepDocuments, FiftyThousandDeepBooleanChain) {
     EXPECT_EQ(depth, uint32_t(n));
 }
 
+TEST(FreecadDeepDocuments, ArraysOfArraysStopAtTheNodeLimit) {
+    // A billion instances of a thousand instances of an empty folder: nothing to build, so only
+    // the instance count can stop it, at --max-nodes, and fast.
+    auto count = [](long n) {
+        return "<Property name=\"ElementCount\" type=\"App::PropertyIntegerConstraint\"><Integer value=\"" +
+               std::to_string(n) + "\"/></Property>";
+    };
+    std::vector<Obj> objects{{"App::DocumentObjectGroup", "Empty", ""},
+                             {"App::Link", "Inner", xlink("Empty") + count(1000) + visibility(false)},
+                             {"App::Link", "Outer", xlink("Inner") + count(1000000000)}};
+    test::TempDir dir;
+    write_zip(dir.file("doc.FCStd"), {{"Document.xml", document(objects)}});
+    freecad::FcstdReadOptions options;
+    options.limits.nodes = 100000;
+    Tree tree;
+    Status st = freecad::read_fcstd_file(dir.file("doc.FCStd"), tree, nullptr, options);
+    ASSERT_FALSE(st.ok);
+    EXPECT_NE(st.message.find("link instances"), std::string::npos) << st.to_string();
+    EXPECT_NE(st.message.find("--max-nodes"), std::string::npos) << st.to_string();
+}
+
 }  // namespace
 }  // namespace csgray
