@@ -195,7 +195,7 @@ TEST(FreecadImport, LinksArraysAndOtherFilesBecomeCopiesOfTheirTargets) {
     EXPECT_EQ(count["LinkedCylinder"], 5);
     EXPECT_EQ(count["GroupSphere"], 1);
     EXPECT_EQ(count["SubBox"], 2);
-    EXPECT_EQ(count["SubSphere"], 2);
+    EXPECT_EQ(count["SubSphere"], 3);  // and once through SubLink's sub-name
     Tree x;
     ASSERT_TRUE(freecad::read_fcstd_file(fixture("xlinks"), x).ok);
     std::set<std::string> files;

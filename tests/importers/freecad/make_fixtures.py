@@ -326,7 +326,10 @@ def links(doc):
     asm.Placement = place(-20, -30, 0, (0, 0, 1), 10)
     asm.addObject(link(doc, "Instance1", sub, place(0, 0, 0)))
     asm.addObject(link(doc, "Instance2", sub, place(6, 0, 0, (0, 1, 0), 90), LinkTransform=True))
-    return [plain, moved, scaled, arr, flat, lg, asm]
+    # A link to an object inside another (a sub-name, as the GUI makes from a selection).
+    inner = link(doc, "SubLink", None, place(10, -20, 0))
+    inner.LinkedObject = (sub, "SubSphere.")
+    return [plain, moved, scaled, arr, flat, lg, asm, inner]
 
 
 def xlinks(doc):
