@@ -1,7 +1,7 @@
 // Real FreeCAD documents against FreeCAD itself, per pixel: every .FCStd the installed FreeCAD
 // ships (read in place under /usr/share/freecad) and every fixture make_fixtures.py writes.
 // freecadcmd runs once for all of them (freecad_shapes.py: what FreeCAD shows, by its rules,
-// tessellated by FreeCAD at a chord of 1e-3 of the shown box's diagonal); each document's test
+// tessellated by FreeCAD at a chord of 1e-3 of the shown box's diagonal); the test, per document,
 // then renders csgray's import and FreeCAD's triangles with the cpu tracer from two opposite
 // views and compares: hit or miss at every pixel whose 3x3 neighbourhood FreeCAD's render hits
 // or misses throughout (away from silhouettes), and depth where both hit throughout, within
@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/camera.h"
@@ -47,35 +48,6 @@ std::vector<std::string> corpus() {
     std::sort(shipped.begin(), shipped.end());
     fixtures.insert(fixtures.end(), shipped.begin(), shipped.end());
     return fixtures;
-}
-
-// freecad_shapes.py over the whole corpus, run on first use and kept for every test.
-struct FreecadExport {
-    test::TempDir dir;
-    std::map<std::string, nlohmann::json> by_file;
-    std::string failure;
-};
-
-const FreecadExport& freecad_export() {
-    static FreecadExport* e = [] {
-        auto* out = new FreecadExport;
-        std::string list;
-        for (const std::string& f : corpus()) list += (list.empty() ? "" : ":") + f;
-        fs::create_directories(out->dir.file("home"));
-        fs::create_directories(out->dir.file("out"));
-        std::string log;
-        test::run_command("HOME=" + out->dir.file("home") + " CSGRAY_FCSTD='" + list + "' CSGRAY_OUT=" + out->dir.file("out") +
-                              " timeout 300 freecadcmd " + test::source_path("tests/importers/freecad/freecad_shapes.py") + " 2>&1",
-                          &log);
-        std::ifstream in(out->dir.file("out/index.json"));
-        if (!in) {
-            out->failure = "freecadcmd wrote no index.json:\n" + log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
-            return out;
-        }
-        for (const auto& entry : nlohmann::json::parse(in)) out->by_file[entry["file"].get<std::string>()] = entry;
-        return out;
-    }();
-    return *e;
 }
 
 // FreeCAD's solids as one tree: a mesh leaf per solid under a union.
@@ -150,27 +122,13 @@ void compare(const Frame& ours, const Frame& theirs, double chord, Agreement& a)
         }
 }
 
-std::string test_name(const testing::TestParamInfo<std::string>& info) {
-    std::string name = fs::path(info.param).stem().string();
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return (info.param.rfind("/usr/share/", 0) == 0 ? "shipped_" : "fixture_") + name;
-}
-
-class FreecadCorpus : public testing::TestWithParam<std::string> {};
-
-TEST_P(FreecadCorpus, RendersAsFreeCADShowsIt) {
-    if (!have_freecadcmd()) GTEST_SKIP() << "freecadcmd not installed (Debian: freecad-python3)";
-    const FreecadExport& e = freecad_export();
-    ASSERT_TRUE(e.failure.empty()) << e.failure;
-    const std::string& path = GetParam();
-    ASSERT_TRUE(e.by_file.count(path)) << path << ": not in freecad_shapes.py's index";
-    const nlohmann::json& ref = e.by_file.at(path);
+// One document against FreeCAD's entry for it; failures name the document (SCOPED_TRACE).
+void check_document(const std::string& path, const nlohmann::json& ref) {
     Tree ours;
     Diagnostics notes;
     Status st = freecad::read_fcstd_file(path, ours, &notes);
     if (ref.contains("exception")) {  // FreeCAD cannot open it: neither may csgray
-        EXPECT_FALSE(st.ok) << path << ": FreeCAD says " << ref["exception"];
+        EXPECT_FALSE(st.ok) << "FreeCAD says " << ref["exception"];
         std::printf("corpus %s: refused by both: %s\n", path.c_str(), st.to_string().c_str());
         return;
     }
@@ -178,7 +136,7 @@ TEST_P(FreecadCorpus, RendersAsFreeCADShowsIt) {
     for (const Diagnostic& n : notes) std::printf("corpus %s: %s\n", path.c_str(), n.to_string().c_str());
     FlatScene scene = flatten(ours);
     if (ref["stl"].empty()) {
-        EXPECT_TRUE(scene.empty()) << path << ": FreeCAD shows no solid";
+        EXPECT_TRUE(scene.empty()) << "FreeCAD shows no solid";
         test::TempDir dir;
         std::string out;
         test::run_command(test::csgray_binary() + " render " + path + " -o " + dir.file("x.png") + " --size 16x12 2>&1", &out);
@@ -189,7 +147,7 @@ TEST_P(FreecadCorpus, RendersAsFreeCADShowsIt) {
     Box bounds;
     Tree theirs_tree = mesh_tree(ref["stl"], bounds);
     FlatScene theirs = flatten(theirs_tree);
-    ASSERT_FALSE(scene.empty()) << path << ": FreeCAD shows " << ref["shown"];
+    ASSERT_FALSE(scene.empty()) << "FreeCAD shows " << ref["shown"];
     const double chord = ref["tolerance"].get<double>();
     const int w = 200, h = 150;
     Agreement a;
@@ -214,7 +172,31 @@ TEST_P(FreecadCorpus, RendersAsFreeCADShowsIt) {
     EXPECT_EQ(a.depth_mismatch, 0u) << "of " << a.depth_compared << "; worst by " << a.worst_depth << " (chord " << chord << ")";
 }
 
-INSTANTIATE_TEST_SUITE_P(Documents, FreecadCorpus, testing::ValuesIn(corpus()), test_name);
+// One test for the whole corpus: ctest runs each TEST in its own process, and freecadcmd's
+// start and the export of every document (about 20 s) should happen once. Each document then
+// takes well under a second.
+TEST(FreecadCorpus, EveryDocumentRendersAsFreeCADShowsIt) {
+    if (!have_freecadcmd()) GTEST_SKIP() << "freecadcmd not installed (Debian: freecad-python3)";
+    const std::vector<std::string> documents = corpus();
+    ASSERT_GT(documents.size(), 15u) << "the fixtures alone are 16 documents";
+    test::TempDir dir;
+    std::string list;
+    for (const std::string& f : documents) list += (list.empty() ? "" : ":") + f;
+    ASSERT_EQ(test::run_command("mkdir -p " + dir.file("home") + " " + dir.file("out")), 0);
+    std::string log;
+    test::run_command("HOME=" + dir.file("home") + " CSGRAY_FCSTD='" + list + "' CSGRAY_OUT=" + dir.file("out") +
+                          " timeout 300 freecadcmd " + test::source_path("tests/importers/freecad/freecad_shapes.py") + " 2>&1",
+                      &log);
+    std::ifstream in(dir.file("out/index.json"));
+    ASSERT_TRUE(in) << "freecadcmd wrote no index.json:\n" << log.substr(log.size() > 3000 ? log.size() - 3000 : 0);
+    std::map<std::string, nlohmann::json> by_file;
+    for (const auto& entry : nlohmann::json::parse(in)) by_file[entry["file"].get<std::string>()] = entry;
+    for (const std::string& path : documents) {
+        SCOPED_TRACE(path);
+        ASSERT_TRUE(by_file.count(path)) << "not in freecad_shapes.py's index";
+        check_document(path, by_file.at(path));
+    }
+}
 
 }  // namespace
 }  // namespace csgray
