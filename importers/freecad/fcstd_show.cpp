@@ -118,12 +118,11 @@ Status Reader::show(size_t start, const Affine& start_frame, std::vector<LinkHop
         stack.pop_back();
         const Node& n = nodes[i];
         const FcObject& o = doc.objects[i];
-        auto push_children = [&](const Affine& inside, const std::vector<char>* visibility) {
+        auto push_children = [&](const Affine& inside) {
             // Reversed, so that the stack shows them in Group order.
             for (size_t k = n.children.size(); k-- > 0;) {
                 size_t c = n.children[k];
-                bool visible = visibility && k < visibility->size() ? (*visibility)[k] != 0 : nodes[c].visible;
-                if (visible || nodes[c].role == Role::Group) stack.push_back({c, inside});
+                if (nodes[c].visible || nodes[c].role == Role::Group) stack.push_back({c, inside});
             }
         };
         Status st;
@@ -153,13 +152,23 @@ Status Reader::show(size_t start, const Affine& start_frame, std::vector<LinkHop
                 Affine placement;
                 st = read_placement(o, where(i), placement);
                 if (!st.ok) break;
-                std::vector<char> visibility;
-                if (n.role == Role::LinkGroup) visibility = read_bool_list(o, "VisibilityList");
-                push_children(frame * placement, visibility.empty() ? nullptr : &visibility);
+                if (n.role == Role::Container) {
+                    push_children(frame * placement);
+                    break;
+                }
+                // VisibilityList counts ElementList's entries, which may hold members that
+                // belong to another container (shown there, not here).
+                const std::vector<char> visibility = read_bool_list(o, "VisibilityList");
+                const std::vector<std::string> members = read_links(o, "ElementList");
+                for (size_t k = members.size(); k-- > 0;) {
+                    size_t c = doc.index.at(members[k]);
+                    bool visible = k < visibility.size() ? visibility[k] != 0 : nodes[c].visible;
+                    if (nodes[c].parent == i && (visible || nodes[c].role == Role::Group)) stack.push_back({c, frame * placement});
+                }
                 break;
             }
             case Role::Group:
-                push_children(frame, nullptr);
+                push_children(frame);
                 break;
             case Role::Link:
                 st = show_link(i, frame, path, roots);

@@ -93,8 +93,8 @@ std::set<std::string> leaf_objects(const Tree& tree) {
 
 // Re-runs the fixture script with the installed FreeCAD and checks that today's FreeCAD writes
 // documents that still import to its own volumes and memberships, and that the committed
-// reference still holds. Slow (about 8 s: freecadcmd starts, builds and recomputes every
-// fixture); skipped where freecadcmd is not installed.
+// reference still holds. Slow (about 25-60 s: freecadcmd starts, builds and recomputes every
+// fixture, FEM, CAM and Draft included); skipped where freecadcmd is not installed.
 TEST(FreecadFixtures, RegeneratedByFreeCADStillMatch) {
     if (test::run_command("command -v freecadcmd >/dev/null 2>&1") != 0) GTEST_SKIP() << "freecadcmd not installed";
     test::TempDir dir;
