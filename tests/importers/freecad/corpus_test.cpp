@@ -149,12 +149,17 @@ void check_document(const std::string& path, const nlohmann::json& ref) {
     FlatScene theirs = flatten(theirs_tree);
     ASSERT_FALSE(scene.empty()) << "FreeCAD shows " << ref["shown"];
     const double chord = ref["tolerance"].get<double>();
-    const int w = 200, h = 150;
+    // Sparse assemblies (small parts far apart) get finer frames, so each part covers pixels
+    // whose whole neighbourhood is on it.
     Agreement a;
-    for (int view = 0; view < 2; ++view) {
-        Camera camera = fit_camera(bounds, w, h);
-        if (view == 1) camera.eye = camera.target * 2.0 - camera.eye;  // from the opposite side
-        compare(render(scene, camera, w, h), render(theirs, camera, w, h), chord, a);
+    for (int w = 200, h = 150; w <= 800; w *= 2, h *= 2) {
+        a = {};
+        for (int view = 0; view < 2; ++view) {
+            Camera camera = fit_camera(bounds, w, h);
+            if (view == 1) camera.eye = camera.target * 2.0 - camera.eye;  // from the opposite side
+            compare(render(scene, camera, w, h), render(theirs, camera, w, h), chord, a);
+        }
+        if (a.compared_hits >= 2000) break;
     }
     std::printf("corpus %s: %zu solid(s) shown (%s); %zu pixels compared (%zu hit), %zu differ in hit; depth at %zu, "
                 "%zu beyond tolerance\n",
