@@ -67,7 +67,8 @@ BrepClock::time_point Reader::brep_file_deadline() {
 
 Status Reader::stored_brep_bytes(size_t i, std::string& brep, bool& binary) {
     std::string file = shape_file(doc.objects[i]);
-    if (file.empty()) return Status::error(where(i), "has no stored shape (Shape property without a file)");
+    brep.clear();
+    if (file.empty()) return Status::success();  // FreeCAD writes no file for an empty shape (an empty body)
     // Archive::read refuses such a name too, but only after has() reports it missing; this
     // names the object and the reason.
     if (!safe_entry_name(file))
@@ -77,12 +78,14 @@ Status Reader::stored_brep_bytes(size_t i, std::string& brep, bool& binary) {
     return archive.read(file, brep);
 }
 
-void Reader::read_shapes_ahead(const std::vector<std::vector<size_t>>& consumers) {
-    // The objects build() will reach: from every shown object down through boolean inputs.
+void Reader::read_shapes_ahead() {
+    // The objects build() will reach: from every object whose own Visibility shows it down
+    // through boolean inputs (fcstd_show.cpp's walk, less links and bodies' inner rules: a
+    // shape missed here is read when the walk reaches it, one missed in vain only costs time).
     std::vector<std::pair<size_t, bool>> wanted;
     std::set<size_t> seen;
     for (size_t root = 0; root < doc.objects.size(); ++root) {
-        if (!shown(root, consumers)) continue;
+        if (!nodes[root].visible) continue;
         std::vector<size_t> stack{root};
         while (!stack.empty()) {
             size_t o = stack.back();

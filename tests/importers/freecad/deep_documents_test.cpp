@@ -32,10 +32,12 @@ TEST(FreecadDeepDocuments, HundredThousandNestedContainers) {
 
 TEST(FreecadDeepDocuments, FiftyThousandDeepBooleanChain) {
     const int n = 50000;
-    std::vector<Obj> objects{{"Part::Box", "Box", box_properties()}, {"Part::Box", "F0", box_properties()}};
+    // Every operand hidden, as FreeCAD's GUI leaves them: only the last fuse shows.
+    std::vector<Obj> objects{{"Part::Box", "Box", box_properties() + visibility(false)},
+                             {"Part::Box", "F0", box_properties() + visibility(false)}};
     for (int i = 1; i <= n; ++i)
         objects.push_back({"Part::Fuse", "F" + std::to_string(i),
-                           link("Base", "F" + std::to_string(i - 1)) + link("Tool", "Box")});
+                           link("Base", "F" + std::to_string(i - 1)) + link("Tool", "Box") + visibility(i == n)});
     test::TempDir dir;
     Tree tree;
     Status st = import(dir, {{"Document.xml", document(objects)}}, &tree);
@@ -45,6 +47,27 @@ TEST(FreecadDeepDocuments, FiftyThousandDeepBooleanChain) {
     uint32_t depth = 0;
     for (uint32_t node = tree.root; tree.nodes[node].kind != NodeKind::Leaf; node = tree.nodes[node].children[0]) ++depth;
     EXPECT_EQ(depth, uint32_t(n));
+}
+
+TEST(FreecadDeepDocuments, ArraysOfArraysStopAtTheNodeLimit) {
+    // A billion instances of a thousand instances of an empty folder: nothing to build, so only
+    // the instance count can stop it, at --max-nodes, and fast.
+    auto count = [](long n) {
+        return "<Property name=\"ElementCount\" type=\"App::PropertyIntegerConstraint\"><Integer value=\"" +
+               std::to_string(n) + "\"/></Property>";
+    };
+    std::vector<Obj> objects{{"App::DocumentObjectGroup", "Empty", ""},
+                             {"App::Link", "Inner", xlink("Empty") + count(1000) + visibility(false)},
+                             {"App::Link", "Outer", xlink("Inner") + count(1000000000)}};
+    test::TempDir dir;
+    write_zip(dir.file("doc.FCStd"), {{"Document.xml", document(objects)}});
+    freecad::FcstdReadOptions options;
+    options.limits.nodes = 100000;
+    Tree tree;
+    Status st = freecad::read_fcstd_file(dir.file("doc.FCStd"), tree, nullptr, options);
+    ASSERT_FALSE(st.ok);
+    EXPECT_NE(st.message.find("link instances"), std::string::npos) << st.to_string();
+    EXPECT_NE(st.message.find("--max-nodes"), std::string::npos) << st.to_string();
 }
 
 }  // namespace
