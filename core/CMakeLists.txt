@@ -18,6 +18,7 @@ add_library(csgray_core STATIC
   kernel.cpp
   limits.cpp
   read_file.cpp
+  cache_file.cpp
   box_bvh.cpp
   mesh_bvh.cpp
   object_level.cpp

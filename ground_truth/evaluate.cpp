@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "core/content_digest.h"
 #include "ground_truth/exact_mesh.h"
 #include "ground_truth/ground_truth.h"
 #include "ground_truth/mesh_cache.h"
@@ -14,24 +15,6 @@ namespace {
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
 constexpr uint32_t kEvaluationVersion = 1;
 
-// Two FNV-1a 64 streams with different offsets: a stable 128-bit digest, no dependency.
-struct Digest {
-    uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
-    void bytes(const void* p, size_t n) {
-        const auto* c = static_cast<const unsigned char*>(p);
-        for (size_t i = 0; i < n; ++i) {
-            a = (a ^ c[i]) * 0x100000001b3ull;
-            b = (b ^ c[i]) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
-        }
-    }
-    template <class T>
-    void value(const T& v) { bytes(&v, sizeof v); }
-    std::string hex() const {
-        char buf[33];
-        std::snprintf(buf, sizeof buf, "%016llx%016llx", (unsigned long long)a, (unsigned long long)b);
-        return buf;
-    }
-};
 
 Box reachable_bounds(const Tree& tree) {
     Box box;
@@ -76,7 +59,7 @@ std::string default_cache_dir() {
 }
 
 std::string evaluation_key(const Tree& tree, const EvaluateOptions& o, double chord_error) {
-    Digest d;
+    ContentDigest d;
     d.value(kEvaluationVersion);
     d.value(uint32_t(o.mode));
     if (o.mode == Tessellation::Smooth) d.value(chord_error);

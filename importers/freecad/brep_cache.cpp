@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/cache_file.h"
+#include "core/content_digest.h"
 #include "importers/freecad/brep_worker.h"
 
 namespace csgray::freecad {
@@ -25,33 +27,11 @@ constexpr uint32_t kVersion = 1;
 // An entry bigger than this is not read back (a damaged file must not allocate gigabytes).
 constexpr uint64_t kMaxEntryBytes = uint64_t(1) << 32;
 
-// Two FNV-1a streams with different offsets: 128 bits, stable across runs and machines. Not a
-// cryptographic hash: the stored key guards against accidents, not against someone who plants
-// files in the user's own cache folder.
-struct Digest {
-    uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
-    void bytes(const void* p, size_t n) {
-        const auto* c = static_cast<const unsigned char*>(p);
-        uint64_t x = a, y = b;
-        for (size_t i = 0; i < n; ++i) {
-            x = (x ^ c[i]) * 0x100000001b3ull;
-            y = (y ^ c[i]) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull;
-        }
-        a = x, b = y;
-    }
-    template <class T>
-    void value(const T& v) { bytes(&v, sizeof v); }
-    std::string hex() const {
-        char buf[33];
-        std::snprintf(buf, sizeof buf, "%016llx%016llx", (unsigned long long)a, (unsigned long long)b);
-        return buf;
-    }
-};
 
 }  // namespace
 
 std::string brep_cache_key(const std::string& brep, bool binary, const BrepMeshOptions& options) {
-    Digest d;
+    ContentDigest d;
     d.value(kVersion);
     d.value(uint32_t(OCC_VERSION_HEX));
     d.value(uint8_t(binary));
@@ -88,25 +68,10 @@ bool load_cached_brep(const std::string& dir, const std::string& key, const Sour
 
 void store_cached_brep(const std::string& dir, const std::string& key, const TriangleMesh& mesh, const BrepInfo& info) {
     if (dir.empty()) return;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) return;
-    const fs::path final_path = fs::path(dir) / (key + ".brepmesh");
-    const fs::path temp = fs::path(dir) / (key + ".tmp" + std::to_string(::getpid()));
-    {
-        std::ofstream f(temp, std::ios::binary);
-        f.write(kMagic, sizeof kMagic);
-        f.write(key.data(), std::streamsize(key.size()));
-        const std::string body = encode_brep_result(Status::success(), mesh, info);
-        f.write(body.data(), std::streamsize(body.size()));
-        if (!f) {
-            f.close();
-            fs::remove(temp, ec);
-            return;
-        }
-    }
-    fs::rename(temp, final_path, ec);
-    if (ec) fs::remove(temp, ec);
+    std::string bytes(kMagic, sizeof kMagic);
+    bytes += key;
+    bytes += encode_brep_result(Status::success(), mesh, info);
+    store_cache_file(dir, key + ".brepmesh", bytes);
 }
 
 }  // namespace csgray::freecad

@@ -9,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/cache_file.h"
+#include "core/content_digest.h"
+
 namespace csgray::openscad {
 
 namespace {
@@ -19,18 +22,7 @@ constexpr char kMagic[8] = {'C', 'S', 'G', 'S', 'U', 'B', '0', '1'};
 // An entry bigger than this is not read back (a damaged length must not allocate gigabytes).
 constexpr uint64_t kMaxEntryBytes = uint64_t(1) << 32;
 
-std::string file_name(const std::string& key) {
-    // Two FNV-1a passes with different bases: 128 bits, so distinct keys practically never share
-    // a file (and if they do, the stored key tells).
-    uint64_t a = 1469598103934665603ull, b = 1099511628211ull * 31;
-    for (unsigned char c : key) {
-        a = (a ^ c) * 1099511628211ull;
-        b = (b ^ c) * 1099511628211ull + 0x9e3779b97f4a7c15ull;
-    }
-    char name[40];
-    std::snprintf(name, sizeof name, "%016llx%016llx", (unsigned long long)a, (unsigned long long)b);
-    return name;
-}
+std::string file_name(const std::string& key) { return content_digest_hex(key); }
 
 class Writer {
 public:
@@ -123,9 +115,6 @@ bool load_cached_subtree(const std::string& dir, const std::string& key, DiskCac
 
 void store_cached_subtree(const std::string& dir, const std::string& key, const DiskCachedSubtree& e) {
     if (dir.empty()) return;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) return;
     Writer w;
     w.text(key);
     w.u64(uint64_t(e.result.kind));
@@ -146,21 +135,7 @@ void store_cached_subtree(const std::string& dir, const std::string& key, const 
         w.u64(m.triangles.size());
         for (const auto& t : m.triangles) w.u64(t[0]), w.u64(t[1]), w.u64(t[2]);
     }
-    const fs::path final_path = fs::path(dir) / file_name(key);
-    const fs::path temp = fs::path(dir) / (file_name(key) + ".tmp" + std::to_string(::getpid()) + "." +
-                                           std::to_string(std::hash<std::string>{}(key) & 0xffff));
-    {
-        std::ofstream f(temp, std::ios::binary);
-        f.write(kMagic, sizeof kMagic);
-        f.write(w.bytes_.data(), std::streamsize(w.bytes_.size()));
-        if (!f) {
-            f.close();
-            fs::remove(temp, ec);
-            return;
-        }
-    }
-    fs::rename(temp, final_path, ec);
-    if (ec) fs::remove(temp, ec);
+    store_cache_file(dir, file_name(key), std::string(kMagic, sizeof kMagic) + w.bytes_);
 }
 
 }  // namespace csgray::openscad

@@ -469,3 +469,22 @@ TEST(ScadCli, InfoReloadReusesUnchangedSubtrees) {
     EXPECT_NE(out.find("1 distinct one(s) cached from an earlier load", second), std::string::npos) << out;
 }
 
+
+// What openscad had to evaluate is kept on disk: a second process reads it back and runs no
+// openscad for it (the subtree cache's files, core/cache_file.h, written whole or not at all).
+TEST(ScadCli, ASecondProcessReadsOpenscadsSubtreeFromTheDiskCache) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string model = dir.file("m.scad");
+    // Two non-convex children: a Minkowski sum csgray leaves to openscad.
+    write(model, "minkowski() { difference() { cube(3); cube(1); } difference() { cube(1); cube(0.5); } }\n");
+    const std::string run = "CSGRAY_CACHE_DIR=" + dir.file("cache") + " " + test::csgray_binary() + " info " + model + " 2>&1";
+    std::string first, second;
+    ASSERT_EQ(test::run_command(run, &first), 0) << first;
+    EXPECT_NE(first.find("1 by openscad (1 process(es) run"), std::string::npos) << first;
+    ASSERT_EQ(test::run_command(run, &second), 0) << second;
+    EXPECT_NE(second.find("0 process(es) run; 1 read from the disk cache"), std::string::npos) << second;
+    // No temporary left beside the entries.
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir.file("cache")))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
