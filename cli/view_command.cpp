@@ -19,7 +19,7 @@ namespace {
 struct ViewArgs {
     std::string input, size = "1024x768", screenshot;
     std::vector<std::string> picks;
-    bool no_optimize = false, animate = false;
+    bool no_optimize = false, animate = false, force = false;
     double speed = 600;  // simulated seconds per second of --animate
     int frames = 0;
     OpenScadCameraArgs openscad;  // OpenSCAD's --camera, --imgsize, --viewall, --autocenter, --projection
@@ -47,15 +47,14 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     o.screenshot = a.screenshot;
     if (!o.screenshot.empty() && o.frames <= 0) return usage("--screenshot needs --frames N (the frame to capture)");
     if (!o.screenshot.empty()) {
-        // The viewer replaces the screenshot as it did, but never over the model it shows, and
-        // only a file (a device or a stream would be replaced by its rename).
+        // Checked before a window opens, and again when the frame is written (the viewer's
+        // save_screenshot): never the model shown, an existing file only with --force.
         OutputRule rule;
-        rule.force = true;
+        rule.force = a.force;
         rule.inputs = {a.input};
         OutputTarget target;
         if (Status st = resolve_output(o.screenshot, rule, target); !st.ok) return cli::fail(st);
-        if (target.kind != OutputTarget::Kind::File)
-            return usage("--screenshot writes a PNG file; '" + o.screenshot + "' is not a file name");
+        o.screenshot_force = a.force;
     }
     for (const std::string& p : a.picks) {
         int x = 0, y = 0;
@@ -123,6 +122,7 @@ void add_view_command(CLI::App& app, const CliContext& context) {
     cmd->add_option("--frames", args->frames, "Draw N frames, then exit (0: until the window closes)")
         ->capture_default_str();
     cmd->add_option("--screenshot", args->screenshot, "Write the last frame (grid included) as PNG; needs --frames");
+    cmd->add_flag("--force", args->force, kForceHelp);
     cmd->add_option("--pick", args->picks,
                     "Pick the primitive at pixel X,Y (row 0 at the top) after the first frame: prints its id and "
                     "file:line and highlights it; repeatable");

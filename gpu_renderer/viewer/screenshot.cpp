@@ -6,10 +6,11 @@
 
 #include "core/frame.h"
 #include "core/frame_io.h"
+#include "core/output_target.h"
 
 namespace csgray::viewer {
 
-Status save_screenshot(const std::string& path, int width, int height) {
+Status save_screenshot(const std::string& path, int width, int height, const std::string& model, bool force) {
     std::vector<Rgb8> rows(size_t(width) * size_t(height));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);  // tightly packed RGB rows
     glReadBuffer(GL_BACK);                // the frame just drawn, not yet swapped
@@ -20,7 +21,12 @@ Status save_screenshot(const std::string& path, int width, int height) {
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             frame.color[size_t(y) * width + x] = rows[size_t(height - 1 - y) * width + x];
-    return write_png(path, frame);
+    std::string png;
+    if (Status st = encode_png(frame, png); !st.ok) return st;
+    OutputRule rule;
+    rule.force = force;
+    rule.inputs = {model};
+    return write_output(path, png, rule);
 }
 
 }  // namespace csgray::viewer

@@ -7,6 +7,8 @@
 namespace csgray::viewer {
 
 // Reads the back buffer of the current context (call after drawing, before swapping).
-Status save_screenshot(const std::string& path, int width, int height);
+// Written under csgray's output rule (core/output_target.h): never over `model`, an existing
+// file replaced only when `force`, atomically.
+Status save_screenshot(const std::string& path, int width, int height, const std::string& model, bool force);
 
 }  // namespace csgray::viewer

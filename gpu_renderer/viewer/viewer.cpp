@@ -239,7 +239,7 @@ int ViewerApp::run() {
         }
         bool last = options_.frames > 0 && frame + 1 >= options_.frames;
         if (last && !options_.screenshot.empty()) {
-            if (Status s = save_screenshot(options_.screenshot, width, height); !s.ok) {
+            if (Status s = save_screenshot(options_.screenshot, width, height, options_.path, options_.screenshot_force); !s.ok) {
                 std::fprintf(stderr, "csgray view: %s\n", s.to_string().c_str());
                 rc = 1;
             }

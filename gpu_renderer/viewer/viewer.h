@@ -26,6 +26,7 @@ struct ViewOptions {
     bool optimize = true;
     int frames = 0;                         // 0: until the window is closed
     std::string screenshot;                 // written after the last frame (needs frames > 0)
+    bool screenshot_force = false;          // --force: an existing screenshot may be replaced
     std::vector<std::pair<int, int>> picks;  // pixels to pick after the first frame, row 0 at the top
     // Set for moving scenes: the objects' placements (FlatScene::objects) at a time in seconds
     // since the window opened (scripted runs: frame / 30). The viewer rebuilds and uploads the

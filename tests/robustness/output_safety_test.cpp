@@ -87,6 +87,19 @@ TEST(OutputSafety, ExistingOutputsAreReplacedOnlyWithForce) {
     EXPECT_TRUE(test::stray_files(dir, files).empty()) << test::joined(test::stray_files(dir, files));
 }
 
+// The viewer's screenshot is checked before any window opens (no display needed for the refusals).
+TEST(OutputSafety, ViewScreenshotFollowsTheRule) {
+    test::TempDir dir;
+    write_file(dir.file("m.csg"), kModel);
+    write_file(dir.file("old.png"), "keep me");
+    const std::set<std::string> files{"m.csg", "old.png"};
+    const std::string view = "view " + dir.file("m.csg") + " --frames 1 --screenshot ";
+    expect_clean_failure(dir, view + dir.file("old.png"), files, {"old.png", "output exists; pass --force to replace it"});
+    EXPECT_EQ(read_file(dir.file("old.png")), "keep me");
+    expect_clean_failure(dir, view + dir.file("m.csg") + " --force", files, {"m.csg", "is the input file"});
+    EXPECT_EQ(read_file(dir.file("m.csg")), kModel);
+}
+
 TEST(OutputSafety, DashWritesToStandardOutput) {
     test::TempDir dir;
     write_file(dir.file("m.csg"), kModel);
