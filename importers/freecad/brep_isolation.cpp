@@ -5,7 +5,6 @@
 // (brep_pool.cpp) runs several of these at once.
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +13,7 @@
 #include <string>
 
 #include "core/byte_io.h"
+#include "core/child_process.h"
 #include "importers/freecad/brep_worker.h"
 
 namespace csgray::freecad {
@@ -97,10 +97,10 @@ Status start_brep_worker(const std::string& brep, bool binary, const SourceLocat
     }
     if (child == 0) {
         close(fds[0]);
-        // A worker never outlives csgray: the kernel kills it when the thread that forked it
-        // ends (a kill -9 of csgray included). The parent may have died between fork() and
-        // prctl(), in which case the child already belongs to another process: getppid() tells.
-        if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(4);
+        // A worker never outlives csgray (core/child_process.h): a group of its own, killed on
+        // a stop; PR_SET_PDEATHSIG, so the kernel kills it when the thread that forked it ends
+        // (a kill -9 of csgray included); the signal mask csgray's signal thread set, emptied.
+        if (!enter_own_group(parent)) _exit(4);
         // The default actions, so a crash in OCCT ends the child by its signal, which the
         // parent reports, instead of running handlers inherited from the parent (a sanitizer's
         // or libFuzzer's, which would report OCCT's crash as this program's, or csgray's own
@@ -112,6 +112,7 @@ Status start_brep_worker(const std::string& brep, bool binary, const SourceLocat
         // _exit: the parent's atexit handlers and stdio buffers are not the child's to run.
         _exit(write_all(fds[1], encode_brep_result(st, m, i)) ? 0 : 3);
     }
+    adopt_child_group(child);
     close(fds[1]);
     out.pid = child;
     out.fd = fds[0];
@@ -124,6 +125,7 @@ Status finish_brep_worker(BrepWorker& w, const SourceLocation& where, TriangleMe
     if (w.fd >= 0) close(w.fd), w.fd = -1;
     int status = 0;
     reap(w.pid, status);
+    forget_child_group(w.pid);
     w.pid = -1;
     if (WIFSIGNALED(status))
         return Status::error(where, "OpenCASCADE crashed reading the stored shape (signal " + std::to_string(WTERMSIG(status)) +
@@ -141,7 +143,7 @@ Status finish_brep_worker(BrepWorker& w, const SourceLocation& where, TriangleMe
 void kill_brep_worker(BrepWorker& w) {
     if (w.fd >= 0) close(w.fd), w.fd = -1;
     if (w.pid > 0) {
-        kill(w.pid, SIGKILL);
+        kill_child_group(w.pid);  // the pid still names the group: not reaped yet
         int status = 0;
         reap(w.pid, status);
         w.pid = -1;

@@ -5,6 +5,8 @@
 // fixtures.
 #include <gtest/gtest.h>
 
+#include <cerrno>
+
 #include <dirent.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -238,17 +240,24 @@ TEST(BrepPool, WorkerDiesWhenItsParentIsKilled) {
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 }
 
-TEST(BrepPool, KillingCsgrayLeavesNoWorkerRunning) {
-    // Issue 20: `kill -9` of csgray during a BRep read left the worker spinning. The binary, a
-    // document whose shape stalls OCCT, SIGKILL while the worker runs.
+// csgray started on a document whose shape stalls OCCT, stopped by `signal` while its worker
+// runs: how it ended, and whether every worker ended with it (subreaped here, so an orphan is ours
+// to see).
+struct StopResult {
+    int status = 0;
+    size_t workers = 0;
+    bool workers_ended = true;
+};
+StopResult stop_during_a_brep_read(int signal) {
+    StopResult r;
     const std::string slow = fuzz_case_brep("occt-slow-shape.bin");
     test::TempDir dir;
     const std::string path = dir.file("stall.FCStd");
     write_document(path, {{"Part::Feature", "Stall", shape_property("PartShape.brp")}}, {{"PartShape.brp", slow}});
-    ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+    EXPECT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
     const std::string binary = test::csgray_binary();
     const pid_t csgray = fork();
-    ASSERT_GE(csgray, 0);
+    if (csgray < 0) return r;
     if (csgray == 0) {
         freopen("/dev/null", "w", stderr);
         execl(binary.c_str(), binary.c_str(), "info", "--no-cache", path.c_str(), static_cast<char*>(nullptr));
@@ -259,25 +268,40 @@ TEST(BrepPool, KillingCsgrayLeavesNoWorkerRunning) {
         workers = children_of(csgray);
         if (workers.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    kill(csgray, SIGKILL);
-    int status = 0;
-    waitpid(csgray, &status, 0);
-    bool ended = true;
+    kill(csgray, signal);
+    waitpid(csgray, &r.status, 0);
     for (pid_t w : workers) {
         bool gone = false;
+        int status = 0;
         for (int i = 0; i < 300 && !gone; ++i) {
-            if (waitpid(w, &status, WNOHANG) == w) gone = true;
+            // Ours to reap when orphaned; gone already when csgray reaped it before exiting.
+            if (waitpid(w, &status, WNOHANG) == w || (kill(w, 0) != 0 && errno == ESRCH)) gone = true;
             else std::this_thread::sleep_for(std::chrono::milliseconds(10));
         }
         if (!gone) {
             kill(w, SIGKILL);
             waitpid(w, &status, 0);
-            ended = false;
+            r.workers_ended = false;
         }
     }
     prctl(PR_SET_CHILD_SUBREAPER, 0);
-    ASSERT_EQ(workers.size(), 1u) << "csgray did not start its worker";
-    EXPECT_TRUE(ended) << "the worker outlived csgray";
+    r.workers = workers.size();
+    return r;
+}
+
+TEST(BrepPool, KillingCsgrayLeavesNoWorkerRunning) {
+    // Issue 20: `kill -9` of csgray during a BRep read left the worker spinning.
+    const StopResult r = stop_during_a_brep_read(SIGKILL);
+    ASSERT_EQ(r.workers, 1u) << "csgray did not start its worker";
+    EXPECT_TRUE(r.workers_ended) << "the worker outlived csgray";
+}
+
+TEST(BrepPool, SigtermDuringABrepReadExits143AndStopsTheWorker) {
+    // The signal thread kills the worker's group (core/cleanup_registry.h) before csgray exits.
+    const StopResult r = stop_during_a_brep_read(SIGTERM);
+    ASSERT_EQ(r.workers, 1u) << "csgray did not start its worker";
+    EXPECT_TRUE(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 143) << r.status;
+    EXPECT_TRUE(r.workers_ended) << "the worker outlived csgray";
 }
 
 }  // namespace
