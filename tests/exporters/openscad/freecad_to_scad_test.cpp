@@ -110,7 +110,9 @@ TEST_P(FreecadToScad, OpenscadsCsgRendersLikeTheFixture) {
         }
         if (ah != bh || (ah && std::fabs(ad.data[i] - bd.data[i]) > 1e-4f * std::fabs(ad.data[i]))) ++mismatched;
     }
-    EXPECT_GT(hits, ad.data.size() / 50) << "the camera should see the model";
+    // Not an empty picture; the links fixture's arrays of small parts spread far apart cover
+    // under 1% of the frame, so the bar is 0.5%.
+    EXPECT_GT(hits, ad.data.size() / 200) << "the camera should see the model";
     EXPECT_LE(mismatched, ad.data.size() / 500) << "of " << ad.data.size() << " pixels";
     EXPECT_LE(torus_lost, torus_pixels / 10) << "of " << torus_pixels << " torus pixels";
 }
