@@ -22,11 +22,15 @@ Status write_temporary_file(const std::string& path, std::string_view bytes, std
     // mkstemp: a unique name in the target's folder, so the final rename stays on one filesystem.
     int fd = mkostemp(tmpl.data(), O_CLOEXEC);
     if (fd < 0) return Status::error({path}, std::string("cannot create output: ") + std::strerror(errno));
-    // Removed by a stop (SIGINT/SIGTERM) that comes before the rename; forgotten on every way out.
+    // Removed by a stop (SIGINT/SIGTERM) that comes before the rename: registered until the
+    // caller has published or removed it (forgotten here on every failure).
     cleanup::add_file(tmpl);
-    struct Forget {
+    struct ForgetUnlessKept {
         const std::string& file;
-        ~Forget() { cleanup::remove_file(file); }
+        bool kept = false;
+        ~ForgetUnlessKept() {
+            if (!kept) cleanup::remove_file(file);
+        }
     } forget{tmpl};
     size_t done = 0;
     while (done < bytes.size()) {
@@ -51,17 +55,18 @@ Status write_temporary_file(const std::string& path, std::string_view bytes, std
         return Status::error({path}, std::string("write failed: ") + std::strerror(sync_error ? sync_error : close_error));
     }
     temp = tmpl;
+    forget.kept = true;
     return Status::success();
 }
 
 Status write_file_atomically(const std::string& path, std::string_view bytes) {
     std::string temp;
     if (Status st = write_temporary_file(path, bytes, temp); !st.ok) return st;
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        int err = errno;
-        ::unlink(temp.c_str());
-        return Status::error({path}, std::string("cannot move output into place: ") + std::strerror(err));
-    }
+    const bool moved = std::rename(temp.c_str(), path.c_str()) == 0;
+    const int err = errno;
+    if (!moved) ::unlink(temp.c_str());
+    cleanup::remove_file(temp);
+    if (!moved) return Status::error({path}, std::string("cannot move output into place: ") + std::strerror(err));
     return Status::success();
 }
 

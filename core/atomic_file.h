@@ -14,7 +14,9 @@ namespace csgray {
 Status write_file_atomically(const std::string& path, std::string_view bytes);
 
 // The first half: `bytes` in a new hidden file ".NAME.tmp-XXXXXX" beside `path` (mode 0666 less
-// the umask, flushed to disk), named in `temp`. Nothing is left behind on failure.
+// the umask, flushed to disk), named in `temp`. Nothing is left behind on failure. On success
+// `temp` stays registered for a stop's clean-up (core/cleanup_registry.h): the caller calls
+// cleanup::remove_file(temp) once it has renamed or removed it.
 Status write_temporary_file(const std::string& path, std::string_view bytes, std::string& temp);
 
 }  // namespace csgray

@@ -7,6 +7,8 @@
 #include <functional>
 #include <thread>
 
+#include "core/cleanup_registry.h"
+
 namespace csgray {
 
 namespace fs = std::filesystem;
@@ -18,18 +20,18 @@ void store_cache_file(const std::string& dir, const std::string& name, std::stri
     const fs::path final_path = fs::path(dir) / name;
     // Threads of one process may store the same entry at once (a pool evaluating equal subtrees).
     const fs::path temp = fs::path(dir) / (name + ".tmp" + std::to_string(::getpid()) + "." +
-                                           std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()) & 0xffff));
+                                           std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())));
+    cleanup::add_file(temp.string());  // a stop while it is written leaves nothing in the cache
+    bool written = false;
     {
         std::ofstream f(temp, std::ios::binary);
         f.write(bytes.data(), std::streamsize(bytes.size()));
-        if (!f) {
-            f.close();
-            fs::remove(temp, ec);
-            return;
-        }
+        f.close();  // a short write (a full disk) shows only once the buffer is flushed
+        written = bool(f);
     }
-    fs::rename(temp, final_path, ec);
-    if (ec) fs::remove(temp, ec);
+    if (written) fs::rename(temp, final_path, ec);
+    if (!written || ec) fs::remove(temp, ec);
+    cleanup::remove_file(temp.string());
 }
 
 }  // namespace csgray

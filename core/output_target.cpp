@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/cleanup_registry.h"
 #include "core/input_file.h"
 
 namespace csgray {
@@ -124,7 +125,12 @@ Status read_temp(const std::string& temp, const std::string& path, std::string& 
     while (true) {
         ssize_t n = ::read(fd, buf, sizeof buf);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
+        if (n < 0) {
+            const int err = errno;
+            ::close(fd);
+            return Status::error({path}, "cannot read the finished output: " + error_text(err));
+        }
+        if (n == 0) break;
         bytes.append(buf, size_t(n));
     }
     ::close(fd);
@@ -226,7 +232,10 @@ Status write_output(const std::string& path, std::string_view bytes, const Outpu
         struct stat old {};
         if (::stat(t.file.c_str(), &old) == 0) ::chmod(temp.c_str(), old.st_mode & 07777);
     }
-    return publish_file(temp, t.file, path, rule.force);
+    // Registered for a stop until now (write_temporary_file); publish_file renames or removes it.
+    Status published = publish_file(temp, t.file, path, rule.force);
+    cleanup::remove_file(temp);
+    return published;
 }
 
 Status publish_output(const std::string& temp, const std::string& path, const OutputRule& rule) {

@@ -68,12 +68,27 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
     if (!options.evaluate_subtrees) {
         s = build_tree(text, options.max_value_depth, diag, out, nullptr, options.fidelity == Fidelity::Faceted);
     } else {
-        // First pass: which subtrees the model holds, found by a scan that reads no arguments, so
-        // they can be evaluated all at once, in parallel, and a 2D-only model refused before any is.
-        // A scan that fails finds nothing; the full parse below reports the error, more precisely.
+        // First pass: which subtrees the model holds, so they can be evaluated all at once, in
+        // parallel, and a 2D-only model refused before any is. A scan that reads no arguments
+        // finds them; only with a `!` root modifier does the builder itself record them (it alone
+        // knows what the root leaves out, which must not be evaluated). A first pass that fails
+        // finds nothing: the full parse below reports the error, more precisely.
+        const bool faceted = options.fidelity == Fidelity::Faceted;
         SubtreeScan scan;
-        if (!scan_subtrees(text, display_name, options.max_value_depth, options.fidelity == Fidelity::Faceted, scan).ok)
-            scan = SubtreeScan{};
+        if (text.find('!') == std::string_view::npos) {
+            if (!scan_subtrees(text, display_name, options.max_value_depth, faceted, scan).ok) scan = SubtreeScan{};
+        } else {
+            const SubtreeEvaluator record = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
+                scan.subtrees.push_back({source, where});
+                r = EvaluatedSubtree{};
+                return Status::success();
+            };
+            Diagnostics ignored;  // the full pass says it all again
+            ReadContext quiet{display_name, &ignored, options.limits};
+            Tree probe;
+            if (build_tree(text, options.max_value_depth, quiet, probe, &record, faceted).ok) scan.has_3d_primitives = !probe.empty();
+            else scan = SubtreeScan{};
+        }
         SubtreeEvaluationOptions sub = options.subtrees;
         sub.limits = options.limits;  // one set of limits for the file and everything it makes
         SubtreeEvaluation evaluation(std::move(sub), display_name, options.max_value_depth);
@@ -82,7 +97,7 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
         const SubtreeEvaluator evaluate = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
             return evaluation.evaluate(source, where, &local, r);
         };
-        s = build_tree(text, options.max_value_depth, diag, out, &evaluate, options.fidelity == Fidelity::Faceted);
+        s = build_tree(text, options.max_value_depth, diag, out, &evaluate, faceted);
         const SubtreeEvaluationStats& stats = evaluation.stats();
         if (options.subtree_stats) *options.subtree_stats = stats;
         if (s.ok && stats.in_process + stats.by_openscad > 0) {

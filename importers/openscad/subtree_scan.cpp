@@ -58,7 +58,10 @@ public:
     Status close(size_t end) override {
         if (skip_depth_ == 0 || --skip_depth_ > 0 || !subtree_) return Status::success();
         const std::string_view source = text_.substr(begin_, end - begin_);
-        if (name_ == "rotate_extrude" && !faceted_ && is_torus(source)) return Status::success();
+        if (name_ == "rotate_extrude" && !faceted_ && is_torus(source)) {
+            out_.has_3d_primitives = true;  // the builder's own Torus primitive
+            return Status::success();
+        }
         out_.subtrees.push_back({source, {file_, line_, col_, {}}});
         return Status::success();
     }
@@ -97,6 +100,8 @@ private:
 Status scan_subtrees(std::string_view text, const std::string& file, int max_value_depth, bool faceted,
                      SubtreeScan& out) {
     out = SubtreeScan{};
+    if (text.find('!') != std::string_view::npos)
+        return Status::error({file, 0, 0, {}}, "a root modifier (!): the full build pass decides what is the model");
     Scanner scanner(text, file, max_value_depth, faceted, out);
     return scan_statements(text, file, max_value_depth, scanner);
 }

@@ -12,11 +12,12 @@
 namespace csgray::openscad {
 
 struct SubtreeScan {
-    // The outermost subtrees in file order (text and location exactly as the builder passes them;
-    // a subtree the builder later skips, e.g. outside a `!` root, is listed all the same).
+    // The outermost subtrees in file order (text and location exactly as the builder passes them).
+    // A text with a `!` root modifier is not scanned (scan_subtrees fails): only the builder knows
+    // which statements the root leaves out, and those must not be evaluated.
     std::vector<PendingSubtree> subtrees;
-    // A primitive statement outside every subtree and every `*`: the model may hold 3D geometry
-    // of its own (an over-estimate: a zero-size cube counts).
+    // A primitive statement (or a torus pattern) outside every subtree and every `*`: the model
+    // may hold 3D geometry of its own (an over-estimate: a zero-size cube counts).
     bool has_3d_primitives = false;
 };
 

@@ -488,3 +488,20 @@ TEST(ScadCli, ASecondProcessReadsOpenscadsSubtreeFromTheDiskCache) {
     for (const auto& e : std::filesystem::recursive_directory_iterator(dir.file("cache")))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+// The first pass lists only what the model is made of: nothing outside a `!` root is evaluated
+// (here a Minkowski sum openscad would have to run), and a torus counts as 3D beside a 2D object.
+TEST(ScadCli, TheFirstPassFollowsTheRootAndCountsTori) {
+    REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string rooted = dir.file("rooted.scad"), torus = dir.file("torus.scad");
+    write(rooted, "!cube(1);\nminkowski() { difference() { cube(3); cube(1); } difference() { cube(1); cube(0.5); } }\n");
+    write(torus, "rotate_extrude($fn = 30) translate([5, 0]) circle(1);\nsquare(2);\n");
+    const std::string env = "CSGRAY_CACHE_DIR=" + dir.file("cache") + " ";
+    std::string out;
+    ASSERT_EQ(test::run_command(env + test::csgray_binary() + " info " + rooted + " 2>&1", &out), 0) << out;
+    EXPECT_EQ(out.find("not plain CSG"), std::string::npos) << out;
+    ASSERT_EQ(test::run_command(env + test::csgray_binary() + " info " + torus + " 2>&1", &out), 0) << out;
+    EXPECT_EQ(out.find("every object of the model makes 2D geometry"), std::string::npos) << out;
+    EXPECT_NE(out.find("beside 3D objects; ignored"), std::string::npos) << out;
+}

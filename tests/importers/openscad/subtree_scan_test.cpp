@@ -76,12 +76,22 @@ TEST(SubtreeScan, TorusPatternIsNoSubtreeWhenSmooth) {
     EXPECT_EQ(scanned_subtrees(model, true).size(), 2u);
 }
 
+TEST(SubtreeScan, ARootModifierIsLeftToTheBuilder) {
+    // Only the builder knows what a `!` leaves out; the scan refuses rather than list too much.
+    SubtreeScan scan;
+    EXPECT_FALSE(scan_subtrees("!cube(1);\nminkowski() { cube(1); sphere(1); }\n", "m.csg", 64, false, scan).ok);
+}
+
 TEST(SubtreeScan, PrimitivesOutsideSubtreesMean3D) {
     bool has_3d = true;
     scanned_subtrees("linear_extrude(height = 1) square(1);\n*cube(1);\n", false, &has_3d);
     EXPECT_FALSE(has_3d);
     scanned_subtrees("linear_extrude(height = 1) square(1);\nmultmatrix([[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) sphere(1);\n",
                      false, &has_3d);
+    EXPECT_TRUE(has_3d);
+    // A torus pattern is the builder's own Torus primitive: 3D, beside a 2D subtree.
+    scanned_subtrees("rotate_extrude($fn = 30) multmatrix([[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]]) circle(r = 1);\n"
+                     "square(2);\n", false, &has_3d);
     EXPECT_TRUE(has_3d);
 }
 
