@@ -49,9 +49,12 @@ bool csg_member(uint op, bool in_l, bool in_r) {
 // before the returned t, or the earlier one's partner changes nothing, so a parent re-shooting
 // this node from the returned t cannot find a second surface in the same event.
 // Derivation and cases: docs/traversal.md; judged by the oracle (FlushFaces.*, CoincidentFaces.*).
+// How far past `t` a crossing still belongs to the same flush event: the scene's tolerance plus
+// the rounding that grows with t (the one definition csg_decide and csg_trace's shortcut share).
+real csg_flush_slack(real t, real tie) { return tie + 16.0 * CSG_REAL_EPSILON * abs(t); }
+
 uint csg_decide(uint op, CsgHit l, CsgHit r, real tie) {
-    if (l.leaf != CSG_NONE && r.leaf != CSG_NONE &&
-        abs(l.t - r.t) <= tie + 16.0 * CSG_REAL_EPSILON * max(abs(l.t), abs(r.t))) {
+    if (l.leaf != CSG_NONE && r.leaf != CSG_NONE && abs(l.t - r.t) <= csg_flush_slack(max(abs(l.t), abs(r.t)), tie)) {
         bool l_in_after = l.enter != 0u, r_in_after = r.enter != 0u;
         bool before = csg_member(op, !l_in_after, !r_in_after);
         bool l_alone_changes = csg_member(op, l_in_after, !r_in_after) != before;

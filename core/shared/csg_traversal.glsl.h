@@ -113,8 +113,7 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 if (op == CSG_INTERSECTION) result = csg_miss();
                 continue;
             }
-            if (op != CSG_INTERSECTION && entry > result.t + tie + 16.0 * CSG_REAL_EPSILON * abs(result.t) &&
-                entry > stack[top].tmin) {
+            if (op != CSG_INTERSECTION && entry > result.t + csg_flush_slack(result.t, tie) && entry > stack[top].tmin) {
                 // The second operand's box starts beyond the first's hit (and the ray starts
                 // outside that box): Miss-R in effect up to the hit, and both union and
                 // difference return the first operand's hit there. Not when the box starts
