@@ -17,11 +17,12 @@ namespace csgray::cli {
 namespace {
 
 struct ViewArgs {
-    std::string input, size = "1024x768", screenshot;
+    std::string input, size = "1024x768", screenshot, renderer = "auto", keys;
     std::vector<std::string> picks;
     bool no_optimize = false, animate = false, force = false;
     double speed = 600;  // simulated seconds per second of --animate
-    int frames = 0;
+    double spin = 0;     // degrees per scripted frame
+    int frames = 0, coarse = 0;
     OpenScadCameraArgs openscad;  // OpenSCAD's --camera, --imgsize, --viewall, --autocenter, --projection
     pipeline::LoadOptions load;   // --fidelity; .scad input: --openscad PATH, -D name=value
 };
@@ -44,6 +45,15 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     }
     o.optimize = !a.no_optimize;
     o.frames = a.frames;
+    if (a.renderer == "cpu") o.tracer = viewer::ViewOptions::Tracer::cpu;
+    else if (a.renderer == "gpu") o.tracer = viewer::ViewOptions::Tracer::gpu;
+    else if (a.renderer != "auto") return usage("--renderer expects auto, cpu or gpu, got '" + a.renderer + "'");
+    if (a.coarse < 0 || a.coarse > 64) return usage("--coarse expects a pixel step from 1 to 64, or 0 (automatic)");
+    o.coarse = a.coarse;
+    if (!a.keys.empty())
+        if (Status st = viewer::parse_keys(a.keys, o.keys); !st.ok) return usage_error(st);
+    if (a.spin != 0 && o.frames <= 0) return usage("--spin needs --frames N (a scripted run)");
+    o.spin_degrees = a.spin;
     o.screenshot = a.screenshot;
     if (!o.screenshot.empty() && o.frames <= 0) return usage("--screenshot needs --frames N (the frame to capture)");
     if (!o.screenshot.empty()) {
@@ -110,8 +120,11 @@ int run_view(const ViewArgs& a, const CliContext& context) {
 void add_view_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<ViewArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "view", "Interactive GPU viewer: left drag rotates, right drag pans, wheel zooms, F fits, R resets, "
-                "O toggles the optimizer, click picks a primitive; reloads when the file changes");
+        "view", "Interactive viewer: left drag rotates, right drag pans, wheel zooms; OpenSCAD's view presets "
+                "(Ctrl+4 top, 5 bottom, 6 left, 7 right, 8 front, 9 back, 0 diagonal; also the plain digits), C centres, "
+                "F fits, R resets, Ctrl+] / Ctrl+[ zoom, Ctrl+2 axes and grid, O toggles the optimizer, I the overlay, "
+                "? the key help, Q quits; click picks a primitive; reloads when the file changes. Traces on the CPU "
+                "where GL is a software rasterizer (llvmpipe), else on the GPU");
     cmd->add_option("input", args->input, model_argument_help(true))->required();
     cmd->add_flag("--animate", args->animate, "Satellites orbit (satellites-a|b|c): the top level is rebuilt every frame");
     cmd->add_option("--speed", args->speed, "Simulated seconds per second with --animate")->capture_default_str();
@@ -119,8 +132,21 @@ void add_view_command(CLI::App& app, const CliContext& context) {
     add_openscad_camera_options(*cmd, args->openscad);
     cmd->add_flag("--no-optimize", args->no_optimize, "Start with the tree as written (O toggles)");
     add_model_options(*cmd, args->load);
-    cmd->add_option("--frames", args->frames, "Draw N frames, then exit (0: until the window closes)")
+    cmd->add_option("--renderer", args->renderer,
+                    "auto: the CPU tracer where GL is a software rasterizer, else the GPU; cpu or gpu forces one")
         ->capture_default_str();
+    cmd->add_option("--coarse", args->coarse, "CPU tracer: the pixel step of the frames drawn while the view moves (1: full "
+                                              "resolution always; 0: the step that traces in about 40 ms)")
+        ->capture_default_str();
+    cmd->add_option("--frames", args->frames,
+                    "Draw N frames, then exit (0: until the window closes); prints the FPS of the frames after the "
+                    "first and the final view as --camera=...")
+        ->capture_default_str();
+    cmd->add_option("--keys", args->keys,
+                    "Press these keys before the first frame, comma-separated: e.g. ctrl+4,?,i (ctrl+, shift+, alt+ "
+                    "and a-z, 0-9, [, ], esc or ?)");
+    cmd->add_option("--spin", args->spin, "With --frames: turn the view this many degrees about z every frame (to time "
+                                          "a moving view)");
     cmd->add_option("--screenshot", args->screenshot, "Write the last frame (grid included) as PNG; needs --frames");
     cmd->add_flag("--force", args->force, kForceHelp);
     cmd->add_option("--pick", args->picks,

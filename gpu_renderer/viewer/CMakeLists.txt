@@ -3,9 +3,10 @@
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 
 csgray_embed_shader(VIEW_SHADER_HEADER kViewShader ${CMAKE_CURRENT_SOURCE_DIR}/shaders/view_main.comp)
-# The display and grid shaders are plain GLSL, embedded as they are.
+# The display, grid and overlay shaders are plain GLSL, embedded as they are.
 set(VIEW_PLAIN_HEADERS)
-foreach(pair display.vert:kViewDisplayVert display.frag:kViewDisplayFrag lines.vert:kViewLinesVert lines.frag:kViewLinesFrag)
+foreach(pair display.vert:kViewDisplayVert display.frag:kViewDisplayFrag lines.vert:kViewLinesVert lines.frag:kViewLinesFrag
+                 cpu_frame.frag:kViewCpuFrameFrag overlay.vert:kViewOverlayVert overlay.frag:kViewOverlayFrag)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 file)
   list(GET pair 1 name)
@@ -20,6 +21,11 @@ foreach(pair display.vert:kViewDisplayVert display.frag:kViewDisplayFrag lines.v
 endforeach()
 
 add_library(csgray_viewer STATIC
+  bitmap_font.cpp
+  cpu_view_pass.cpp
+  key_script.cpp
+  overlay.cpp
+  software_gl.cpp
   csg_view_pass.cpp
   file_watch.cpp
   glfw_window.cpp
@@ -30,4 +36,4 @@ add_library(csgray_viewer STATIC
   ${VIEW_SHADER_HEADER}
   ${VIEW_PLAIN_HEADERS}
 )
-target_link_libraries(csgray_viewer PUBLIC csgray_core csgray_gpu PRIVATE PkgConfig::EPOXY PkgConfig::GLFW3)
+target_link_libraries(csgray_viewer PUBLIC csgray_core csgray_gpu PRIVATE csgray_cpu_reference PkgConfig::EPOXY PkgConfig::GLFW3)

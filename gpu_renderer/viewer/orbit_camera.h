@@ -3,6 +3,7 @@
 // `camera()` is a core Camera, so the viewer's rays are exactly `csgray render`'s for the same view.
 #pragma once
 #include <array>
+#include <cmath>
 
 #include "core/camera.h"
 #include "core/math.h"
@@ -26,6 +27,16 @@ public:
     void rotate(double dx_pixels, double dy_pixels);                  // left drag
     void pan(double dx_pixels, double dy_pixels, int viewport_height);  // right drag
     void zoom(double wheel_steps);                                     // scroll wheel
+    // OpenSCAD's view presets (View menu, Ctrl+4 .. Ctrl+0): only the angles change, as there;
+    // tilt from +z and azimuth about z in degrees, `--camera`'s rot_x and rot_z.
+    void set_angles(double tilt_degrees, double azimuth_degrees) { tilt_ = tilt_degrees, azimuth_ = azimuth_degrees; }
+    void turn(double d_azimuth_degrees) { azimuth_ = std::fmod(azimuth_ + d_azimuth_degrees, 360.0); }
+    // OpenSCAD's View > Center: the orbit's target back to the origin, angles and distance kept.
+    void center() { target_ = {0, 0, 0}; }
+    double tilt() const { return tilt_; }
+    double azimuth() const { return azimuth_; }
+    double distance() const { return distance_; }
+    Vec3 target() const { return target_; }
 
     Camera camera() const;
     // Raster matrices matching camera(): the grid and axes drawn with them line up with the
