@@ -212,11 +212,11 @@ void ViewerApp::update_title(double fps) {
 void ViewerApp::update_overlay(int height) {
     char line[256];
     if (use_cpu_)
-        std::snprintf(line, sizeof line, "%.1f FPS | CPU, %u CORES | LAST TRACE %.0f MS%s | %zu PRIMITIVES | ? KEYS", fps_,
+        std::snprintf(line, sizeof line, "%.1f FPS  CPU, %u CORES  TRACE %.0f MS%s  %zu PRIMITIVES  ? KEYS", fps_,
                       std::max(1u, std::thread::hardware_concurrency()), 1000 * cpu_.trace_seconds(),
                       traced_step_ > 1 ? " (COARSE)" : "", scene_.primitives.size());
     else
-        std::snprintf(line, sizeof line, "%.1f FPS | GPU: %.60s | %zu PRIMITIVES | ? KEYS", fps_, device_.c_str(),
+        std::snprintf(line, sizeof line, "%.1f FPS  GPU: %.40s  %zu PRIMITIVES  ? KEYS", fps_, device_.c_str(),
                       scene_.primitives.size());
     std::vector<std::string> lines{line};
     if (show_help_)
@@ -483,7 +483,7 @@ std::string fps_line(int frames, double seconds, bool cpu, const std::string& de
                      int coarse_width, int coarse_height) {
     char line[512];
     const double fps = seconds > 0 ? frames / seconds : 0;
-    std::snprintf(line, sizeof line, "csgray view: %d frames in %.2f s: %.1f FPS (%s; %s; %d coarse at %dx%d)", frames,
+    std::snprintf(line, sizeof line, "csgray view: %d frames in %.3f s: %.1f FPS (%s; %s; %d coarse at %dx%d)", frames,
                   seconds, fps, cpu ? "cpu" : "gpu", device.c_str(), coarse_frames, coarse_width, coarse_height);
     return line;
 }

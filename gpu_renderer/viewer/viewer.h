@@ -56,7 +56,7 @@ struct ViewOptions {
     double spin_degrees = 0;        // scripted runs: the view turns this far about z every frame
 };
 
-// The line `--frames N` prints, e.g. "csgray view: 29 frames in 2.10 s: 13.8 FPS (cpu; llvmpipe
+// The line `--frames N` prints, e.g. "csgray view: 29 frames in 2.104 s: 13.8 FPS (cpu; llvmpipe
 // (LLVM 15.0.7, 256 bits); 28 coarse at 256x192)": frames after the first over their time.
 std::string fps_line(int frames, double seconds, bool cpu, const std::string& device, int coarse_frames,
                      int coarse_width, int coarse_height);

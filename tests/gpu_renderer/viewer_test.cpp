@@ -1,7 +1,8 @@
-// `csgray view` under a virtual X server (xvfb-run, Mesa llvmpipe behind GLX): a scripted
-// screenshot shows the model and the ground grid, and the grid is hidden where the traced
-// surface is in front of it (the depth the compute pass writes is the rasterizer's depth); a
-// scripted pick names the primitive that `csgray render --ids` shows at the same pixel.
+// `csgray view` under a virtual X server (xvfb-run, Mesa llvmpipe behind GLX, so the CPU tracer
+// draws unless --renderer gpu): a scripted screenshot shows the model and the ground grid, and
+// the grid is hidden where the traced surface is in front of it (the depth the traced pass
+// writes is the rasterizer's depth); a scripted pick names the primitive that `csgray render
+// --ids` shows at the same pixel, on both tracers.
 #include <gtest/gtest.h>
 #include <png.h>
 
@@ -14,51 +15,15 @@
 #include "core/frame_io.h"
 #include "gpu_test_support.h"
 #include "test_helpers.h"
+#include "viewer_test_support.h"
 
 namespace csgray {
 namespace {
 
-struct Rgb {
-    int r, g, b;
-};
-
-bool read_png_rgb(const std::string& path, int& w, int& h, std::vector<Rgb>& out) {
-    png_image image{};
-    image.version = PNG_IMAGE_VERSION;
-    // libpng's simplified reader: any PNG to 8-bit RGB.
-    if (!png_image_begin_read_from_file(&image, path.c_str())) return false;
-    image.format = PNG_FORMAT_RGB;
-    std::vector<png_byte> bytes(PNG_IMAGE_SIZE(image));
-    if (!png_image_finish_read(&image, nullptr, bytes.data(), 0, nullptr)) return false;
-    w = int(image.width), h = int(image.height);
-    out.resize(size_t(w) * h);
-    for (size_t i = 0; i < out.size(); ++i) out[i] = {bytes[3 * i], bytes[3 * i + 1], bytes[3 * i + 2]};
-    return true;
-}
-
-// The headless X server: skips when xvfb-run is missing (tools/bootstrap.sh installs it).
-// `xvfb-run -a` races when ctest starts two at once (both probe the same free display), so each
-// test process takes its own display number from its pid, and a clash retries with another.
-std::string xvfb_prefix(int attempt = 0) {
-    if (test::run_command("command -v xvfb-run") != 0) return "";
-    int display = 100 + int((unsigned(getpid()) * 7u + unsigned(attempt) * 131u) % 5000u);
-    return "xvfb-run -n " + std::to_string(display) + " -s '-screen 0 1024x768x24' ";
-}
-
-int run_under_xvfb(const std::string& command, std::string* out) {
-    int rc = 0;
-    for (int attempt = 0; attempt < 3; ++attempt) {
-        rc = test::run_command(xvfb_prefix(attempt) + command, out);
-        if (out->find("Xvfb failed to start") == std::string::npos) break;
-    }
-    return rc;
-}
-
-#define SKIP_WITHOUT_XVFB()                                                                   \
-    do {                                                                                      \
-        CSGRAY_SKIP_WITHOUT_GPU();                                                            \
-        if (xvfb_prefix().empty()) GTEST_SKIP() << "xvfb-run not installed (apt-get install xvfb xauth)"; \
-    } while (0)
+using test::read_png_rgb;
+using test::Rgb;
+using test::run_under_xvfb;
+using test::xvfb_prefix;
 
 struct ShotCounts {
     size_t model = 0, grid = 0;
@@ -153,14 +118,18 @@ TEST(GpuViewer, PickNamesThePrimitiveUnderThePixel) {
     ASSERT_GE(pick[1][0], 0);
     std::string p0 = std::to_string(pick[0][0]) + "," + std::to_string(pick[0][1]);
     std::string p1 = std::to_string(pick[1][0]) + "," + std::to_string(pick[1][1]);
-    int rc = run_under_xvfb(test::csgray_binary() + " view " + model +
-                                   " --size 320x240 --frames 1 --pick " + p0 + " --pick " + p1 + " --pick 0,0",
-                               &out);
-    ASSERT_EQ(rc, 0) << out;
-    EXPECT_TRUE(std::regex_search(out, std::regex("pick " + p0 + ": primitive 0 \\(cube\\) at .*two\\.csg:1:"))) << out;
-    EXPECT_TRUE(std::regex_search(out, std::regex("pick " + p1 + ": primitive 1 \\(sphere\\) at .*two\\.csg:3:")))
-        << out;
-    EXPECT_NE(out.find("pick 0,0: background"), std::string::npos) << out;
+    // Both tracers: the CPU one (what llvmpipe gets by default) and the GL compute shader.
+    for (const char* tracer : {"cpu", "gpu"}) {
+        int rc = run_under_xvfb(test::csgray_binary() + " view " + model + " --renderer " + tracer +
+                                    " --size 320x240 --frames 1 --pick " + p0 + " --pick " + p1 + " --pick 0,0",
+                                &out);
+        ASSERT_EQ(rc, 0) << out;
+        EXPECT_NE(out.find(std::string("tracing on the ") + (tracer[0] == 'c' ? "CPU" : "GPU")), std::string::npos) << out;
+        EXPECT_TRUE(std::regex_search(out, std::regex("pick " + p0 + ": primitive 0 \\(cube\\) at .*two\\.csg:1:"))) << out;
+        EXPECT_TRUE(std::regex_search(out, std::regex("pick " + p1 + ": primitive 1 \\(sphere\\) at .*two\\.csg:3:")))
+            << out;
+        EXPECT_NE(out.find("pick 0,0: background"), std::string::npos) << out;
+    }
 }
 
 // `view --camera` starts where `render --camera` looks: picks at pixels chosen from render's id
