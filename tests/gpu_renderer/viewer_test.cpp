@@ -87,8 +87,9 @@ TEST(GpuViewer, ScreenshotShowsTheModelAndTheGridOccludedByIt) {
     EXPECT_GT(through.grid_over_model, 50u) << "the grid in front of the model is hidden";
 }
 
-TEST(GpuViewer, PickNamesThePrimitiveUnderThePixel) {
-    SKIP_WITHOUT_XVFB();
+// Both tracers: the CPU one (what llvmpipe gets by default) and the GL compute shader (forced:
+// on llvmpipe the one test of the viewer's GPU path).
+void expect_picks(const char* tracer) {
     test::TempDir dir;
     std::ofstream(dir.file("two.csg")) << "cube(size = [10, 10, 10], center = true);\n"
                                           "multmatrix([[1, 0, 0, 20], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {\n"
@@ -118,8 +119,7 @@ TEST(GpuViewer, PickNamesThePrimitiveUnderThePixel) {
     ASSERT_GE(pick[1][0], 0);
     std::string p0 = std::to_string(pick[0][0]) + "," + std::to_string(pick[0][1]);
     std::string p1 = std::to_string(pick[1][0]) + "," + std::to_string(pick[1][1]);
-    // Both tracers: the CPU one (what llvmpipe gets by default) and the GL compute shader.
-    for (const char* tracer : {"cpu", "gpu"}) {
+    {
         int rc = run_under_xvfb(test::csgray_binary() + " view " + model + " --renderer " + tracer +
                                     " --size 320x240 --frames 1 --pick " + p0 + " --pick " + p1 + " --pick 0,0",
                                 &out);
@@ -130,6 +130,16 @@ TEST(GpuViewer, PickNamesThePrimitiveUnderThePixel) {
             << out;
         EXPECT_NE(out.find("pick 0,0: background"), std::string::npos) << out;
     }
+}
+
+TEST(GpuViewer, PickNamesThePrimitiveUnderThePixel) {
+    SKIP_WITHOUT_XVFB();
+    expect_picks("cpu");
+}
+
+TEST(GpuViewer, TheGlTracerPicksTooWhenForced) {
+    SKIP_WITHOUT_XVFB();
+    expect_picks("gpu");
 }
 
 // `view --camera` starts where `render --camera` looks: picks at pixels chosen from render's id
