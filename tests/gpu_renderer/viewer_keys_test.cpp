@@ -318,6 +318,19 @@ TEST(ViewerKeyScript, ParsesModifiersAndRefusesUnknownKeys) {
     EXPECT_NE(out.find("ctrl+x4"), std::string::npos) << out;
 }
 
+// Refused before a window opens (no X server here), naming the flag.
+TEST(ViewerFlags, BadRendererCoarseAndSpinAreUsageErrors) {
+    const std::string view = "env -u DISPLAY " + test::csgray_binary() + " view " +
+                             test::source_path("examples/openscad/CSG.csg") + " ";
+    for (const char* flags : {"--renderer vulkan --frames 1", "--coarse -1 --frames 1", "--coarse 65 --frames 1",
+                              "--spin 5"}) {
+        std::string out;
+        EXPECT_EQ(test::run_command(view + flags, &out), 3) << flags << "\n" << out;
+        const std::string flag = std::string(flags).substr(0, std::string(flags).find(' '));
+        EXPECT_NE(out.find(flag), std::string::npos) << flags << "\n" << out;
+    }
+}
+
 TEST(ViewerSoftwareGl, NamesMesaAndSwiftshaderButNotHardware) {
     // GL_RENDERER strings as the drivers report them.
     EXPECT_TRUE(viewer::is_software_rasterizer("llvmpipe (LLVM 15.0.6, 256 bits)"));
