@@ -76,8 +76,12 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     });
     trace_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // tightly packed RGB rows
+    // Same size as the texture has: rewrite it in place rather than reallocate its storage.
+    const bool same_size = w == texture_w_ && h == texture_h_;
+    texture_w_ = w, texture_h_ = h;
     glBindTexture(GL_TEXTURE_2D, textures_[0]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, upload_color_.data());
+    if (same_size) glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, upload_color_.data());
+    else glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, upload_color_.data());
     // Full resolution: one texel per pixel, exact. Coarse: smoothed while it moves.
     const GLint filter = step > 1 ? GL_LINEAR : GL_NEAREST;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
@@ -85,7 +89,8 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, textures_[1]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, w, h, 0, GL_RED, GL_FLOAT, upload_depth_.data());
+    if (same_size) glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED, GL_FLOAT, upload_depth_.data());
+    else glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, w, h, 0, GL_RED, GL_FLOAT, upload_depth_.data());
     // Depth is never interpolated: a blend of a hit and a miss is neither.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

@@ -54,6 +54,7 @@ private:
     std::vector<float> upload_depth_;
     gpu::GlProgram display_;
     GLuint textures_[2] = {0, 0};  // color, depth
+    int texture_w_ = 0, texture_h_ = 0;
     GLuint empty_vao_ = 0;
 };
 
