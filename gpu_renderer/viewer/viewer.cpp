@@ -2,6 +2,7 @@
 
 #include "core/object_level.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
