@@ -52,17 +52,16 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     const Frame& f = fr.frame();
     last_ = &f;
     view_w_ = width, view_h_ = height, frame_w_ = w, frame_h_ = h, step_ = step;
-    // The depth the display pass needs is along the view axis (as the GPU pass writes it);
-    // the frame's is along each unit ray: cos(ray, axis) = 1 / |(x tan a, y tan, 1)|.
-    const double th = std::tan(camera.fov_degrees * kPi / 360.0), ta = th * double(w) / double(h);
+    // The depth the display pass needs is along the view axis (as the GPU pass writes it); the
+    // frame's is along each unit ray. From the ray itself, so any projection core/camera.h
+    // makes comes out right.
+    const Vec3 forward = normalize(camera.target - camera.eye);
     upload_color_.resize(f.color.size());
     upload_depth_.resize(f.depth.size());
     tbb::parallel_for(tbb::blocked_range<int>(0, h, 16), [&](const tbb::blocked_range<int>& rows) {
-        for (int y = rows.begin(); y != rows.end(); ++y) {
-            const double ny = (1.0 - 2.0 * (y + 0.5) / h) * th;
+        for (int y = rows.begin(); y != rows.end(); ++y)
             for (int x = 0; x < w; ++x) {
                 const size_t i = size_t(y) * w + x;
-                const double nx = (2.0 * (x + 0.5) / w - 1.0) * ta;
                 Rgb8 c = f.color[i];
                 // The GPU pass's highlight: 60% toward pink.
                 if (highlight_id >= 0 && f.id[i] == highlight_id) {
@@ -70,9 +69,13 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
                     c = {mix(c.r, 1.0), mix(c.g, 0.35), mix(c.b, 0.65)};
                 }
                 upload_color_[i] = c;
-                upload_depth_[i] = f.id[i] < 0 ? 0.0f : float(f.depth[i] / std::sqrt(1.0 + nx * nx + ny * ny));
+                if (f.id[i] < 0) {
+                    upload_depth_[i] = 0.0f;
+                    continue;
+                }
+                const Ray r = camera.primary_ray(x, y, w, h);
+                upload_depth_[i] = float(dot(r.origin + r.direction * double(f.depth[i]) - camera.eye, forward));
             }
-        }
     });
     trace_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // tightly packed RGB rows
