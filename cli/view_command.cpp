@@ -147,7 +147,8 @@ void add_view_command(CLI::App& app, const CliContext& context) {
                     "and a-z, 0-9, [, ], esc or ?)");
     cmd->add_option("--spin", args->spin, "With --frames: turn the view this many degrees about z every frame (to time "
                                           "a moving view)");
-    cmd->add_option("--screenshot", args->screenshot, "Write the last frame (grid included) as PNG; needs --frames");
+    cmd->add_option("--screenshot", args->screenshot, "Write the last frame as PNG, as on screen (grid and overlay included; --keys i,ctrl+2 "
+                                                          "leaves the model alone, as render draws it); needs --frames");
     cmd->add_flag("--force", args->force, kForceHelp);
     cmd->add_option("--pick", args->picks,
                     "Pick the primitive at pixel X,Y (row 0 at the top) after the first frame: prints its id and "
