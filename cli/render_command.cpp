@@ -11,6 +11,7 @@
 #include "core/output_target.h"
 #include "core/render_frame.h"
 #include "pipeline/backends.h"
+#include "pipeline/overlay_passes.h"
 
 namespace csgray::cli {
 
@@ -102,13 +103,16 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     print_diagnostics(backend_diagnostics);
     if (!created.ok) return fail(created);
     const FlatScene& scene = pipeline::traced_scene(*backend, model);
+    // The preview's `#` and `%` objects, composited over the model (core/translucent_layers.h).
+    pipeline::OverlayRenderers overlays;
+    if (Status st = pipeline::create_overlay_renderers(*backend, model, options, overlays); !st.ok) return fail(st);
 
     Camera cam;
     if (Status st = make_camera(a, scene, w, h, cam); !st.ok) return fail(st);
     TraceStats stats;
     Frame frame;
     // A device failure mid-frame leaves misses, not a picture: report it instead of writing one.
-    if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame); !st.ok) return fail(st);
+    if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame, {}, overlays.passes); !st.ok) return fail(st);
 
     if (!a.output.empty()) {
         std::string png;

@@ -36,15 +36,15 @@ Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 view_dir) {
 }
 
 Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                    TraceStats& stats, Frame& out, Background background) {
+                    TraceStats& stats, Frame& out, Background background, std::span<const OverlayPass> overlays) {
     FrameRenderer fr;
-    Status st = fr.render(renderer, scene, camera, width, height, stats, background);
+    Status st = fr.render(renderer, scene, camera, width, height, stats, background, overlays);
     out = fr.frame();
     return st;
 }
 
 Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                             TraceStats& stats, Background background) {
+                             TraceStats& stats, Background background, std::span<const OverlayPass> overlays) {
     Frame& frame = frame_;
     frame.resize(width, height);
     std::vector<Ray>& rays = rays_;
@@ -72,6 +72,16 @@ Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const C
             frame.color[i] = shade(scene.primitives[h.primitive].color, h.normal, rays[i].direction);
         }
     });
+    // The same light and background for the layers behind a translucent surface.
+    const LayerShading shading{[](const FlatScene& s, const RayHit& h, const Ray& ray) {
+                                   return shade(s.primitives[h.primitive].color, h.normal, ray.direction);
+                               },
+                               [&](size_t) { return background.color; }};
+    if (needs_layers(scene, overlays))
+        if (Status st = composite_layers(renderer, scene, overlays, rays, hits, shading, frame, stats); !st.ok) {
+            frame.resize(width, height);  // misses only, as for a failed first batch
+            return st;
+        }
     return Status::success();
 }
 

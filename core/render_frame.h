@@ -4,6 +4,7 @@
 #include "core/flat_scene.h"
 #include "core/frame.h"
 #include "core/renderer.h"
+#include "core/translucent_layers.h"
 
 namespace csgray {
 
@@ -16,8 +17,9 @@ struct Background {
 class FrameRenderer {
 public:
     // On failure the frame holds misses only; frame() stays valid until the next render().
+    // Translucent primitives and `overlays` are composited over the single hit (translucent_layers.h).
     Status render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                  TraceStats& stats, Background background = {});
+                  TraceStats& stats, Background background = {}, std::span<const OverlayPass> overlays = {});
     const Frame& frame() const { return frame_; }
 
 private:
@@ -28,7 +30,8 @@ private:
 
 // One frame, for callers that render once.
 Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                    TraceStats& stats, Frame& out, Background background = {});
+                    TraceStats& stats, Frame& out, Background background = {},
+                    std::span<const OverlayPass> overlays = {});
 
 // Headlight Lambert: the light sits at the eye, so |cos| between the normal and the view ray.
 Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 view_dir);

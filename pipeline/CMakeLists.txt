@@ -4,6 +4,7 @@ add_library(csgray_pipeline STATIC
   backends.cpp
   input_formats.cpp
   model.cpp
+  overlay_passes.cpp
   names.cpp
   openscad_backend.cpp
   paper_scenes.cpp

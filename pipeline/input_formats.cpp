@@ -12,8 +12,10 @@ namespace csgray::pipeline {
 
 namespace {
 
-Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
+Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics,
+                std::vector<OverlayTree>* overlays) {
     openscad::CsgReadOptions csg;
+    csg.overlays = overlays;
     csg.limits = o.limits;
     csg.fidelity = o.fidelity;
     // What csgray cannot evaluate itself (projection(), a DXF import) goes to openscad, as for .scad.
@@ -24,8 +26,10 @@ Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagno
     return openscad::read_csg_file(path, out, &diagnostics, csg);
 }
 
-Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
+Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics,
+                 std::vector<OverlayTree>* overlays) {
     openscad::ScadOptions scad;
+    scad.overlays = overlays;
     static_cast<openscad::OpenScadProgram&>(scad) = o.openscad;
     scad.fidelity = o.fidelity;
     scad.limits = o.limits;
@@ -34,19 +38,20 @@ Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagn
     return openscad::read_scad_file(path, out, &diagnostics, scad);
 }
 
-Status read_csgb(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics&) {
+Status read_csgb(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics&, std::vector<OverlayTree>*) {
     native::CsgbReadOptions csgb;
     csgb.limits = o.limits;
     return native::read_csgb_file(path, out, csgb);
 }
 
-Status read_json(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics&) {
+Status read_json(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics&, std::vector<OverlayTree>*) {
     native::JsonReadOptions json;
     json.limits = o.limits;
     return native::read_json_file(path, out, json);
 }
 
-Status read_fcstd(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics) {
+Status read_fcstd(const std::string& path, const LoadOptions& o, Tree& out, Diagnostics& diagnostics,
+                  std::vector<OverlayTree>*) {
     freecad::FcstdReadOptions fc;
     fc.limits = o.limits;
     fc.mesh.cache_dir = o.brep_cache_dir;

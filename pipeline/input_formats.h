@@ -10,7 +10,9 @@
 
 namespace csgray::pipeline {
 
-using ReadTree = Status (*)(const std::string& path, const LoadOptions& options, Tree& out, Diagnostics& diagnostics);
+// `overlays` (may be null) receives the preview-only subtrees of formats that have them (.scad, .csg).
+using ReadTree = Status (*)(const std::string& path, const LoadOptions& options, Tree& out, Diagnostics& diagnostics,
+                            std::vector<OverlayTree>* overlays);
 
 struct InputFormat {
     std::string name;        // "csg"

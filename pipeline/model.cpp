@@ -22,6 +22,18 @@ void build_scene(const LoadOptions& options, Model& m) {
     m.optimize_seconds = seconds_since(t0);
 }
 
+void add_overlays(std::vector<OverlayTree>& trees, const Model& owner, Model& m) {
+    for (OverlayTree& o : trees) {
+        auto overlay = std::make_shared<Model>();
+        overlay->path = owner.path;
+        overlay->format = owner.format;
+        overlay->limits = owner.limits;
+        overlay->tree = std::move(o.tree);
+        overlay->scene = flatten(overlay->tree);
+        m.overlays.push_back({o.kind, std::move(overlay)});
+    }
+}
+
 }  // namespace
 
 const FlatScene& Model::as_written() const {
@@ -30,13 +42,14 @@ const FlatScene& Model::as_written() const {
     return *as_written_;
 }
 
-Status load_tree(const std::string& path, const LoadOptions& options, Tree& tree, Diagnostics& diagnostics) {
+Status load_tree(const std::string& path, const LoadOptions& options, Tree& tree, Diagnostics& diagnostics,
+                 std::vector<OverlayTree>* overlays) {
     const InputFormat* format = input_format_for(path);
     if (!format) {
         std::string ext = std::filesystem::path(path).extension().string();
         return Status::error({path}, "unsupported input format '" + ext + "' (supported: " + input_extensions_text() + ")");
     }
-    return format->read(path, options, tree, diagnostics);
+    return format->read(path, options, tree, diagnostics, overlays);
 }
 
 Status model_from_tree(Tree tree, const std::string& name, const LoadOptions& options, Model& out) {
@@ -56,6 +69,7 @@ Status load(const std::string& path, const LoadOptions& options, Model& out) {
     auto t0 = std::chrono::steady_clock::now();
     std::error_code ec;
     PaperSceneName paper;
+    std::vector<OverlayTree> overlays;
     if (names_paper_scene(path, paper)) {
         scenes::GeneratedScene generated;
         if (Status st = scenes::generate_scene(paper.family, paper.variant, options.scene_seed, generated); !st.ok) return st;
@@ -67,10 +81,11 @@ Status load(const std::string& path, const LoadOptions& options, Model& out) {
         if (!format && !std::filesystem::exists(path, ec))
             return Status::error({path}, "no such file (nor one of the paper's scenes " + paper_scene_names_text() + ")");
         if (format) out.format = format->name;
-        if (Status st = load_tree(path, options, out.tree, out.diagnostics); !st.ok) return st;
+        if (Status st = load_tree(path, options, out.tree, out.diagnostics, &overlays); !st.ok) return st;
     }
     out.read_seconds = seconds_since(t0);
     build_scene(options, out);
+    add_overlays(overlays, out, out);
     return Status::success();
 }
 

@@ -9,6 +9,7 @@
 #include "core/flat_scene.h"
 #include "core/flatten.h"
 #include "core/limits.h"
+#include "core/overlay_tree.h"
 #include "core/status.h"
 #include "core/tree.h"
 #include "importers/openscad/csg_reader.h"
@@ -38,6 +39,15 @@ struct LoadOptions {
     uint64_t scene_seed = scenes::kDefaultSeed;
 };
 
+struct Model;
+
+// One `#` or `%` subtree as the preview draws it (core/overlay_tree.h), made a model of its own
+// (tree and flat scene, not optimized) so that any backend can trace it.
+struct Overlay {
+    OverlayKind kind = OverlayKind::Highlight;
+    std::shared_ptr<const Model> model;
+};
+
 struct Model {
     std::string path;    // as the user gave it, or the paper scene's name
     std::string format;  // the input format's name ("csg", "fcstd", "paper scene", ...)
@@ -49,6 +59,9 @@ struct Model {
     scenes::SatelliteSystem satellites;  // the orbits of a generated satellites scene; else empty
     double read_seconds = 0, optimize_seconds = 0;
     Limits limits;  // what it was loaded under; the mesh backends check their meshes against it too
+    // Drawn by the preview only, never part of the model: compare, convert and the exact mesh
+    // read `tree` and `scene` alone. From .scad and .csg input; empty for other formats.
+    std::vector<Overlay> overlays;
 
     // The tree as written, binarised, not optimized: what the oracle judges. The scene itself
     // when the model was not optimized; flattened on first use otherwise.
@@ -63,8 +76,10 @@ private:
 // format has them, line and column; warnings go to model.diagnostics.
 Status load(const std::string& path, const LoadOptions& options, Model& out);
 
-// The tree alone (convert needs no flat scene).
-Status load_tree(const std::string& path, const LoadOptions& options, Tree& tree, Diagnostics& diagnostics);
+// The tree alone (convert needs no flat scene). `overlays`, when given, receives the preview's
+// `#` and `%` subtrees (core/overlay_tree.h); null: `%` is left out, `#` ignored.
+Status load_tree(const std::string& path, const LoadOptions& options, Tree& tree, Diagnostics& diagnostics,
+                 std::vector<OverlayTree>* overlays = nullptr);
 
 // A tree made in memory becomes a model as load() would make it from a file.
 Status model_from_tree(Tree tree, const std::string& name, const LoadOptions& options, Model& out);

@@ -1,6 +1,7 @@
 #include "importers/openscad/csg_builder.h"
 
 #include <optional>
+#include <unordered_map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -93,14 +94,20 @@ struct Frame {
     // default yellow. Once final, no color() below changes the colour.
     bool color_final = false;
     std::vector<Child> children;
+    // A frame of its own around a `#` or `%` statement (opened at statement depth
+    // `overlay_depth`): its one result is an overlay, and for `#` also the parent's child.
+    bool overlay = false;
+    OverlayKind overlay_kind = OverlayKind::Highlight;
+    uint32_t overlay_depth = 0;
 };
 
 class Builder : public StatementSink {
 public:
     Builder(const ReadContext& diag, Tree& tree, uint32_t root, std::string_view text,
-            const SubtreeEvaluator* evaluate, bool faceted)
+            const SubtreeEvaluator* evaluate, bool faceted, std::vector<OverlayTree>* overlays)
         : diag_(diag), tree_(tree), root_(root), mode_(root == kNoIndex ? Mode::Model : Mode::Before),
-          text_(text), evaluate_(evaluate && *evaluate ? evaluate : nullptr), faceted_(faceted) {
+          text_(text), evaluate_(evaluate && *evaluate ? evaluate : nullptr), faceted_(faceted),
+          overlays_(overlays) {
         transforms_.push_back(Affine{});
         frames_.emplace_back();  // the file itself: an implicit group
     }
@@ -110,6 +117,8 @@ public:
     void finish() {
         while (!frames_.empty()) finish_top();
     }
+    // The overlays' subtrees, each copied out of the tree into one of its own.
+    void extract_overlays();
 
 private:
     // Before / After: outside the `!` root, where statements only count for input_index.
@@ -141,6 +150,15 @@ private:
     Statement pending_statement_;
     uint32_t pending_input_index_ = 0;
     std::vector<NestedStatement> torus_body_;
+    std::vector<OverlayTree>* overlays_;  // null: no overlays wanted
+    std::vector<std::pair<OverlayKind, uint32_t>> overlay_roots_;  // nodes of tree_, in file order
+
+    void open_overlay(OverlayKind kind) {
+        push(Op::Union);
+        frames_.back().overlay = true;
+        frames_.back().overlay_kind = kind;
+        frames_.back().overlay_depth = depth_;
+    }
 
     Status finish_external(size_t end);
     Status finish_torus_candidate(size_t end);
@@ -200,13 +218,18 @@ Status Builder::open(const Statement& s) {
         return Status::success();
     }
     const bool is_root = ordinal == root_;
-    if ((s.modifiers & kDisable) || ((s.modifiers & kBackground) && !is_root)) {
+    const bool background = (s.modifiers & kBackground) && !is_root;
+    if ((s.modifiers & kDisable) || (background && !overlays_)) {
         // Verified: a `*` or `%` child is not "the first child" of difference() (difference()
         // { %cube(3); cube(2); cube([1,1,3]); } is cube(2) minus the bar) and does not empty an
         // intersection(). Nothing inside is checked: OpenSCAD never makes it part of the model.
         skip_subtree(s, false);
         return Status::success();
     }
+    // A `%` subtree is built as any other, into a frame whose result its parent never sees (so
+    // it still is no child at all); a `#` one's result goes to both.
+    if (background) open_overlay(OverlayKind::Background);
+    else if ((s.modifiers & kHighlight) && overlays_) open_overlay(OverlayKind::Highlight);
     if (is_primitive(s.name)) return primitive(s, input_index);
     if (s.name == "rotate_extrude" && !faceted_) {
         // Faceted, openscad's own facets are wanted, so only the smooth fidelity looks for tori.
@@ -239,6 +262,7 @@ Status Builder::close(size_t end) {
     } else {
         finish_top();
     }
+    if (!frames_.empty() && frames_.back().overlay && frames_.back().overlay_depth == depth_ + 1) finish_top();
     if (root_ != kNoIndex && depth_ == root_depth_) {
         finish();
         mode_ = Mode::After;
@@ -405,6 +429,10 @@ void Builder::finish_top() {
     frames_.pop_back();
     if (f.owns_transform) transforms_.pop_back();
     Child r = combine(f.op, f.children);
+    if (f.overlay) {
+        if (!r.empty) overlay_roots_.push_back({f.overlay_kind, r.node});
+        if (f.overlay_kind == OverlayKind::Background) return;
+    }
     if (frames_.empty()) tree_.root = r.empty ? kNoIndex : r.node;
     else frames_.back().children.push_back(r);
 }
@@ -450,11 +478,48 @@ Child Builder::combine(Op op, const std::vector<Child>& children) {
     return Child{false, tree_.add_operation(kind, std::move(nodes))};
 }
 
+// Copies without recursion: a subtree may be as deep as the model.
+void Builder::extract_overlays() {
+    if (!overlays_) return;
+    for (const auto& [kind, top] : overlay_roots_) {
+        OverlayTree o;
+        o.kind = kind;
+        Tree& t = o.tree;
+        std::vector<uint32_t> order{top};  // pre-order: parents before children
+        for (size_t i = 0; i < order.size(); ++i)
+            for (uint32_t c : tree_.nodes[order[i]].children) order.push_back(c);
+        t.nodes.resize(order.size());
+        std::unordered_map<uint32_t, uint32_t> index;
+        for (size_t i = 0; i < order.size(); ++i) index[order[i]] = uint32_t(i);
+        for (size_t i = 0; i < order.size(); ++i) {
+            const TreeNode& n = tree_.nodes[order[i]];
+            TreeNode& m = t.nodes[i];
+            m.kind = n.kind;
+            for (uint32_t c : n.children) m.children.push_back(index[c]);
+            if (n.kind != NodeKind::Leaf) continue;
+            Primitive p = tree_.primitives[n.primitive];
+            if (p.kind == PrimitiveKind::ConvexPolyhedron) {
+                t.polyhedra.push_back(tree_.polyhedra[p.shape]);
+                p.shape = uint32_t(t.polyhedra.size() - 1);
+            } else if (p.kind == PrimitiveKind::Mesh) {
+                t.meshes.push_back(tree_.meshes[p.shape]);
+                p.shape = uint32_t(t.meshes.size() - 1);
+            }
+            m.primitive = uint32_t(t.primitives.size());
+            t.primitives.push_back(std::move(p));
+        }
+        t.root = 0;
+        overlay_colored(o);
+        overlays_->push_back(std::move(o));
+    }
+}
+
 }  // namespace
 
 Status build_tree(std::string_view text, int max_value_depth, const ReadContext& diag, Tree& out,
-                  const SubtreeEvaluator* evaluate, bool faceted) {
+                  const SubtreeEvaluator* evaluate, bool faceted, std::vector<OverlayTree>* overlays) {
     out = Tree{};
+    if (overlays) overlays->clear();
     uint32_t root = kNoIndex;
     // Exports rarely contain `!`; only then is a first pass needed to know where the model is.
     if (text.find('!') != std::string_view::npos) {
@@ -463,10 +528,11 @@ Status build_tree(std::string_view text, int max_value_depth, const ReadContext&
         if (!s.ok) return s;
         root = finder.root();
     }
-    Builder builder(diag, out, root, text, evaluate, faceted);
+    Builder builder(diag, out, root, text, evaluate, faceted, overlays);
     Status s = parse_statements(text, diag.file, max_value_depth, builder, diag.warnings);
     if (!s.ok) return s;
     builder.finish();
+    builder.extract_overlays();
     return Status::success();
 }
 

@@ -66,7 +66,7 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
     ReadContext diag{display_name, &local, options.limits};
     Status s;
     if (!options.evaluate_subtrees) {
-        s = build_tree(text, options.max_value_depth, diag, out, nullptr, options.fidelity == Fidelity::Faceted);
+        s = build_tree(text, options.max_value_depth, diag, out, nullptr, options.fidelity == Fidelity::Faceted, options.overlays);
     } else {
         // First pass: which subtrees the model holds, so they can be evaluated all at once, in
         // parallel, and a 2D-only model refused before any is. A scan that reads no arguments
@@ -86,7 +86,9 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
             Diagnostics ignored;  // the full pass says it all again
             ReadContext quiet{display_name, &ignored, options.limits};
             Tree probe;
-            if (build_tree(text, options.max_value_depth, quiet, probe, &record, faceted).ok) scan.has_3d_primitives = !probe.empty();
+            std::vector<OverlayTree> probe_overlays;  // so that `%` subtrees are recorded too
+            if (build_tree(text, options.max_value_depth, quiet, probe, &record, faceted,
+                           options.overlays ? &probe_overlays : nullptr).ok) scan.has_3d_primitives = !probe.empty();
             else scan = SubtreeScan{};
         }
         SubtreeEvaluationOptions sub = options.subtrees;
@@ -97,7 +99,7 @@ Status parse_csg(std::string_view text, const std::string& display_name, Tree& o
         const SubtreeEvaluator evaluate = [&](std::string_view source, const SourceLocation& where, EvaluatedSubtree& r) {
             return evaluation.evaluate(source, where, &local, r);
         };
-        s = build_tree(text, options.max_value_depth, diag, out, &evaluate, faceted);
+        s = build_tree(text, options.max_value_depth, diag, out, &evaluate, faceted, options.overlays);
         const SubtreeEvaluationStats& stats = evaluation.stats();
         if (options.subtree_stats) *options.subtree_stats = stats;
         if (s.ok && stats.in_process + stats.by_openscad > 0) {

@@ -9,6 +9,7 @@
 
 #include "core/limits.h"
 #include "core/status.h"
+#include "core/overlay_tree.h"
 #include "core/tree.h"
 #include "importers/openscad/subtree_evaluation.h"
 
@@ -46,6 +47,8 @@ struct CsgReadOptions {
     // How this load's subtrees were evaluated, when given.
     SubtreeEvaluationStats* subtree_stats = nullptr;
     Fidelity fidelity = Fidelity::Smooth;
+    // Receives the `#` and `%` subtrees (csg_builder.h) when given; null: `%` is skipped, `#` ignored.
+    std::vector<OverlayTree>* overlays = nullptr;
 };
 
 // Parses OpenSCAD .csg text. `display_name` is used in every error/warning location. On error

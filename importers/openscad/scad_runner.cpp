@@ -55,6 +55,7 @@ Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
     csg_options.fidelity = options.fidelity;
     csg_options.limits = options.limits;
     csg_options.subtree_stats = options.subtree_stats;
+    csg_options.overlays = options.overlays;
     SubtreeEvaluationOptions& sub = csg_options.subtrees;
     sub.base_dir = fs::absolute(path).parent_path().string();
     sub.scad_path = path;

@@ -21,6 +21,7 @@ struct ScadOptions : OpenScadProgram {
     SubtreeEvaluationStats* subtree_stats = nullptr;  // how the subtrees were evaluated, when given
     MeshBoolean mesh_boolean;  // SubtreeEvaluationOptions::mesh_boolean
     std::string disk_cache_dir;  // SubtreeEvaluationOptions::disk_cache_dir
+    std::vector<OverlayTree>* overlays = nullptr;  // CsgReadOptions::overlays
 };
 
 // Runs `openscad -o TMP.csg path` in a private temporary folder (removed afterwards) and reads
