@@ -202,7 +202,7 @@ const char* const kBackground =
 // A `#` cutter through the back of the model, below its top: the notch it cuts is hidden from
 // this camera, the whole cutter is drawn in 50% red, sticking out on both sides over the
 // background and in front of the model's right face. (The faces a `#` cutter cuts into the
-// model OpenSCAD paints in the highlight colour too: docs/translucency.md.)
+// model OpenSCAD paints in the scheme's cut colour under the red: docs/translucency.md.)
 const char* const kHighlight =
     "difference() {\n"
     "  cube(size = [20, 20, 10], center = true);\n"
