@@ -78,6 +78,14 @@ TEST(ModifiersCli, RenderDrawsTheBackgroundObjectTranslucent) {
     EXPECT_LT(a.r, 240);
     EXPECT_GT(a.r, 150);
     EXPECT_LT(std::abs(int(a.r) - int(a.g)), 3);
+    // From a .scad, through openscad's .csg export (which keeps the modifiers), the same picture.
+    if (!test::have_openscad()) GTEST_SKIP() << "openscad is not installed (apt-get install openscad)";
+    test::write_file(dir.file("s.scad"), kWithBackground);
+    ASSERT_EQ(test::run_command(csgray("render " + dir.file("s.scad") + view + dir.file("s.png")), &out), 0) << out;
+    compare::RgbImage s;
+    ASSERT_TRUE(compare::read_png_rgb(dir.file("s.png"), s).ok);
+    const Rgb8 c = s.pixels[size_t(45) * 120 + 60];
+    EXPECT_TRUE(c.r == a.r && c.g == a.g && c.b == a.b) << int(c.r) << " " << int(c.g) << " " << int(c.b);
 }
 
 }  // namespace
