@@ -54,7 +54,31 @@ void add_openscad_camera_options(CLI::App& cmd, OpenScadCameraArgs& args) {
     cmd.add_flag("--viewall", args.viewall, "As OpenSCAD: move the camera back until the model's bounds fit");
     cmd.add_flag("--autocenter", args.autocenter,
                  "As OpenSCAD: with --viewall, look at the center of the model's bounds");
-    cmd.add_option("--projection", args.projection, "As OpenSCAD: p (perspective; the only one csgray draws)");
+    cmd.add_option("--projection", args.projection, "As OpenSCAD: o (orthographic; also ortho, orthogonal) or p (perspective, the default)");
+}
+
+void add_openscad_view_option(CLI::App& cmd, std::string& view) {
+    cmd.add_option("--view", view,
+                   "As OpenSCAD: comma-separated axes, scales (drawn); edges, wireframe, crosshairs are ignored with a warning");
+}
+
+Status openscad_view(const std::string& view, AxesStyle& style, std::vector<std::string>& warnings) {
+    if (view.empty()) return Status::success();
+    size_t start = 0;
+    while (start <= view.size()) {
+        size_t comma = view.find(',', start);
+        std::string word = view.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (word == "axes") style.axes = true;
+        else if (word == "scales") style.scales = true;
+        else if (word == "edges" || word == "wireframe" || word == "crosshairs")
+            warnings.push_back("--view=" + word + " is not supported (csgray draws the traced faces only); ignored");
+        else
+            return Status::error({}, "--view: unknown word '" + word +
+                                         "'; openscad's are axes, scales (drawn by csgray), edges, wireframe, crosshairs");
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return Status::success();
 }
 
 Status openscad_image_size(const OpenScadCameraArgs& args, int& width, int& height) {
@@ -72,14 +96,9 @@ Status openscad_image_size(const OpenScadCameraArgs& args, int& width, int& heig
 }
 
 Status openscad_camera(const OpenScadCameraArgs& args, const Box& bounds, int width, int height, Camera& out) {
-    if (!args.projection.empty()) {
-        const std::string& p = args.projection;
-        if (p == "o" || p == "ortho" || p == "orthogonal")
-            return Status::error({}, "--projection=o: csgray's camera is a pinhole (perspective) camera and has no "
-                                     "orthographic projection; use --projection=p");
-        if (p != "p" && p != "perspective")
-            return Status::error({}, "--projection expects 'o' or 'p' (ortho or perspective), got '" + p + "'");
-    }
+    Projection projection = Projection::Perspective;
+    if (!args.projection.empty() && !parse_projection(args.projection, projection))
+        return Status::error({}, "--projection expects 'o' or 'p' (ortho or perspective), got '" + args.projection + "'");
     Gimbal g;
     bool viewall = args.viewall, autocenter = args.autocenter;
     if (args.camera.empty()) {
@@ -124,6 +143,8 @@ Status openscad_camera(const OpenScadCameraArgs& args, const Box& bounds, int wi
     out.target = g.vpt;
     out.eye = g.vpt + to_world(g, Vec3{0, -g.distance, 0});
     out.up = to_world(g, Vec3{0, 0, 1});
+    // GLView::setupCamera: the ortho view is 2 d tan(fov/2) high, d the same viewer distance.
+    out.projection = projection;
     return out.validate();
 }
 

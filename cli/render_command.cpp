@@ -28,11 +28,15 @@ struct RenderArgs {
     uint32_t max_iterations = 0;
     pipeline::LoadOptions load;  // --openscad, -D, --fidelity (bound directly); optimize from --no-optimize
     OpenScadCameraArgs openscad_camera;  // --camera, --imgsize, --viewall, ... as openscad takes them
+    std::string view;                    // --view=axes,scales as openscad takes it
 };
 
 Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Camera& cam) {
-    if (a.openscad_camera.any()) {
-        if (!a.eye.empty() || !a.target.empty())
+    // --projection alone also goes with csgray's own --eye/--target.
+    const OpenScadCameraArgs& o = a.openscad_camera;
+    const bool own_camera = !a.eye.empty() || !a.target.empty();
+    if (o.framing() || (!o.projection.empty() && !own_camera)) {
+        if (own_camera)
             return Status::error({}, "give either OpenSCAD's --camera flags or --eye/--target, not both");
         return openscad_camera(a.openscad_camera, scene.bounds, w, h, cam);
     }
@@ -53,6 +57,8 @@ Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Ca
     if (!up) return Status::error({}, "--up expects X,Y,Z, got '" + a.up + "'");
     cam.up = *up;
     cam.fov_degrees = a.fov;
+    if (!o.projection.empty() && !parse_projection(o.projection, cam.projection))
+        return Status::error({}, "--projection expects 'o' or 'p' (ortho or perspective), got '" + o.projection + "'");
     return cam.validate();
 }
 
@@ -69,6 +75,10 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     unit.bounds = kUnitBox;
     Camera probe;
     if (Status st = make_camera(a, unit, w, h, probe); !st.ok) return usage_error(st);
+    AxesStyle axes;
+    std::vector<std::string> view_warnings;
+    if (Status st = openscad_view(a.view, axes, view_warnings); !st.ok) return usage_error(st);
+    for (const std::string& warning : view_warnings) std::fprintf(stderr, "csgray: warning: %s\n", warning.c_str());
     // Every output under the one rule (core/output_target.h), checked before the model is read:
     // never the input, no replacing without --force, no two outputs the same file.
     OutputRule rule;
@@ -109,6 +119,7 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     Frame frame;
     // A device failure mid-frame leaves misses, not a picture: report it instead of writing one.
     if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame); !st.ok) return fail(st);
+    draw_axes(cam, axes, frame);  // --view=axes,scales, into the color image only
 
     if (!a.output.empty()) {
         std::string png;
@@ -175,6 +186,7 @@ void add_render_command(CLI::App& app, const CliContext& context) {
         ->capture_default_str();
     add_model_options(*cmd, args->load);
     add_openscad_camera_options(*cmd, args->openscad_camera);
+    add_openscad_view_option(*cmd, args->view);
     cmd->callback([args, &context] { throw CLI::RuntimeError(run_render(*args, context)); });
 }
 

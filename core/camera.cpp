@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace csgray {
 
@@ -13,7 +14,32 @@ Ray Camera::primary_ray(int px, int py, int width, int height) const {
     double a = double(width) / double(height);
     double x = (2.0 * (px + 0.5) / width - 1.0) * th * a;
     double y = (1.0 - 2.0 * (py + 0.5) / height) * th;
+    if (projection == Projection::Orthographic) {
+        double d = distance();
+        return Ray{eye + d * (x * r + y * u) - ortho_backoff() * f, f, 0.0};
+    }
     return Ray{eye, normalize(f + x * r + y * u), 0.0};
+}
+
+double Camera::ortho_half_height() const { return distance() * std::tan(fov_degrees * kPi / 360.0); }
+
+Camera with_projection(const Camera& c, Projection p) {
+    Camera out = c;
+    out.projection = p;
+    return out;
+}
+
+bool parse_projection(const std::string& word, Projection& out) {
+    // openscad.cc: anything starting otherwise is refused there too.
+    if (word == "o" || word == "ortho" || word == "orthogonal") {
+        out = Projection::Orthographic;
+        return true;
+    }
+    if (word == "p" || word == "perspective") {
+        out = Projection::Perspective;
+        return true;
+    }
+    return false;
 }
 
 Status Camera::validate() const {

@@ -93,6 +93,10 @@ void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t high
     glUniform1f(15, flush_tolerance_);  // csg_flush_tolerance (core/shared/glsl_buffers.glsl)
     glUniform1ui(6, highlight_id < 0 ? 0xffffffffu : GLuint(highlight_id));
     glUniform1ui(7, use_objects_ ? 1u : 0u);  // whole tree, or the moving objects' level
+    // core/camera.h's orthographic rays: 0 selects the pinhole.
+    const bool ortho = camera.projection == Projection::Orthographic;
+    glUniform1f(8, ortho ? float(camera.distance()) : 0.0f);
+    glUniform1f(9, ortho ? float(camera.ortho_backoff()) : 0.0f);
     // One invocation per pixel in 8x8 tiles; the shader skips the overhang.
     glDispatchCompute((GLuint(width) + kTile - 1) / kTile, (GLuint(height) + kTile - 1) / kTile, 1);
     // The fragment shader reads what the compute shader wrote; pick() reads it back.
@@ -101,6 +105,7 @@ void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t high
     glUseProgram(display_.id());  // the fullscreen pass: reads the pixels, writes color and depth
     glUniform2ui(0, GLuint(width), GLuint(height));
     glUniform2f(1, depth_row_x, depth_row_y);
+    glUniform1ui(2, ortho ? 1u : 0u);
     // Always: the traced depth replaces the cleared one; what comes later tests against it.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);

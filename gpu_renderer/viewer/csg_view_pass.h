@@ -32,7 +32,8 @@ public:
     Status set_scene(const FlatScene& scene);
     // Moving objects: from now on pixels trace this object level (core/object_level.h).
     Status set_objects(const ObjectLevel& level);
-    // Traces and draws; depth_row is the projection's z row (z_clip = x * z_eye + y).
+    // Traces and draws; depth_row is the projection's z row (z_clip = x * z_eye + y; w_clip = -z_eye,
+    // or 1 for an orthographic camera).
     void draw(const Camera& camera, int width, int height, int32_t highlight_id, float depth_row_x, float depth_row_y);
     // What the last draw saw at pixel (x, y), row 0 at the top.
     PickResult pick(int x, int y) const;

@@ -34,6 +34,7 @@ void OrbitCamera::look(const Camera& c) {
     distance_ = distance;
     target_ = c.target;
     fov_degrees = c.fov_degrees;
+    projection = c.projection;
     Vec3 v = offset / distance;
     // Inverse of toward_eye(): v = (sin az sin tilt, -cos az sin tilt, cos tilt).
     tilt_ = std::acos(std::clamp(v.z, -1.0, 1.0)) * 180 / kPi;
@@ -69,6 +70,7 @@ Camera OrbitCamera::camera() const {
     c.eye = target_ + toward_eye() * distance_;
     c.up = up();
     c.fov_degrees = fov_degrees;
+    c.projection = projection;
     return c;
 }
 
@@ -77,7 +79,19 @@ void OrbitCamera::depth_range(double& near_plane, double& far_plane) const {
     // the margin keeps it off the planes, the floor keeps 24-bit depth precision usable.
     double d = length(camera().eye - scene_center_);
     far_plane = d + 1.5 * scene_radius_;
-    near_plane = std::max(d - 1.5 * scene_radius_, far_plane * 1e-4);
+    // Ortho depth is linear and may be negative (OpenSCAD draws what is behind the eye).
+    near_plane = projection == Projection::Orthographic ? d - 1.5 * scene_radius_
+                                                        : std::max(d - 1.5 * scene_radius_, far_plane * 1e-4);
+}
+
+void OrbitCamera::depth_row(double& x, double& y) const {
+    double n = 0, f = 0;
+    depth_range(n, f);
+    if (projection == Projection::Orthographic) {
+        x = -2 / (f - n), y = -(f + n) / (f - n);  // glOrtho
+    } else {
+        x = (f + n) / (n - f), y = 2 * f * n / (n - f);  // gluPerspective
+    }
 }
 
 Mat4 OrbitCamera::view_projection(int width, int height) const {
@@ -85,11 +99,13 @@ Mat4 OrbitCamera::view_projection(int width, int height) const {
     Vec3 f = normalize(c.target - c.eye);
     Vec3 r = normalize(cross(f, c.up));
     Vec3 u = cross(r, f);
-    double n = 0, fa = 0;
-    depth_range(n, fa);
-    double th = std::tan(rad(fov_degrees) / 2), a = double(width) / std::max(height, 1);
-    // gluPerspective times gluLookAt, written out: rows of the view matrix are r, u, -f.
-    double p00 = 1 / (th * a), p11 = 1 / th, p22 = (fa + n) / (n - fa), p23 = 2 * fa * n / (n - fa);
+    double p22 = 0, p23 = 0;
+    depth_row(p22, p23);
+    const bool ortho = projection == Projection::Orthographic;
+    // Ortho: the view is as high at every depth as the perspective view is at the target.
+    double th = std::tan(rad(fov_degrees) / 2) * (ortho ? distance_ : 1.0), a = double(width) / std::max(height, 1);
+    // gluPerspective (or glOrtho) times gluLookAt, written out: rows of the view matrix are r, u, -f.
+    double p00 = 1 / (th * a), p11 = 1 / th;
     double view[3][4] = {{r.x, r.y, r.z, -dot(r, c.eye)}, {u.x, u.y, u.z, -dot(u, c.eye)},
                          {-f.x, -f.y, -f.z, dot(f, c.eye)}};
     Mat4 m{};
@@ -97,7 +113,7 @@ Mat4 OrbitCamera::view_projection(int width, int height) const {
         m[size_t(col * 4 + 0)] = float(p00 * view[0][col]);
         m[size_t(col * 4 + 1)] = float(p11 * view[1][col]);
         m[size_t(col * 4 + 2)] = float(p22 * view[2][col] + (col == 3 ? p23 : 0));
-        m[size_t(col * 4 + 3)] = float(-view[2][col]);
+        m[size_t(col * 4 + 3)] = ortho ? (col == 3 ? 1.0f : 0.0f) : float(-view[2][col]);
     }
     return m;
 }

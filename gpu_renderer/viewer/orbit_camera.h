@@ -32,10 +32,15 @@ public:
     // traced surface, and `depth_range` gives the near/far planes the traced depth is mapped with.
     Mat4 view_projection(int width, int height) const;
     void depth_range(double& near_plane, double& far_plane) const;
+    // view_projection()'s z row, z_clip = x z_eye + y (w_clip = -z_eye, or 1 in ortho), which
+    // the display pass maps the traced depth with.
+    void depth_row(double& x, double& y) const;
     // What must stay between the near and far planes: the model and the grid around it.
     void set_scene_sphere(Vec3 center, double radius) { scene_center_ = center, scene_radius_ = radius; }
 
     double fov_degrees = 22.5;
+    // Kept by look() and every move; camera() hands it on (the ortho key flips it).
+    Projection projection = Projection::Perspective;
 
 private:
     Vec3 toward_eye() const;

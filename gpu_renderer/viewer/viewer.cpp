@@ -92,10 +92,9 @@ void ViewerApp::draw_frame(int width, int height) {
     glClearColor(1.0f, 1.0f, 229 / 255.0f, 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    double n = 0, f = 0;
-    camera_.depth_range(n, f);
-    // The perspective matrix's z row, the same one view_projection() uses for the grid.
-    pass_.draw(camera_.camera(), width, height, highlight_, float((f + n) / (n - f)), float(2 * f * n / (n - f)));
+    double zx = 0, zy = 0;
+    camera_.depth_row(zx, zy);  // the projection's z row, the same one view_projection() uses for the grid
+    pass_.draw(camera_.camera(), width, height, highlight_, float(zx), float(zy));
     grid_.draw(camera_.view_projection(width, height));
 }
 

@@ -133,10 +133,13 @@ TEST(CameraOptions, MalformedValuesAreRejectedWithTheFlagNamed) {
         EXPECT_NE(st.to_string().find("--imgsize"), std::string::npos) << st.to_string();
     }
     OpenScadCameraArgs ortho;
-    ortho.projection = "o";
+    ortho.projection = "orthographic";  // not one of openscad's words (o, ortho, orthogonal)
     Status st = cli::openscad_camera(ortho, test_bounds(), 10, 10, c);
     EXPECT_FALSE(st.ok);
-    EXPECT_NE(st.to_string().find("orthographic"), std::string::npos) << st.to_string();
+    EXPECT_NE(st.to_string().find("--projection expects"), std::string::npos) << st.to_string();
+    ortho.projection = "ortho";
+    EXPECT_TRUE(cli::openscad_camera(ortho, test_bounds(), 10, 10, c).ok);
+    EXPECT_EQ(c.projection, Projection::Orthographic);
     OpenScadCameraArgs perspective;
     perspective.projection = "p";
     EXPECT_TRUE(cli::openscad_camera(perspective, test_bounds(), 10, 10, c).ok);

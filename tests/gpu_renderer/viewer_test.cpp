@@ -214,8 +214,8 @@ TEST(GpuViewer, StartsFromOpenscadsCameraLikeRender) {
         EXPECT_NE(out.find(want), std::string::npos) << want << "\n" << out;
     }
     // Flag errors come before any window: no X server is needed to refuse them.
-    EXPECT_NE(test::run_command(test::csgray_binary() + " view " + model + " --projection=o --frames 1", &out), 0);
-    EXPECT_NE(out.find("--projection=p"), std::string::npos) << out;
+    EXPECT_NE(test::run_command(test::csgray_binary() + " view " + model + " --projection=q --frames 1", &out), 0);
+    EXPECT_NE(out.find("--projection expects"), std::string::npos) << out;
 }
 
 TEST(GpuViewer, ReloadsOnChangeAndKeepsTheLastGoodModelOnABrokenSave) {

@@ -1,5 +1,6 @@
 // The viewer's entry point, pasted after the shared kernel (gpu_renderer/viewer/CMakeLists.txt):
-// one invocation per pixel, primary ray by core/camera.h's convention (row 0 at the top),
+// one invocation per pixel, primary ray by core/camera.h's convention (row 0 at the top;
+// perspective or orthographic),
 // headlight shading as core/render_frame.cpp's shade(), the picked primitive tinted.
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -18,16 +19,22 @@ layout(location = 4) uniform vec3 u_up;        // unit up times tan(fov/2)
 layout(location = 5) uniform uint u_max_iterations;
 layout(location = 6) uniform uint u_highlight_id;  // input id of the picked primitive, CSG_NONE: none
 layout(location = 7) uniform uint u_use_objects;   // 1 while objects move: trace the object level
+// Orthographic when u_ortho_scale > 0: the eye-to-target distance d, which turns u_right and
+// u_up into the view's half extents; the rays start u_ortho_backoff (100 d) behind the eye.
+layout(location = 8) uniform float u_ortho_scale;
+layout(location = 9) uniform float u_ortho_backoff;
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (p.x >= u_size.x || p.y >= u_size.y) return;
     float x = 2.0 * (float(p.x) + 0.5) / float(u_size.x) - 1.0;
     float y = 1.0 - 2.0 * (float(p.y) + 0.5) / float(u_size.y);
-    vec3 dir = normalize(u_forward + x * u_right + y * u_up);
+    bool ortho = u_ortho_scale > 0.0;
+    vec3 dir = ortho ? u_forward : normalize(u_forward + x * u_right + y * u_up);
+    vec3 origin = ortho ? u_eye + u_ortho_scale * (x * u_right + y * u_up) - u_ortho_backoff * u_forward : u_eye;
     CsgStats stats;
-    CsgHit h = u_use_objects != 0u ? csg_trace_objects(u_eye, dir, 0.0, u_max_iterations, stats)
-                                   : csg_trace(u_eye, dir, 0.0, 0u, u_max_iterations, stats);
+    CsgHit h = u_use_objects != 0u ? csg_trace_objects(origin, dir, 0.0, u_max_iterations, stats)
+                                   : csg_trace(origin, dir, 0.0, 0u, u_max_iterations, stats);
     ViewPixel px;
     px.color_t = vec4(0.0, 0.0, 0.0, CSG_INF);
     px.info = uvec4(CSG_NONE, CSG_NONE, 0u, 0u);
@@ -36,7 +43,8 @@ void main() {
         float k = 0.25 + 0.75 * abs(dot(normalize(h.n), dir));
         vec3 c = prim.color.rgb * k;
         if (prim.info.y == u_highlight_id) c = mix(c, vec3(1.0, 0.35, 0.65), 0.6);
-        px.color_t = vec4(c, h.t * dot(dir, u_forward));
+        // Depth from the eye's plane in both projections (ortho: dir is u_forward).
+        px.color_t = vec4(c, ortho ? h.t - u_ortho_backoff : h.t * dot(dir, u_forward));
         px.info = uvec4(h.leaf, prim.info.y, 0u, 0u);
     }
     view_pixels[p.y * u_size.x + p.x] = px;
