@@ -1,7 +1,7 @@
 // OpenSCAD 2021.01's command-line camera (`--camera`, `--imgsize`, `--viewall`, `--autocenter`,
 // `--projection`), so that `csgray render|view|compare` given the same flags as
 // `openscad -o x.png` frame the model the same way. The semantics follow OpenSCAD's Camera.cc,
-// GLView.cc and openscad.cc at tag openscad-2021.01; docs/compare.md lists them and the two
+// GLView.cc and openscad.cc at tag openscad-2021.01; docs/compare.md lists them and the one
 // place csgray differs (bounds of the tree, not of the CGAL mesh).
 #pragma once
 #include <CLI/CLI.hpp>

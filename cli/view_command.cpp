@@ -35,7 +35,7 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     if (Status st = parse_size_option("--size", a.size, o.width, o.height); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return usage_error(st);
     if (a.openscad.any()) {
-        // Flag errors (a malformed --camera, --projection=o) before any window opens.
+        // Flag errors (a malformed --camera, an unknown --projection) before any window opens.
         Camera probe;
         if (Status st = openscad_camera(a.openscad, Box{}, o.width, o.height, probe); !st.ok) return usage_error(st);
         o.start_camera = [args = a.openscad](const Box& bounds, int width, int height, Camera& out) {
