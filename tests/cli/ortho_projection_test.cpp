@@ -96,6 +96,19 @@ TEST(OrthoProjection, CameraCloseToTheModelSeesWhatIsBehindTheEyeAsOpenScad) {
                            200 * 150, "close camera");
 }
 
+TEST(OrthoProjection, ModelWhollyBehindTheEyeIsDrawnAsOpenScadDrawsIt) {
+    SKIP_WITHOUT_OPENSCAD_PNG();
+    test::TempDir dir;
+    // Looking straight down at z = -20 from z = -10: the sphere at the origin is 10 behind the
+    // eye, inside glOrtho's near plane (100 d = 1000 behind), so openscad shows it.
+    const char* sphere = "sphere($fn = 24, $fa = 12, $fs = 2, r = 1);\n";
+    const std::string flags = "--camera=0,0,-20,0,0,0,10 --imgsize=200,150";
+    expect_same_silhouette(compare_with_openscad(dir, sphere, "--projection=o " + flags, "cpu"), 200 * 150, "behind the eye");
+    // Teeth: a camera clipped at the eye (perspective) shows nothing there.
+    test::csgray_render(dir.file("m.csg") + " --fidelity faceted " + flags, dir.file("persp.png"));
+    EXPECT_EQ(test::silhouette_diff(test::read_png(dir.file("persp.png")), test::read_png(dir.file("persp.png"))).area, 0u);
+}
+
 TEST(OrthoProjection, GpuBatchPathMatchesOpenScadsOrthoPng) {
     SKIP_WITHOUT_OPENSCAD_PNG();
     CSGRAY_SKIP_WITHOUT_GPU();
