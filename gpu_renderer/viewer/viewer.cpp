@@ -142,10 +142,9 @@ void ViewerApp::draw_frame(int width, int height, bool final_frame) {
     glClearColor(1.0f, 1.0f, 229 / 255.0f, 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    double n = 0, f = 0;
-    camera_.depth_range(n, f);
-    // The perspective matrix's z row, the same one view_projection() uses for the grid.
-    const float row_x = float((f + n) / (n - f)), row_y = float(2 * f * n / (n - f));
+    double zx = 0, zy = 0;
+    camera_.depth_row(zx, zy);  // the projection's z row, the same one view_projection() uses for the grid
+    const float row_x = float(zx), row_y = float(zy);
     idle_ = false;
     if (use_cpu_) {
         // Progressive: a coarse frame while the view moves, the full one once it has stopped;
@@ -165,7 +164,7 @@ void ViewerApp::draw_frame(int width, int height, bool final_frame) {
             if (step > 1) ++coarse_frames_, coarse_w_ = cpu_.traced_width(), coarse_h_ = cpu_.traced_height();
         }
         idle_ = step == 0;
-        cpu_.draw(width, height, row_x, row_y);
+        cpu_.draw(width, height, row_x, row_y, camera_.projection == Projection::Orthographic);
     } else {
         pass_.draw(camera_.camera(), width, height, highlight_, row_x, row_y);
     }
@@ -299,7 +298,11 @@ const std::vector<ViewerApp::Binding>& ViewerApp::bindings() {
         {GLFW_KEY_R, 0, "R", "RESET THE VIEW", [](ViewerApp& a) { a.reset(); }},
         {GLFW_KEY_RIGHT_BRACKET, GLFW_MOD_CONTROL, "CTRL+] CTRL+[", "ZOOM IN, OUT", [](ViewerApp& a) { a.camera_.zoom(1); }},
         {GLFW_KEY_LEFT_BRACKET, GLFW_MOD_CONTROL, "", "", [](ViewerApp& a) { a.camera_.zoom(-1); }},
-        // The perspective / orthographic toggle belongs here (OpenSCAD binds no key to it).
+        // OpenSCAD binds no key to View > Perspective / Orthogonal; P is free in its key map.
+        {GLFW_KEY_P, 0, "P", "PERSPECTIVE OR ORTHOGONAL", [](ViewerApp& a) {
+             a.camera_.projection = a.camera_.projection == Projection::Orthographic ? Projection::Perspective
+                                                                                      : Projection::Orthographic;
+         }},
         {GLFW_KEY_2, GLFW_MOD_CONTROL, "CTRL+2", "AXES AND GRID", [](ViewerApp& a) { a.show_axes_ = !a.show_axes_; }},
         {GLFW_KEY_O, 0, "O", "OPTIMIZED OR AS WRITTEN", [](ViewerApp& a) { a.load(!a.optimized_); }},
         {GLFW_KEY_I, 0, "I", "THIS OVERLAY", [](ViewerApp& a) { a.show_overlay_ = !a.show_overlay_; }},
