@@ -72,7 +72,9 @@ std::string nearest_command(const std::string& typed) {
 int run(int argc, char** argv) {
     CLI::App app{"csgray: ray-trace OpenSCAD and FreeCAD CSG models directly (no meshing)", "csgray"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", std::string("csgray ") + CSGRAY_VERSION);
+    // "csgray version 0.4.0", worded as `openscad --version` words its "OpenSCAD version 2021.01";
+    // on standard output (openscad writes it to standard error) so that $(csgray --version) works.
+    app.set_version_flag("--version", std::string("csgray version ") + CSGRAY_VERSION, "Print csgray's version and exit");
     std::string exit_help = "Exit codes:";
     for (const ExitCodeRow& row : exit_code_table()) exit_help += "\n  " + std::to_string(row.code) + "  " + row.meaning;
     app.footer(exit_help);

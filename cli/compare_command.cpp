@@ -5,6 +5,7 @@
 
 #include "cli/camera_options.h"
 #include "cli/command_support.h"
+#include "cli/look_options.h"
 #include "cli/vector_option.h"
 #include "compare/comparison.h"
 #include "compare/report.h"
@@ -27,6 +28,7 @@ struct CompareArgs {
     bool no_optimize = false, skip_unavailable = false;
     int threads = 0;
     OpenScadCameraArgs camera;
+    LookArgs look;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -55,6 +57,7 @@ int run_compare(const CompareArgs& a, const CliContext& context) {
     request.backend.renderer.threads = a.threads;
     request.backend.openscad = a.load.openscad;
     request.skip_unavailable = a.skip_unavailable;
+    if (Status st = resolve_look(a.look, a.input, request.look); !st.ok) return usage_error(st);
     request.diagnostics = print_diagnostics;
     if (a.camera.any())
         request.camera = [camera = a.camera](const Box& bounds, int w, int h, Camera& out) {
@@ -81,6 +84,7 @@ void add_compare_command(CLI::App& app, const CliContext& context) {
     cmd->add_option("--against", args->against, "A second version of the model: compare INPUT and it with one renderer");
     cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
     add_openscad_camera_options(*cmd, args->camera);
+    add_look_options(*cmd, args->look);
     cmd->add_option("--report", args->report, "Folder for report.json, index.html and the images")->capture_default_str();
     add_model_options(*cmd, args->load,
                       "For .csg/.scad input: faceted (default here: OpenSCAD's own polygons, the solid every renderer "

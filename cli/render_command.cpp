@@ -3,14 +3,20 @@
 #include <cstdio>
 #include <memory>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
 #include "cli/camera_options.h"
 #include "cli/command_support.h"
+#include "cli/look_options.h"
 #include "cli/vector_option.h"
 #include "core/camera.h"
 #include "core/frame_io.h"
 #include "core/output_target.h"
 #include "core/render_frame.h"
 #include "pipeline/backends.h"
+#include "pipeline/save_model.h"
 
 namespace csgray::cli {
 
@@ -28,7 +34,26 @@ struct RenderArgs {
     uint32_t max_iterations = 0;
     pipeline::LoadOptions load;  // --openscad, -D, --fidelity (bound directly); optimize from --no-optimize
     OpenScadCameraArgs openscad_camera;  // --camera, --imgsize, --viewall, ... as openscad takes them
+    LookArgs look;                       // --colorscheme, --render, --preview
 };
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+// render writes PNG only; a name that asks for anything else (openscad's -o x.stl, a .jpg) would
+// otherwise get a PNG under a misleading name. A name without an extension is written as PNG.
+Status check_image_output(const std::string& path) {
+    if (path.empty() || path == "-") return Status::success();
+    std::string ext = lower(std::filesystem::path(path).extension().string());
+    if (ext.empty() || ext == ".png") return Status::success();
+    for (const pipeline::OutputFormat& f : pipeline::output_formats())
+        if (lower(f.extension) == ext)
+            return Status::error({path}, "render writes PNG images only; for a " + f.extension +
+                                             " file use 'csgray convert INPUT " + path + "'");
+    return Status::error({path}, "render cannot write " + ext + " images; it writes PNG (-o NAME.png, or - for standard output)");
+}
 
 Status make_camera(const RenderArgs& a, const FlatScene& scene, int w, int h, Camera& cam) {
     if (a.openscad_camera.any()) {
@@ -60,6 +85,9 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     int w = 0, h = 0;
     if (Status st = parse_size_option("--size", a.size, w, h); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return usage_error(st);
+    if (Status st = check_image_output(a.output); !st.ok) return usage_error(st);
+    Look look;
+    if (Status st = resolve_look(a.look, a.input, look); !st.ok) return usage_error(st);
     if (a.output.empty() && a.depth.empty() && a.normals.empty() && a.ids.empty() && !a.stats)
         return usage_error(Status::error({}, "nothing to write: give -o OUT.png, --depth, --normals, --ids or --stats"));
     const pipeline::Backend* backend = pipeline::find_backend(a.renderer);
@@ -108,7 +136,7 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     TraceStats stats;
     Frame frame;
     // A device failure mid-frame leaves misses, not a picture: report it instead of writing one.
-    if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame); !st.ok) return fail(st);
+    if (Status st = render_frame(*renderer, scene, cam, w, h, stats, frame, look); !st.ok) return fail(st);
 
     if (!a.output.empty()) {
         std::string png;
@@ -175,6 +203,7 @@ void add_render_command(CLI::App& app, const CliContext& context) {
         ->capture_default_str();
     add_model_options(*cmd, args->load);
     add_openscad_camera_options(*cmd, args->openscad_camera);
+    add_look_options(*cmd, args->look);
     cmd->callback([args, &context] { throw CLI::RuntimeError(run_render(*args, context)); });
 }
 

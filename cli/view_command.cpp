@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/camera_options.h"
+#include "cli/look_options.h"
 #include "cli/command_support.h"
 #include "cli/vector_option.h"
 #include "core/output_target.h"
@@ -24,6 +25,7 @@ struct ViewArgs {
     int frames = 0;
     OpenScadCameraArgs openscad;  // OpenSCAD's --camera, --imgsize, --viewall, --autocenter, --projection
     pipeline::LoadOptions load;   // --fidelity; .scad input: --openscad PATH, -D name=value
+    LookArgs look;                // --colorscheme, --render, --preview
 };
 
 // The viewer's flags are checked here, before a window opens; a fault in them is the command line's.
@@ -34,6 +36,7 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     o.path = a.input;
     if (Status st = parse_size_option("--size", a.size, o.width, o.height); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.openscad, o.width, o.height); !st.ok) return usage_error(st);
+    if (Status st = resolve_look(a.look, a.input, o.look); !st.ok) return usage_error(st);
     if (a.openscad.any()) {
         // Flag errors (a malformed --camera, --projection=o) before any window opens.
         Camera probe;
@@ -117,6 +120,7 @@ void add_view_command(CLI::App& app, const CliContext& context) {
     cmd->add_option("--speed", args->speed, "Simulated seconds per second with --animate")->capture_default_str();
     cmd->add_option("--size", args->size, "Window size WxH")->capture_default_str();
     add_openscad_camera_options(*cmd, args->openscad);
+    add_look_options(*cmd, args->look);
     cmd->add_flag("--no-optimize", args->no_optimize, "Start with the tree as written (O toggles)");
     add_model_options(*cmd, args->load);
     cmd->add_option("--frames", args->frames, "Draw N frames, then exit (0: until the window closes)")

@@ -79,7 +79,7 @@ Status render_one(const ComparisonRequest& request, const pipeline::Backend& bac
     TraceStats stats;
     auto t1 = Clock::now();
     const FlatScene& scene = pipeline::traced_scene(backend, m);
-    if (Status st = render_frame(*r, scene, cam, w, h, stats, run.frame); !st.ok) return st;
+    if (Status st = render_frame(*r, scene, cam, w, h, stats, run.frame, request.look); !st.ok) return st;
     run.trace_seconds = since(t1);
     if (stats.aborted > 0)
         std::fprintf(stderr, "csgray: warning: %s: %llu rays hit the iteration bound and show as misses\n",

@@ -9,6 +9,7 @@
 
 #include "compare/report.h"
 #include "core/camera.h"
+#include "core/color_scheme.h"
 #include "core/status.h"
 #include "pipeline/backends.h"
 #include "pipeline/model.h"
@@ -25,6 +26,7 @@ struct ComparisonRequest {
     // The camera for the bounds of the tree as written (both versions' with `against`); unset:
     // the fitted default view.
     std::function<Status(const Box& bounds, int width, int height, Camera& out)> camera;
+    Look look;                           // the images' colours (--colorscheme, --render); not compared
     bool skip_unavailable = false;       // leave out a backend that cannot run instead of failing
     // Each model's load warnings, as soon as it is loaded (a backend may then run for minutes).
     std::function<void(const Diagnostics&)> diagnostics;

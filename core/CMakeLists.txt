@@ -1,5 +1,5 @@
 # core: the internal tree, the flat layout, the shared single-hit kernel and frame output.
-# Depends on nothing else of ours; third-party: libpng and TBB.
+# Depends on nothing else of ours; third-party: libpng, TBB and nlohmann json.
 find_package(PNG REQUIRED)
 # TBB: frames are generated and shaded in parallel rows.
 find_package(TBB REQUIRED)
@@ -11,6 +11,7 @@ add_library(csgray_core STATIC
   signals.cpp
   scratch_dir.cpp
   camera.cpp
+  color_scheme.cpp
   flatten.cpp
   frame_io.cpp
   input_file.cpp
@@ -26,7 +27,9 @@ add_library(csgray_core STATIC
   status.cpp
   tree.cpp
 )
-target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb)
+# nlohmann: OpenSCAD's colour scheme files are JSON (header-only).
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
 # The kernel's C++ includes, generated from its one file list (core/shared/kernel_files.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/shared/kernel_files.cmake)
 csgray_write_kernel_includes(${CMAKE_BINARY_DIR}/generated/core/kernel_files.h)

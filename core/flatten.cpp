@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "core/color_scheme.h"
 #include "core/mesh_bvh.h"
 
 namespace csgray {
@@ -112,7 +113,29 @@ struct MeshSlot {
     uint32_t bvh_root, first_triangle, count;
 };
 
-kernel::CsgPrimitive make_primitive(const Primitive& p) {
+// Per primitive of `tree`: CSG_PRIM_FLAG_CUT when it lies on the subtracted side of an odd number
+// of differences on its path from the root, so its surface shows in the result with the normal
+// flipped (OpenCSG's subtracted primitives, which OpenSCAD's preview paints in the cut colour).
+// Taken from the tree as written: optimized binary forms need not keep differences.
+std::vector<uint8_t> cut_flags(const Tree& tree) {
+    std::vector<uint8_t> cut(tree.primitives.size(), 0);
+    if (tree.empty()) return cut;
+    std::vector<std::pair<uint32_t, uint8_t>> stack{{tree.root, 0}};
+    while (!stack.empty()) {
+        auto [index, parity] = stack.back();
+        stack.pop_back();
+        const TreeNode& node = tree.nodes[index];
+        if (node.kind == NodeKind::Leaf) {
+            if (node.primitive < cut.size()) cut[node.primitive] = parity;
+            continue;
+        }
+        for (size_t i = 0; i < node.children.size(); ++i)
+            stack.push_back({node.children[i], uint8_t(parity ^ (node.kind == NodeKind::Difference && i > 0))});
+    }
+    return cut;
+}
+
+kernel::CsgPrimitive make_primitive(const Primitive& p, bool cut) {
     kernel::CsgPrimitive out;
     Affine inv = inverse(p.transform);
     for (int i = 0; i < 3; ++i)
@@ -121,7 +144,8 @@ kernel::CsgPrimitive make_primitive(const Primitive& p) {
     out.color = {c.r, c.g, c.b, c.a};
     out.params = p.kind == PrimitiveKind::Torus ? kernel::vec4{float(p.torus_minor), 0, 0, 0}
                                                 : kernel::vec4{float(p.cone_r0), float(p.cone_r1), 0, 0};
-    out.info = {uint32_t(p.kind), p.input_index, 0, 0};
+    uint32_t flags = (cut ? CSG_PRIM_FLAG_CUT : 0u) | (p.has_color ? CSG_PRIM_FLAG_COLOR : 0u);
+    out.info = {uint32_t(p.kind), p.input_index, flags, 0};
     return out;
 }
 
@@ -211,7 +235,8 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
     };
     // The output arrays are value-initialised (and their pages faulted in) while the walk runs:
     // sized for every node and primitive there is, then cut to what the walk reached.
-    tbb::parallel_invoke(walk, [&] { scene.nodes.resize(bin.nodes.size()); },
+    std::vector<uint8_t> cut;
+    tbb::parallel_invoke(walk, [&] { cut = cut_flags(tree); }, [&] { scene.nodes.resize(bin.nodes.size()); },
                          [&] { scene.primitives.resize(tree.primitives.size()); },
                          [&] { scene.provenance.resize(tree.primitives.size()); });
     scene.nodes.resize(slots.size());
@@ -226,7 +251,7 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
             if (b.kind == NodeKind::Leaf) {
                 n.info = {CSG_LEAF, s.leaf, 0, 0};
                 const Primitive& p = tree.primitives[b.primitive];
-                scene.primitives[s.leaf] = make_primitive(p);
+                scene.primitives[s.leaf] = make_primitive(p, cut[b.primitive]);
                 scene.provenance[s.leaf] = p.where;
             } else {
                 uint32_t op = b.kind == NodeKind::Union          ? CSG_UNION

@@ -28,23 +28,43 @@ uint32_t default_iteration_bound(const FlatScene& scene) {
     return uint32_t(std::min<uint64_t>(bound, 0x7fffffffu));
 }
 
-Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 view_dir) {
-    double lambert = std::fabs(dot(normal, view_dir));
-    double k = 0.25 + 0.75 * lambert;
+Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 light) {
+    double len = std::sqrt(dot(normal, normal));
+    double k = 0.2 + (len > 0 ? std::fabs(dot(normal, light)) / len : 0.0);
     auto channel = [&](float c) { return uint8_t(std::clamp(std::lround(255.0 * c * k), 0l, 255l)); };
     return {channel(color.x), channel(color.y), channel(color.z)};
 }
 
+Vec3 preview_light(const Camera& camera) {
+    Vec3 f = normalize(camera.target - camera.eye);
+    Vec3 r = normalize(cross(f, camera.up));
+    Vec3 u = cross(r, f);
+    return normalize(u - r - f);
+}
+
+kernel::vec4 surface_base_color(const Look& look, const kernel::CsgPrimitive& p) {
+    if (look.object_colors && (p.info.z & CSG_PRIM_FLAG_COLOR)) return p.color;
+    Rgb8 c = look.cut_faces && (p.info.z & CSG_PRIM_FLAG_CUT) ? look.cut : look.base;
+    return {c.r / 255.f, c.g / 255.f, c.b / 255.f, 1.f};
+}
+
+Rgb8 background_row(const Look& look, int y, int h) {
+    double t = h > 1 ? double(y) / (h - 1) : 0.0;
+    auto mix = [&](uint8_t a, uint8_t b) { return uint8_t(std::lround(a + (double(b) - a) * t)); };
+    return {mix(look.background.r, look.background_bottom.r), mix(look.background.g, look.background_bottom.g),
+            mix(look.background.b, look.background_bottom.b)};
+}
+
 Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                    TraceStats& stats, Frame& out, Background background) {
+                    TraceStats& stats, Frame& out, const Look& look) {
     FrameRenderer fr;
-    Status st = fr.render(renderer, scene, camera, width, height, stats, background);
+    Status st = fr.render(renderer, scene, camera, width, height, stats, look);
     out = fr.frame();
     return st;
 }
 
 Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                             TraceStats& stats, Background background) {
+                             TraceStats& stats, const Look& look) {
     Frame& frame = frame_;
     frame.resize(width, height);
     std::vector<Ray>& rays = rays_;
@@ -59,17 +79,18 @@ Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const C
     std::vector<RayHit>& hits = hits_;
     hits.resize(rays.size());
     if (Status st = renderer.trace(rays, hits, stats); !st.ok) return st;
+    const Vec3 light = preview_light(camera);
     tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
         for (size_t i = size_t(r.begin()) * width; i < size_t(r.end()) * width; ++i) {
             const RayHit& h = hits[i];
             if (!h.hit()) {
-                frame.color[i] = background.color;
+                frame.color[i] = background_row(look, int(i / width), height);
                 continue;
             }
             frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
             frame.normal[i] = h.normal;
             frame.id[i] = h.id;
-            frame.color[i] = shade(scene.primitives[h.primitive].color, h.normal, rays[i].direction);
+            frame.color[i] = shade(surface_base_color(look, scene.primitives[h.primitive]), h.normal, light);
         }
     });
     return Status::success();

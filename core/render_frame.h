@@ -1,15 +1,12 @@
-// Frames on top of Renderer::trace: primary rays, one batch, headlight shading.
+// Frames on top of Renderer::trace: primary rays, one batch, OpenSCAD's preview lighting.
 #pragma once
 #include "core/camera.h"
+#include "core/color_scheme.h"
 #include "core/flat_scene.h"
 #include "core/frame.h"
 #include "core/renderer.h"
 
 namespace csgray {
-
-struct Background {
-    Rgb8 color{255, 255, 229};  // OpenSCAD's "Cornfield" background
-};
 
 // Renders frames into buffers it keeps: at 1280x720 a frame's rays, hits and AOVs are ~130 MB,
 // and faulting fresh pages in every frame costs more than tracing a simple model.
@@ -17,7 +14,7 @@ class FrameRenderer {
 public:
     // On failure the frame holds misses only; frame() stays valid until the next render().
     Status render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                  TraceStats& stats, Background background = {});
+                  TraceStats& stats, const Look& look = {});
     const Frame& frame() const { return frame_; }
 
 private:
@@ -28,9 +25,21 @@ private:
 
 // One frame, for callers that render once.
 Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
-                    TraceStats& stats, Frame& out, Background background = {});
+                    TraceStats& stats, Frame& out, const Look& look = {});
 
-// Headlight Lambert: the light sits at the eye, so |cos| between the normal and the view ray.
-Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 view_dir);
+// OpenSCAD's preview lighting (GLView::initializeGL): two opposite directional lights fixed to
+// the camera, from eye-space (-1,-1,1) and (1,1,-1) in its modelview frame (x right, y into the
+// screen, z up), diffuse 1, the default 0.2 ambient, colour as material: c * (0.2 + |n.l|),
+// clamped. `light` is that direction in world space (preview_light).
+Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 light);
+Vec3 preview_light(const Camera& camera);
+
+// The colour a surface of `p` is painted before lighting: its color() when given (also on a
+// subtracted object, as OpenSCAD's preview shows it), else the look's cut colour on a cut face,
+// else the look's base colour.
+kernel::vec4 surface_base_color(const Look& look, const kernel::CsgPrimitive& p);
+
+// The background of row y of an h-row frame (a vertical gradient, or one colour).
+Rgb8 background_row(const Look& look, int y, int h);
 
 }  // namespace csgray

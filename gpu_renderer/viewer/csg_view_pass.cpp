@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/render_frame.h"
 #include "core/renderer.h"
 #include "gpu_renderer/kernel_source.h"
 #include "core/flush_tolerance.h"
@@ -93,6 +94,12 @@ void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t high
     glUniform1f(15, flush_tolerance_);  // csg_flush_tolerance (core/shared/glsl_buffers.glsl)
     glUniform1ui(6, highlight_id < 0 ? 0xffffffffu : GLuint(highlight_id));
     glUniform1ui(7, use_objects_ ? 1u : 0u);  // whole tree, or the moving objects' level
+    // The look (view_main.comp): base and cut colours, which of them apply, the preview light.
+    glUniform3f(8, look_.base.r / 255.f, look_.base.g / 255.f, look_.base.b / 255.f);
+    glUniform3f(9, look_.cut.r / 255.f, look_.cut.g / 255.f, look_.cut.b / 255.f);
+    glUniform1ui(10, (look_.cut_faces ? 1u : 0u) | (look_.object_colors ? 2u : 0u));
+    Vec3 light = preview_light(camera);
+    glUniform3f(11, float(light.x), float(light.y), float(light.z));
     // One invocation per pixel in 8x8 tiles; the shader skips the overhang.
     glDispatchCompute((GLuint(width) + kTile - 1) / kTile, (GLuint(height) + kTile - 1) / kTile, 1);
     // The fragment shader reads what the compute shader wrote; pick() reads it back.

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/camera.h"
+#include "core/color_scheme.h"
 #include "core/flat_scene.h"
 #include "core/object_level.h"
 #include "core/status.h"
@@ -34,6 +35,8 @@ public:
     Status set_objects(const ObjectLevel& level);
     // Traces and draws; depth_row is the projection's z row (z_clip = x * z_eye + y).
     void draw(const Camera& camera, int width, int height, int32_t highlight_id, float depth_row_x, float depth_row_y);
+    // The colours the pixels are painted with (core/color_scheme.h), from the next draw on.
+    void set_look(const Look& look) { look_ = look; }
     // What the last draw saw at pixel (x, y), row 0 at the top.
     PickResult pick(int x, int y) const;
 
@@ -48,6 +51,7 @@ private:
     bool use_objects_ = false;
     uint32_t max_iterations_ = 0;
     float flush_tolerance_ = 0;  // core/flush_tolerance.h of the scene set
+    Look look_;
     gpu::GlBuffer pixels_;
     int width_ = 0, height_ = 0;
     GLuint empty_vao_ = 0;

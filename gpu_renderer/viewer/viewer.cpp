@@ -88,8 +88,9 @@ bool ViewerApp::load(bool optimize) {
 
 void ViewerApp::draw_frame(int width, int height) {
     glViewport(0, 0, width, height);  // follows window resizes
-    // OpenSCAD's Cornfield background, as `csgray render` uses; depth cleared to the far plane.
-    glClearColor(1.0f, 1.0f, 229 / 255.0f, 1.0f);
+    // The look's background (its top colour: a gradient is render's only), depth cleared to the far plane.
+    const Rgb8 bg = options_.look.background;
+    glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     double n = 0, f = 0;
@@ -182,6 +183,7 @@ void ViewerApp::on_key(int key, int action) {
 int ViewerApp::run() {
     Status st = window_.open(options_.width, options_.height, "csgray view - " + options_.path);
     if (st.ok) st = pass_.init(window_.gl_major(), window_.gl_minor());
+    pass_.set_look(options_.look);
     if (st.ok) st = grid_.init();
     if (!st.ok) {
         std::fprintf(stderr, "csgray view: %s\n", st.to_string().c_str());

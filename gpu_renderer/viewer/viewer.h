@@ -12,6 +12,7 @@
 
 #include "core/camera.h"
 #include "core/flat_scene.h"
+#include "core/color_scheme.h"
 #include "core/status.h"
 
 namespace csgray::viewer {
@@ -22,6 +23,7 @@ using ModelLoader = std::function<Status(const std::string& path, bool optimize,
 
 struct ViewOptions {
     std::string path;
+    Look look;  // colours and background (core/color_scheme.h): --colorscheme, --render
     int width = 1024, height = 768;
     bool optimize = true;
     int frames = 0;                         // 0: until the window is closed

@@ -70,8 +70,9 @@ TEST(CliHelp, TopLevelHelpListsCommandsAndExitCodes) {
 
 TEST(CliHelp, VersionPrintsTheVersion) {
     std::string out;
-    ASSERT_EQ(test::run_command(test::csgray_binary() + " --version 2>&1", &out), cli::kExitOk) << out;
-    EXPECT_EQ(out.rfind("csgray ", 0), 0u) << out;
+    // Standard output alone, worded as openscad's "OpenSCAD version 2021.01".
+    ASSERT_EQ(test::run_command("(" + test::csgray_binary() + " --version 2>/dev/null)", &out), cli::kExitOk) << out;
+    EXPECT_EQ(out.rfind("csgray version ", 0), 0u) << out;
     EXPECT_NE(out.find_first_of("0123456789"), std::string::npos) << out;
 }
 

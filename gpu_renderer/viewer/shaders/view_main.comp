@@ -1,6 +1,7 @@
 // The viewer's entry point, pasted after the shared kernel (gpu_renderer/viewer/CMakeLists.txt):
 // one invocation per pixel, primary ray by core/camera.h's convention (row 0 at the top),
-// headlight shading as core/render_frame.cpp's shade(), the picked primitive tinted.
+// colour and lighting as core/render_frame.cpp's surface_base_color() and shade(), the picked
+// primitive tinted.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 // Must match ViewPixel in gpu_renderer/viewer/csg_view_pass.cpp.
@@ -18,6 +19,14 @@ layout(location = 4) uniform vec3 u_up;        // unit up times tan(fov/2)
 layout(location = 5) uniform uint u_max_iterations;
 layout(location = 6) uniform uint u_highlight_id;  // input id of the picked primitive, CSG_NONE: none
 layout(location = 7) uniform uint u_use_objects;   // 1 while objects move: trace the object level
+layout(location = 8) uniform vec3 u_base;          // the look's base colour (core/color_scheme.h)
+layout(location = 9) uniform vec3 u_cut;           // its cut colour
+layout(location = 10) uniform uint u_look_flags;   // 1: cut faces in u_cut, 2: color() as given
+layout(location = 11) uniform vec3 u_light;        // OpenSCAD's preview light (preview_light), unit
+
+// CsgPrimitive.info.z bits, as core/color_scheme.h defines them.
+#define VIEW_PRIM_FLAG_CUT 1u
+#define VIEW_PRIM_FLAG_COLOR 2u
 
 void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
@@ -33,8 +42,10 @@ void main() {
     px.info = uvec4(CSG_NONE, CSG_NONE, 0u, 0u);
     if (h.leaf != CSG_NONE) {
         CsgPrimitive prim = csg_prims[h.leaf];
-        float k = 0.25 + 0.75 * abs(dot(normalize(h.n), dir));
-        vec3 c = prim.color.rgb * k;
+        vec3 base = (u_look_flags & 2u) != 0u && (prim.info.z & VIEW_PRIM_FLAG_COLOR) != 0u ? prim.color.rgb
+                    : (u_look_flags & 1u) != 0u && (prim.info.z & VIEW_PRIM_FLAG_CUT) != 0u  ? u_cut
+                                                                                            : u_base;
+        vec3 c = min(base * (0.2 + abs(dot(normalize(h.n), u_light))), vec3(1.0));
         if (prim.info.y == u_highlight_id) c = mix(c, vec3(1.0, 0.35, 0.65), 0.6);
         px.color_t = vec4(c, h.t * dot(dir, u_forward));
         px.info = uvec4(h.leaf, prim.info.y, 0u, 0u);
