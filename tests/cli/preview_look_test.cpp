@@ -38,9 +38,9 @@ constexpr const char* kModel = R"(union() {
 )";
 constexpr const char* kCamera = "0,0,0,55,0,25,45";
 constexpr int kWidth = 200, kHeight = 150;
-// Per channel, out of 255: GL rounds the lit colour its own way (and the two rasterisers sample
-// faceted curved faces a little differently); a wrong colour, cut flag or light is off by 20+.
-constexpr int kTolerance = 3;
+// Per channel, out of 255: GL may round the lit colour its own way (on llvmpipe the two agree to
+// the unit); a wrong colour, cut flag or light direction is off by 20 or more.
+constexpr int kTolerance = 2;
 
 // The scheme names from OpenSCAD's own files, read without csgray's parser: Cornfield is built
 // into openscad, the rest are the installed JSON files' "name".
@@ -144,7 +144,7 @@ TEST_P(OpenScadLook, MatchesOpenScadPngAwayFromEdges) {
     EXPECT_GT(cut_pixels, 300u) << "the view shows too little of the cut faces to test them";
     // All but a handful: the faceted cylinder's facets are a few pixels wide here, and where
     // their creases fall between the two rasterisers' samples a pixel may take either facet's shade.
-    EXPECT_LE(bad, compared / 200) << bad << " of " << compared << " pixels differ by more than " << kTolerance
+    EXPECT_LE(bad, compared / 500) << bad << " of " << compared << " pixels differ by more than " << kTolerance
                                    << "; first " << first_bad;
 }
 
