@@ -31,6 +31,21 @@ TEST(LookCli, UnknownColorSchemeIsAUsageErrorListingTheKnownOnes) {
     EXPECT_FALSE(std::filesystem::exists(dir.file("a.png")));
 }
 
+TEST(LookCli, RenderCompareAndViewTakeTheLookFlags) {
+    std::string out;
+    for (const char* command : {"render", "compare", "view"}) {
+        ASSERT_EQ(test::run_command(test::csgray_binary() + " " + command + " --help", &out), 0) << out;
+        for (const char* flag : {"--colorscheme", "--render", "--preview"})
+            EXPECT_NE(out.find(flag), std::string::npos) << command << " --help lacks " << flag;
+    }
+    test::TempDir dir;
+    EXPECT_EQ(test::run_command(test::csgray_binary() + " compare " + model_file(dir) + " --colorscheme Nope --report " +
+                                    dir.file("r"), &out),
+              cli::kExitUsage) << out;
+    EXPECT_NE(out.find("unknown colour scheme 'Nope'"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("r")));
+}
+
 TEST(LookCli, RenderAndPreviewExcludeEachOther) {
     test::TempDir dir;
     std::string out;
