@@ -28,7 +28,7 @@ uint32_t default_iteration_bound(const FlatScene& scene) {
     return uint32_t(std::min<uint64_t>(bound, 0x7fffffffu));
 }
 
-Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 light) {
+Rgb8 preview_shade(const kernel::vec4& color, Vec3 normal, Vec3 light) {
     double len = std::sqrt(dot(normal, normal));
     double k = 0.2 + (len > 0 ? std::fabs(dot(normal, light)) / len : 0.0);
     auto channel = [&](float c) { return uint8_t(std::clamp(std::lround(255.0 * c * k), 0l, 255l)); };
@@ -90,7 +90,7 @@ Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const C
             frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
             frame.normal[i] = h.normal;
             frame.id[i] = h.id;
-            frame.color[i] = shade(surface_base_color(look, scene.primitives[h.primitive]), h.normal, light);
+            frame.color[i] = preview_shade(surface_base_color(look, scene.primitives[h.primitive]), h.normal, light);
         }
     });
     return Status::success();

@@ -31,7 +31,7 @@ Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& ca
 // the camera, from eye-space (-1,-1,1) and (1,1,-1) in its modelview frame (x right, y into the
 // screen, z up), diffuse 1, the default 0.2 ambient, colour as material: c * (0.2 + |n.l|),
 // clamped. `light` is that direction in world space (preview_light).
-Rgb8 shade(const kernel::vec4& color, Vec3 normal, Vec3 light);
+Rgb8 preview_shade(const kernel::vec4& color, Vec3 normal, Vec3 light);
 Vec3 preview_light(const Camera& camera);
 
 // The colour a surface of `p` is painted before lighting: its color() when given (also on a

@@ -1,6 +1,6 @@
 // The viewer's entry point, pasted after the shared kernel (gpu_renderer/viewer/CMakeLists.txt):
 // one invocation per pixel, primary ray by core/camera.h's convention (row 0 at the top),
-// colour and lighting as core/render_frame.cpp's surface_base_color() and shade(), the picked
+// colour and lighting as core/render_frame.cpp's surface_base_color() and preview_shade(), the picked
 // primitive tinted.
 layout(local_size_x = 8, local_size_y = 8) in;
 
