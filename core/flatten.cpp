@@ -117,7 +117,9 @@ struct MeshSlot {
 // of differences on its path from the root, so its surface shows in the result with the normal
 // flipped (OpenCSG's subtracted primitives, which OpenSCAD's preview paints in the cut colour).
 // Taken from the tree as written: optimized binary forms need not keep differences.
-std::vector<uint8_t> cut_flags(const Tree& tree) {
+}  // namespace
+
+std::vector<uint8_t> cut_primitives(const Tree& tree) {
     std::vector<uint8_t> cut(tree.primitives.size(), 0);
     if (tree.empty()) return cut;
     std::vector<std::pair<uint32_t, uint8_t>> stack{{tree.root, 0}};
@@ -134,6 +136,8 @@ std::vector<uint8_t> cut_flags(const Tree& tree) {
     }
     return cut;
 }
+
+namespace {
 
 kernel::CsgPrimitive make_primitive(const Primitive& p, bool cut) {
     kernel::CsgPrimitive out;
@@ -236,7 +240,7 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
     // The output arrays are value-initialised (and their pages faulted in) while the walk runs:
     // sized for every node and primitive there is, then cut to what the walk reached.
     std::vector<uint8_t> cut;
-    tbb::parallel_invoke(walk, [&] { cut = cut_flags(tree); }, [&] { scene.nodes.resize(bin.nodes.size()); },
+    tbb::parallel_invoke(walk, [&] { cut = cut_primitives(tree); }, [&] { scene.nodes.resize(bin.nodes.size()); },
                          [&] { scene.primitives.resize(tree.primitives.size()); },
                          [&] { scene.provenance.resize(tree.primitives.size()); });
     scene.nodes.resize(slots.size());

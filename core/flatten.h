@@ -38,4 +38,8 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin);
 // binarize + layout: the unoptimized scene.
 FlatScene flatten(const Tree& tree, const FlattenOptions& options = {});
 
+// Per primitive of `tree`: 1 when it lies on the subtracted side of an odd number of differences
+// on its path from the root (its surface shows in the result as a cut face), else 0.
+std::vector<uint8_t> cut_primitives(const Tree& tree);
+
 }  // namespace csgray

@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "core/atomic_file.h"
+#include "core/color_scheme.h"
+#include "core/flatten.h"
+#include "core/render_frame.h"
 #include "exporters/number_text.h"
 #include "exporters/tree_walk.h"
 
@@ -34,8 +37,12 @@ void append_matrix(std::string& out, const Affine& a) {
     out += '>';
 }
 
-void append_modifiers(std::string& out, const Primitive& p) {
-    const Color c = p.has_color ? p.color : Color{};
+// Cornfield's preview colours (core/color_scheme.h): POV-Ray gives a difference's cut surface the
+// texture of the object that cut it, so an uncoloured cutter in the cut colour draws it as
+// csgray does.
+void append_modifiers(std::string& out, const Primitive& p, bool cut) {
+    const Rgb8 rgb = cut ? cornfield_scheme().cut : cornfield_scheme().base;
+    const Color c = p.has_color ? p.color : Color{rgb.r / 255.f, rgb.g / 255.f, rgb.b / 255.f, 1.f};
     out += " pigment { color rgb <";
     append_number(out, c.r), out += ", ", append_number(out, c.g), out += ", ", append_number(out, c.b);
     out += "> } ";
@@ -63,7 +70,7 @@ void append_declarations(std::string& out, const Tree& tree) {
     }
 }
 
-void append_primitive(std::string& out, const Primitive& p) {
+void append_primitive(std::string& out, const Primitive& p, bool cut) {
     switch (p.kind) {
         case PrimitiveKind::Box: out += "box { <0, 0, 0>, <1, 1, 1>"; break;
         case PrimitiveKind::Sphere: out += "sphere { <0, 0, 0>, 1"; break;
@@ -78,7 +85,7 @@ void append_primitive(std::string& out, const Primitive& p) {
             out += "torus { 1, ", append_number(out, p.torus_minor), out += " sturm rotate <90, 0, 0>";
             break;
     }
-    append_modifiers(out, p);
+    append_modifiers(out, p, cut);
     out += " }";
 }
 
@@ -95,14 +102,21 @@ void append_preamble(std::string& out, const PovOptions& o) {
     out += "#version 3.7;\n";
     out += "global_settings { assumed_gamma 1.0 ambient_light rgb <1, 1, 1> }\n";
     out += "background { color rgb <1, 1, ", append_number(out, 229.0 / 255.0), out += "> }\n";
-    out += "#default { finish { ambient 0.25 diffuse 0.75 specular 0 phong 0 } }\n";
+    // OpenSCAD's preview lighting, as csgray renders it (core/render_frame.h): 0.2 ambient and two
+    // opposite parallel lights fixed to the camera, c * (0.2 + |n.l|).
+    out += "#default { finish { ambient 0.2 diffuse 1 specular 0 phong 0 } }\n";
     out += "camera {\n  perspective\n  location ", append_vector(out, to_pov(cam.eye));
     out += "\n  sky ", append_vector(out, to_pov(cam.up));
     out += "\n  up y\n  right x * ", append_number(out, aspect);
     out += "\n  angle ", append_number(out, hfov);
     out += "\n  look_at ", append_vector(out, to_pov(cam.target));
     out += "\n}\n";
-    out += "light_source { ", append_vector(out, to_pov(cam.eye)), out += " color rgb <1, 1, 1> shadowless }\n";
+    const Vec3 l = preview_light(cam);
+    const double far = 100 * length(cam.eye - cam.target) + 1;
+    for (double side : {1.0, -1.0}) {
+        out += "light_source { ", append_vector(out, to_pov(cam.target + l * (side * far)));
+        out += " color rgb <1, 1, 1> parallel point_at ", append_vector(out, to_pov(cam.target)), out += " shadowless }\n";
+    }
 }
 
 }  // namespace
@@ -118,12 +132,13 @@ Status write_pov_text(const Tree& tree, const PovOptions& options, std::string& 
     append_preamble(out, options);
     append_declarations(out, tree);
     out.reserve(out.size() + tree.primitives.size() * 260);
+    const std::vector<uint8_t> cut = cut_primitives(tree);
     return walk_tree(
         tree,
         [&](uint32_t node, uint32_t depth) {
             const TreeNode& n = tree.nodes[node];
             out.append(std::min(depth, kMaxIndent), ' ');
-            if (n.kind == NodeKind::Leaf) append_primitive(out, tree.primitives[n.primitive]);
+            if (n.kind == NodeKind::Leaf) append_primitive(out, tree.primitives[n.primitive], cut[n.primitive]);
             else out += to_string(n.kind), out += " {";
             out += '\n';
         },
