@@ -48,7 +48,7 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     const auto t0 = std::chrono::steady_clock::now();
     FrameRenderer& fr = frames_[step];
     TraceStats stats;
-    Status st = fr.render(*renderer_, *scene_, camera, w, h, stats);
+    Status st = fr.render(*renderer_, *scene_, camera, w, h, stats, look_);
     const Frame& f = fr.frame();
     last_ = &f;
     view_w_ = width, view_h_ = height, frame_w_ = w, frame_h_ = h, step_ = step;
@@ -103,11 +103,12 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     return st;
 }
 
-void CpuViewPass::draw(int width, int height, float depth_row_x, float depth_row_y) const {
+void CpuViewPass::draw(int width, int height, float depth_row_x, float depth_row_y, bool ortho) const {
     if (!last_) return;
     glUseProgram(display_.id());
     glUniform2f(0, float(width), float(height));
     glUniform2f(1, depth_row_x, depth_row_y);
+    glUniform1ui(2, ortho ? 1u : 0u);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, textures_[0]);
     glActiveTexture(GL_TEXTURE1);

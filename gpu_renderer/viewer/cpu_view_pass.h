@@ -35,8 +35,11 @@ public:
     Status set_objects(std::span<const Affine> to_world);
     // Traces at ceil(width / step) x ceil(height / step) and uploads the frame.
     Status trace(const Camera& camera, int width, int height, int step, int32_t highlight_id);
-    // Shows the last traced frame over the viewport; depth_row is the projection's z row.
-    void draw(int width, int height, float depth_row_x, float depth_row_y) const;
+    // Shows the last traced frame over the viewport; depth_row is the projection's z row (glOrtho's
+    // when ortho: then w_clip = 1).
+    void draw(int width, int height, float depth_row_x, float depth_row_y, bool ortho) const;
+    // The colours frames are traced in (core/color_scheme.h), as the GPU pass takes them.
+    void set_look(const Look& look) { look_ = look; }
     // What the last traced frame saw at viewport pixel (x, y), row 0 at the top.
     PickResult pick(int x, int y) const;
     double trace_seconds() const { return trace_seconds_; }
@@ -44,6 +47,7 @@ public:
     int traced_height() const { return frame_h_; }
 
 private:
+    Look look_;
     const FlatScene* scene_ = nullptr;
     std::unique_ptr<Renderer> renderer_;
     std::map<int, FrameRenderer> frames_;  // by step: the coarse and the full frame keep their buffers

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/render_frame.h"
 #include "core/renderer.h"
 #include "gpu_renderer/kernel_source.h"
 #include "core/flush_tolerance.h"
@@ -97,6 +98,12 @@ void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t high
     const bool ortho = camera.projection == Projection::Orthographic;
     glUniform1f(8, ortho ? float(camera.distance()) : 0.0f);
     glUniform1f(9, ortho ? float(camera.ortho_backoff()) : 0.0f);
+    // The look (view_main.comp): base and cut colours, which of them apply, the preview light.
+    glUniform3f(10, look_.base.r / 255.f, look_.base.g / 255.f, look_.base.b / 255.f);
+    glUniform3f(11, look_.cut.r / 255.f, look_.cut.g / 255.f, look_.cut.b / 255.f);
+    glUniform1ui(12, (look_.cut_faces ? 1u : 0u) | (look_.object_colors ? 2u : 0u));
+    Vec3 light = preview_light(camera);
+    glUniform3f(13, float(light.x), float(light.y), float(light.z));
     // One invocation per pixel in 8x8 tiles; the shader skips the overhang.
     glDispatchCompute((GLuint(width) + kTile - 1) / kTile, (GLuint(height) + kTile - 1) / kTile, 1);
     // The fragment shader reads what the compute shader wrote; pick() reads it back.

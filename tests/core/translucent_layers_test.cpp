@@ -1,7 +1,8 @@
 // The layer compositing of core/translucent_layers.h: opaque frames are untouched, layers are
 // composited front to back with the over operator, bounded, flush-safe and depth-tested.
-// Expected colours are written from the over operator and the headlight formula of the face-on
-// planes used (lit colour = the colour itself), never read from the code under test.
+// Expected colours are written from the over operator and OpenSCAD's preview light on the face-on
+// planes used (lit colour = the colour times 0.2 + 1/sqrt(3): the light comes from eye-space
+// (-1, 1, 1)), never read from the code under test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +18,7 @@ namespace csgray {
 namespace {
 
 constexpr Rgb8 kBackground{255, 255, 229};
+const double kLit = 255 * (0.2 + 1 / std::sqrt(3.0));  // a full channel of a face-on plate, lit
 
 Primitive box(Vec3 lo, Vec3 hi, Color c, uint32_t index) {
     Primitive p;
@@ -37,7 +39,7 @@ Tree union_of(std::vector<Primitive> ps) {
 }
 
 // Looks along +y at the origin; with an odd size the centre pixel's ray is exactly +y, so a
-// face-on plate is lit at full brightness (headlight: 0.25 + 0.75 |cos| = 1).
+// face-on plate is lit by 0.2 + 1/sqrt(3).
 Camera front_camera() {
     Camera c;
     c.eye = {0, -50, 0};
@@ -66,7 +68,7 @@ double over(const std::vector<double>& colours, const std::vector<double>& alpha
 void expect_channel(uint8_t got, double want) { EXPECT_NEAR(got, want, 1.0); }
 
 // Property (fixed seeds): all alphas 1 and no overlay, the frame is bit for bit the single-hit
-// frame (trace, then the headlight shade of the first hit, or the background).
+// frame (trace, then the preview shade of the first hit, or the background).
 TEST(TranslucentLayers, OpaqueFramesAreBitIdenticalToTheSingleHitFrame) {
     for (uint64_t seed = 1; seed <= uint64_t(test::property_cases(12)); ++seed) {
         Tree tree = test::random_tree(seed);
@@ -82,7 +84,8 @@ TEST(TranslucentLayers, OpaqueFramesAreBitIdenticalToTheSingleHitFrame) {
             for (int x = 0; x < 48; ++x) rays.push_back(cam.primary_ray(x, y, 48, 32));
         std::vector<RayHit> hits = test::trace_with(r, rays);
         for (size_t i = 0; i < rays.size(); ++i) {
-            Rgb8 want = hits[i].hit() ? shade(scene.primitives[hits[i].primitive].color, hits[i].normal, rays[i].direction)
+            Rgb8 want = hits[i].hit() ? preview_shade(surface_base_color(Look{}, scene.primitives[hits[i].primitive]),
+                                                      hits[i].normal, preview_light(cam))
                                       : kBackground;
             const Rgb8& got = fr.frame().color[i];
             ASSERT_TRUE(got.r == want.r && got.g == want.g && got.b == want.b) << "seed " << seed << " pixel " << i;
@@ -98,9 +101,9 @@ TEST(TranslucentLayers, LayersAreCompositedFrontToBackOverTheOpaqueSurface) {
     ASSERT_TRUE(needs_layers(scene, {}));
     Frame f = render(scene);
     const Rgb8 c = f.color[kCentre];
-    expect_channel(c.r, over({255, 255}, {0.5, 0.5}, 0));
+    expect_channel(c.r, over({kLit, kLit}, {0.5, 0.5}, 0));
     expect_channel(c.g, over({0, 0}, {0.5, 0.5}, 0));
-    expect_channel(c.b, over({0, 0}, {0.5, 0.5}, 255));
+    expect_channel(c.b, over({0, 0}, {0.5, 0.5}, kLit));
     // Depth and id stay the first hit's: the translucent plate's front face.
     EXPECT_NEAR(f.depth[kCentre], 48, 1e-4);
     EXPECT_EQ(f.id[kCentre], 0);
@@ -112,7 +115,7 @@ TEST(TranslucentLayers, AFlushInnerFaceIsNoLayer) {
     FlatScene scene = flatten(union_of({box({-5, -2, -5}, {5, 0, 5}, {1, 0, 0, 0.5f}, 0),
                                         box({-5, 0, -5}, {5, 2, 5}, {1, 0, 0, 0.5f}, 1)}));
     const Rgb8 c = render(scene).color[kCentre];
-    expect_channel(c.r, over({255, 255}, {0.5, 0.5}, 255));
+    expect_channel(c.r, over({kLit, kLit}, {0.5, 0.5}, 255));
     expect_channel(c.g, over({0, 0}, {0.5, 0.5}, 255));
     expect_channel(c.b, over({0, 0}, {0.5, 0.5}, 229));
 }
@@ -124,7 +127,7 @@ TEST(TranslucentLayers, LayersAreBoundedAndTheBackgroundShowsThroughTheRest) {
     for (int k = 0; k < 10; ++k) plates.push_back(box({-5, 2.0 * k, -5}, {5, 2.0 * k + 1, 5}, {0, 1, 0, 0.25f}, uint32_t(k)));
     FlatScene scene = flatten(union_of(plates));
     const Rgb8 c = render(scene).color[kCentre];
-    std::vector<double> g(kMaxTranslucentLayers, 255), zero(kMaxTranslucentLayers, 0), a(kMaxTranslucentLayers, 0.25);
+    std::vector<double> g(kMaxTranslucentLayers, kLit), zero(kMaxTranslucentLayers, 0), a(kMaxTranslucentLayers, 0.25);
     expect_channel(c.r, over(zero, a, 255));
     expect_channel(c.g, over(g, a, 255));
     expect_channel(c.b, over(zero, a, 229));
@@ -140,8 +143,8 @@ TEST(TranslucentLayers, OverlaysAreDepthTestedAgainstTheModel) {
     std::vector<OverlayPass> over_front{{&rf, &front}}, over_behind{{&rb, &behind}};
     ASSERT_TRUE(needs_layers(model, over_front));
     const Rgb8 cf = render(model, over_front).color[kCentre];
-    expect_channel(cf.r, over({255, 255}, {0.5, 0.5}, 0));
-    expect_channel(cf.b, over({0, 0}, {0.5, 0.5}, 255));
+    expect_channel(cf.r, over({kLit, kLit}, {0.5, 0.5}, 0));
+    expect_channel(cf.b, over({0, 0}, {0.5, 0.5}, kLit));
     Frame plain = render(model), hidden = render(model, over_behind);
     for (size_t i = 0; i < plain.color.size(); ++i) {
         EXPECT_EQ(hidden.color[i].r, plain.color[i].r) << i;
@@ -150,7 +153,7 @@ TEST(TranslucentLayers, OverlaysAreDepthTestedAgainstTheModel) {
     // The model empty: the overlay over the background, and the AOVs still say "miss".
     FlatScene nothing;
     Frame f = render(nothing, over_front);
-    expect_channel(f.color[kCentre].r, over({255, 255}, {0.5, 0.5}, 255));
+    expect_channel(f.color[kCentre].r, over({kLit, kLit}, {0.5, 0.5}, 255));
     expect_channel(f.color[kCentre].b, over({0, 0}, {0.5, 0.5}, 229));
     EXPECT_EQ(f.id[kCentre], -1);
 }

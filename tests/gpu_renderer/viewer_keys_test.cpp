@@ -126,6 +126,21 @@ TEST(ViewerKeys, Ctrl2HidesTheAxesAndGrid) {
     EXPECT_LE(differing(without.px, r), kEdgeSlack);
 }
 
+// P switches to render's orthographic view of the same framing, and a second P back.
+TEST(ViewerKeys, PTogglesTheOrthogonalView) {
+    SKIP_WITHOUT_XVFB();
+    test::TempDir dir;
+    const std::string model = asymmetric_model(dir);
+    Shot ortho = view(model, "--keys " + kBare + ",p", dir);
+    Shot back = view(model, "--keys " + kBare + ",p,p", dir);
+    ASSERT_EQ(ortho.rc, 0) << ortho.out;
+    ASSERT_EQ(back.rc, 0) << back.out;
+    const std::vector<Rgb> expected = render(model, "--projection=o", dir), perspective = render(model, "", dir);
+    EXPECT_GT(differing(expected, perspective), size_t(kW * kH / 50)) << "the views must differ for the test to mean anything";
+    EXPECT_LE(differing(ortho.px, expected), kEdgeSlack);
+    EXPECT_LE(differing(back.px, perspective), kEdgeSlack);
+}
+
 // A preset key gives OpenSCAD's rotation for it and keeps the target and distance.
 void expect_preset(const std::string& key, double rx, double rz) {
     test::TempDir dir;

@@ -4,7 +4,8 @@
 layout(binding = 0) uniform sampler2D u_color;  // rgb, rows top first
 layout(binding = 1) uniform sampler2D u_depth;  // eye-space depth along the view axis; 0: a miss
 layout(location = 0) uniform vec2 u_viewport;
-layout(location = 1) uniform vec2 u_depth_row;  // the projection's z row: z_clip = x * z_eye + y
+layout(location = 1) uniform vec2 u_depth_row;  // the projection's z row: z_clip = x * z_eye + y, w_clip = -z_eye
+layout(location = 2) uniform uint u_ortho;      // 1: glOrtho's, w_clip = 1
 out vec4 frag_color;
 
 void main() {
@@ -13,7 +14,7 @@ void main() {
     float d = texture(u_depth, uv).r;
     if (d <= 0.0) discard;  // the background (and grid) stay
     float z_eye = -d;
-    float ndc = (u_depth_row.x * z_eye + u_depth_row.y) / -z_eye;
+    float ndc = (u_depth_row.x * z_eye + u_depth_row.y) / (u_ortho != 0u ? 1.0 : -z_eye);
     gl_FragDepth = clamp(0.5 * ndc + 0.5, 0.0, 1.0);
     frag_color = vec4(texture(u_color, uv).rgb, 1.0);
 }
