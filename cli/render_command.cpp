@@ -23,7 +23,7 @@ struct RenderArgs {
     std::string depth, normals, ids;
     bool stats = false;
     bool force = false;
-    bool no_optimize = false;
+    bool no_optimize = false, optimize = false;
     int threads = 0;
     uint32_t max_iterations = 0;
     pipeline::LoadOptions load;  // --openscad, -D, --fidelity (bound directly); optimize from --no-optimize
@@ -87,6 +87,10 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     pipeline::LoadOptions load_options = a.load;
     load_options.limits = context.limits;
     load_options.optimize = !a.no_optimize;
+    if (a.optimize && a.no_optimize) return usage_error(Status::error({}, "give --optimize or --no-optimize, not both"));
+    // One frame on the CPU tracer: optimize only where it pays back within it (optimizer/one_shot.h).
+    // The GPU traces the root union as one tree, so there the optimizer always runs.
+    if (!a.optimize && a.renderer == "cpu") load_options.one_shot_pixels = uint64_t(w) * uint64_t(h);
     if (Status st = pipeline::load(a.input, load_options, model); !st.ok) return fail(st);
     print_diagnostics(model.diagnostics);
     if (model.scene.empty()) std::fprintf(stderr, "csgray: warning: %s: the model is empty\n", a.input.c_str());
@@ -135,6 +139,7 @@ int run_render(const RenderArgs& a, const CliContext& context) {
         std::printf("primitives      %zu\n", scene.primitives.size());
         std::printf("nodes           %zu\n", scene.nodes.size());
         std::printf("tree height     %u%s\n", scene.height, &scene == &model.scene && model.optimized ? " (optimized)" : "");
+        if (!model.optimize_decision.empty()) std::printf("optimizer       %s\n", model.optimize_decision.c_str());
         std::printf("rays            %llu\n", (unsigned long long)stats.rays);
         std::printf("ms per frame    %.3f\n", ms);
         std::printf("Mrays/s         %.3f\n", stats.seconds > 0 ? stats.rays / stats.seconds / 1e6 : 0.0);
@@ -169,6 +174,9 @@ void add_render_command(CLI::App& app, const CliContext& context) {
                   "Print rays, ms per frame, Mrays/s, tree height, max stack depth and max loop iterations");
     cmd->add_flag("--no-optimize", args->no_optimize,
                   "Trace the tree as written (binarised left-deep) instead of the optimized one");
+    cmd->add_flag("--optimize", args->optimize,
+                  "Always optimize (default with --renderer cpu: only where the optimizer pays back within this "
+                  "frame, see --stats)");
     cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd->add_option("--max-iterations", args->max_iterations,
                     "Per-ray bound on traversal steps; a ray past it is counted and shown as a miss (0: automatic)")

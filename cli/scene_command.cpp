@@ -31,7 +31,7 @@ int run_scene(const SceneArgs& a, const CliContext& context) {
     if (Status st = pipeline::check_save_target(a.output, save); !st.ok) return fail(st);
     const auto start = std::chrono::steady_clock::now();
     scenes::GeneratedScene scene;
-    if (Status st = scenes::generate_scene(a.family, a.variant[0], a.seed, scene); !st.ok) return fail(st);
+    if (Status st = scenes::generate_scene(a.family, std::string_view(a.variant), a.seed, scene); !st.ok) return fail(st);
     const double generate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     save.source_name = scene.label + " (seed " + std::to_string(a.seed) + ")";
     if (Status st = pipeline::save_model(a.output, scene.tree, save); !st.ok) return fail(st);
@@ -54,9 +54,12 @@ void add_scene_command(CLI::App& app, const CliContext& context) {
     cmd->add_option("scene", args->family, "Scene: city, cheese or satellites")
         ->required()
         ->check(CLI::IsMember({"city", "cheese", "satellites"}));
-    cmd->add_option("--variant", args->variant, "Size variant a, b or c (the paper's Table 2)")
+    cmd->add_option("--variant", args->variant,
+                    "Size variant a, b or c (the paper's Table 2); for cheese also 'dense': 8,000 holes whose "
+                    "volumes add up to twice the block's, no board, so the fitted view is all cheese (a stress "
+                    "scene, not the paper's)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"a", "b", "c"}));
+        ->check(CLI::IsMember({"a", "b", "c", "dense"}));
     cmd->add_option("-o,--output", args->output,
                     "Output file, its format by extension (" + pipeline::save_extensions_text() +
                         "), or - for standard output with --to and a text format")

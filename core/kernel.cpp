@@ -1,9 +1,13 @@
 #include "core/kernel.h"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "core/flush_tolerance.h"
 
 // The scene's flush tolerance as the shared kernel reads it (GLSL: a uniform, glsl_buffers.glsl).
 #define CSG_FLUSH_TOLERANCE ctx.flush_tolerance
+#define CSG_CLASSIFY_LEVER ctx.classify_lever
 
 namespace csgray::kernel {
 // Internal linkage: the shared functions exist once, behind the wrappers below.
@@ -23,6 +27,8 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.stack = stack_.data();
     view_.stack_capacity = uint(stack_.size());
     view_.flush_tolerance = flush_tolerance(scene);
+    const char* lever = std::getenv("CSGRAY_CLASSIFY_LEVER");
+    view_.classify_lever = !(lever && std::strcmp(lever, "0") == 0);
 }
 
 CsgHit trace(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint root, uint max_iterations,

@@ -27,6 +27,9 @@ struct CsgSceneView {
     CsgFrame* stack = nullptr;
     uint stack_capacity = 0;
     real flush_tolerance = 0;  // core/flush_tolerance.h (a world distance; 0: only exact ties are one event)
+    // The classification lever (docs/traversal.md). Off only to measure or test it: TraceContext
+    // reads CSGRAY_CLASSIFY_LEVER=0 from the environment (bench/README's before/after rows).
+    bool classify_lever = true;
 };
 
 // A per-thread traversal stack sized from the scene's bound.

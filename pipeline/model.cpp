@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "optimizer/one_shot.h"
 #include "pipeline/input_formats.h"
 #include "pipeline/paper_scenes.h"
 
@@ -17,7 +18,12 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 void build_scene(const LoadOptions& options, Model& m) {
     auto t0 = std::chrono::steady_clock::now();
     m.optimized = options.optimize;
-    m.scene = options.optimize ? optimizer::optimize(m.tree, &m.optimize_report, options.flatten, options.optimizer)
+    if (options.optimize && options.one_shot_pixels > 0) {
+        optimizer::OneShotDecision d = optimizer::decide_one_shot(m.tree, options.one_shot_pixels);
+        m.optimized = d.optimize;
+        m.optimize_decision = d.why;
+    }
+    m.scene = m.optimized ? optimizer::optimize(m.tree, &m.optimize_report, options.flatten, options.optimizer)
                                : flatten(m.tree, options.flatten);
     m.optimize_seconds = seconds_since(t0);
 }

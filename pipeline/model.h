@@ -26,6 +26,9 @@ struct LoadOptions {
     openscad::Fidelity fidelity = openscad::Fidelity::Smooth;  // .csg and .scad: --fidelity
     OpenScadProgram openscad;  // .scad input: --openscad, -D
     bool optimize = true;      // the paper's optimizer (--no-optimize turns it off)
+    // > 0: the scene is for one frame of this many pixels on the CPU tracer (`csgray render`), and
+    // the optimizer runs only where optimizer/one_shot.h says it pays back within that frame.
+    uint64_t one_shot_pixels = 0;
     optimizer::OptimizeOptions optimizer;
     FlattenOptions flatten;  // root operands as objects, for moving them (--animate)
     // .scad/.csg subtrees kept between processes (importers/openscad/subtree_disk_cache.h);
@@ -44,6 +47,7 @@ struct Model {
     Tree tree;           // as read: n-ary, with provenance
     FlatScene scene;     // what the tracers trace: optimized unless LoadOptions::optimize is off
     bool optimized = false;
+    std::string optimize_decision;  // with LoadOptions::one_shot_pixels: why it was (not) optimized
     optimizer::OptimizeReport optimize_report;  // filled when optimized
     Diagnostics diagnostics;  // warnings and notes of the load, in the order they arose
     scenes::SatelliteSystem satellites;  // the orbits of a generated satellites scene; else empty

@@ -16,6 +16,12 @@ CheeseParams cheese_params(char variant) {
     }
 }
 
+CheeseParams dense_cheese_params() {
+    CheeseParams p{8000, 2.0};
+    p.board = false;
+    return p;
+}
+
 Tree generate_cheese(const CheeseParams& params, uint64_t seed, const std::string& label) {
     SceneRng rng(seed);
     Tree tree;
@@ -36,12 +42,14 @@ Tree generate_cheese(const CheeseParams& params, uint64_t seed, const std::strin
     const double block_volume = size.x * size.y * size.z;
     const double scale = std::cbrt(params.removed_fraction * block_volume / (4.0 / 3.0 * M_PI * volume));
 
-    const uint32_t board = s.cylinder({size.x / 2, size.y / 2, -3}, 0.55 * length(Vec3{size.x, size.y, 0}), 3, wood);
+    // The board first, as before the dense variant existed: the paper variants stay bit for bit.
+    const uint32_t board =
+        params.board ? s.cylinder({size.x / 2, size.y / 2, -3}, 0.55 * length(Vec3{size.x, size.y, 0}), 3, wood) : 0;
     std::vector<uint32_t> cheese_parts{s.box({0, 0, 0}, size, cheese)};
     cheese_parts.reserve(params.holes + 1);
     for (uint32_t i = 0; i < params.holes; ++i) cheese_parts.push_back(s.sphere(centers[i], radii[i] * scale, cut));
     const uint32_t body = s.group(NodeKind::Difference, std::move(cheese_parts));
-    tree.root = s.group(NodeKind::Union, {board, body});
+    tree.root = params.board ? s.group(NodeKind::Union, {board, body}) : body;
     number_primitives_in_preorder(tree);
     return tree;
 }

@@ -35,4 +35,16 @@ Status generate_scene(std::string_view family, char variant, uint64_t seed, Gene
     return Status::success();
 }
 
+Status generate_scene(std::string_view family, std::string_view variant, uint64_t seed, GeneratedScene& out) {
+    if (variant == "dense") {
+        if (family != "cheese") return Status::error({}, "variant 'dense' exists for cheese only");
+        out = GeneratedScene{};
+        out.label = "cheese-dense";
+        out.tree = generate_cheese(dense_cheese_params(), seed, out.label);
+        return Status::success();
+    }
+    if (variant.size() != 1) return Status::error({}, "unknown variant '" + std::string(variant) + "' (a, b, c or dense)");
+    return generate_scene(family, variant[0], seed, out);
+}
+
 }  // namespace csgray::scenes

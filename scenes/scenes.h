@@ -24,4 +24,8 @@ uint64_t paper_primitive_count(std::string_view family, char variant);
 // Unknown family or variant: an error listing the valid ones.
 Status generate_scene(std::string_view family, char variant, uint64_t seed, GeneratedScene& out);
 
+// As generate_scene, the variant spelled out: "a".."c", or "dense" (cheese only: the stress
+// scene of cheese.h's dense_cheese_params, labelled "cheese-dense").
+Status generate_scene(std::string_view family, std::string_view variant, uint64_t seed, GeneratedScene& out);
+
 }  // namespace csgray::scenes

@@ -11,13 +11,27 @@
 // continues as its right child in the parent's frame); a union evaluates its nearer child first
 // (Table 1's union is symmetric in L and R); and a union or difference whose second operand's
 // box starts beyond the first operand's hit returns that hit without evaluating the second
-// (the ray is outside the second operand up to there, so Table 1 returns the first's hit).
+// (the ray is outside the second operand up to there, so Table 1 returns the first's hit);
+// and where the result before the first hit does not depend on the second operand, the second
+// is classified at that hit (csg_membership.glsl.h) instead of traced from the node's tmin.
 
 #define CSG_WAIT_FIRST 0u
 #define CSG_WAIT_SECOND 1u
 #define CSG_WAIT_FIRST_AGAIN 2u
 // State bit: the union's right child is evaluated first ("first" = the logical L of Table 1).
 #define CSG_SWAPPED 4u
+
+// The classification lever: on unless a build defines it 0 (for measuring it).
+#ifndef CSG_CLASSIFY_LEVER
+#define CSG_CLASSIFY_LEVER true
+#endif
+
+// Where the result before the first operand's hit is the same whatever the second operand is:
+// an intersection or difference entering its first operand (outside before), a union leaving it
+// (inside before). There only the second operand's membership at the hit matters.
+bool csg_classifies(uint op, uint first_enters) {
+    return op == CSG_UNION ? first_enters == 0u : first_enters != 0u;
+}
 
 // First boundary crossing of the solid rooted at `root` strictly after tmin, along o + t d.
 // Crossings of two operands closer than the scene's flush tolerance (CSG_FLUSH_TOLERANCE, a
@@ -121,6 +135,44 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 // hit must be evaluated.
                 sp = top;
                 continue;
+            }
+            if (CSG_CLASSIFY_LEVER && csg_classifies(op, result.enter) && CSG_NODE(second_child).info.x != CSG_LEAF) {
+                // The classification lever (docs/traversal.md): before the first operand's hit the
+                // result does not depend on the second operand (an intersection or difference
+                // entering the first, a union leaving it), so Table 1 needs only whether the
+                // hit point lies inside the second. Asked of a window twice the flush slack wide;
+                // undecided (some boundary there) falls through to tracing, so flush events stay
+                // csg_decide's.
+                real w = 2.0 * csg_flush_slack(result.t, tie);
+                uint steps = 0u;
+                uint m = csg_membership(CSG_CTX_ARG second_child, o, d, inv_d, result.t - w, result.t + w, steps);
+                stats.iterations += steps;
+                if (m != CSG_UNDECIDED) {
+                    bool in_first = result.enter != 0u, in_second = m == CSG_IN;
+                    if (csg_member(op, in_first, in_second) != csg_member(op, !in_first, in_second)) {
+                        sp = top;  // a surface: the first operand's hit is the result's
+                        continue;
+                    }
+                    // No surface here: the next one lies beyond the hit, where the second operand's
+                    // next crossing is its first after the hit (none within the window).
+                    stack[top].saved = result;
+                    stack[top].state = CSG_WAIT_SECOND | swapped;
+                    CsgHit exit_hit = csg_miss();
+                    uint budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
+                    steps = 0u;
+                    if (in_second && CSG_NODE(second_child).info.x == CSG_UNION &&
+                        csg_union_exit(CSG_CTX_ARG second_child, o, d, inv_d, result.t, tie, budget, steps, exit_hit)) {
+                        // Inside a union of leaves: its next crossing is its exit, found by hopping.
+                        stats.iterations += steps;
+                        result = exit_hit;
+                        continue;
+                    }
+                    stats.iterations += steps;
+                    node = second_child;
+                    t0 = result.t;
+                    descend = true;
+                    continue;
+                }
             }
             box_known = true;
             stack[top].saved = result;

@@ -15,6 +15,7 @@ set(CSGRAY_KERNEL_FILES
   csg_actions.glsl.h:vocabulary
   csg_table.glsl.h:functions
   csg_primitives.glsl.h:functions
+  csg_membership.glsl.h:functions
   csg_traversal.glsl.h:functions
   csg_objects.glsl.h:functions
 )
