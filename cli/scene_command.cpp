@@ -56,8 +56,8 @@ void add_scene_command(CLI::App& app, const CliContext& context) {
         ->check(CLI::IsMember({"city", "cheese", "satellites"}));
     cmd->add_option("--variant", args->variant,
                     "Size variant a, b or c (the paper's Table 2); for cheese also 'dense': 8,000 holes whose "
-                    "volumes add up to twice the block's, no board, so the fitted view is all cheese (a stress "
-                    "scene, not the paper's)")
+                    "volumes add up to twice the block's, no board; a stress scene, not the paper's ("
+                    "scenes/README.md; a camera that fills the frame: --eye 40,10,95 --target 40,25,18)")
         ->capture_default_str()
         ->check(CLI::IsMember({"a", "b", "c", "dense"}));
     cmd->add_option("-o,--output", args->output,

@@ -24,7 +24,7 @@ struct CheeseParams {
 CheeseParams cheese_params(char variant);
 
 // The dense stress variant (`csgray scene cheese --variant dense`, issue 22): 8,000 holes whose
-// volumes add up to twice the block's, no board, so the fitted view is all cheese and a ray
+// volumes add up to twice the block's, no board (the root is the difference itself); a ray
 // crosses dozens of overlapping holes. Not one of the paper's scenes.
 CheeseParams dense_cheese_params();
 
