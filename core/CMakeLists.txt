@@ -11,6 +11,7 @@ add_library(csgray_core STATIC
   signals.cpp
   scratch_dir.cpp
   camera.cpp
+  convex_faces.cpp
   flatten.cpp
   frame_io.cpp
   input_file.cpp

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unordered_map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "core/convex_faces.h"
 #include "core/mesh_bvh.h"
 
 namespace csgray {
@@ -108,6 +110,12 @@ void store_box(const Box& b, kernel::vec4& lo, kernel::vec4& hi) {
     hi = {round_up(b.max.x + pad), round_up(b.max.y + pad), round_up(b.max.z + pad), 0};
 }
 
+// Above this many planes a convex polyhedron is traced as a mesh. Measured on the 2-core machine
+// (640x480, faceted plates minus 25 solids): prisms of 18-98 planes trace faster as planes;
+// spheres of 72 and 128 planes break even, of 288 and 512 planes trace 1.6x and 2.3x faster as
+// meshes.
+constexpr size_t kMaxPlanesTracedAsPlanes = 192;
+
 struct MeshSlot {
     uint32_t bvh_root, first_triangle, count;
 };
@@ -125,10 +133,41 @@ kernel::CsgPrimitive make_primitive(const Primitive& p) {
     return out;
 }
 
+// Appends a mesh's vertices, BVH-ordered triangles and BVH nodes to the scene.
+MeshSlot append_mesh(const TriangleMesh& mesh, FlatScene& scene) {
+    MeshBvh bvh = build_mesh_bvh(mesh);
+    MeshSlot slot{uint32_t(scene.bvh.size()), uint32_t(scene.triangles.size()), uint32_t(mesh.triangles.size())};
+    uint32_t vbase = uint32_t(scene.vertices.size());
+    for (const Vec3& v : mesh.vertices) scene.vertices.push_back({float(v.x), float(v.y), float(v.z), 0});
+    for (uint32_t t : bvh.triangle_order) {
+        const auto& tri = mesh.triangles[t];
+        scene.triangles.push_back({vbase + tri[0], vbase + tri[1], vbase + tri[2], 0});
+    }
+    for (kernel::CsgBvhNode n : bvh.nodes) {
+        if (n.info.x == 1u) n.info.y += slot.first_triangle;
+        else n.info.y += slot.bvh_root, n.info.z += slot.bvh_root;
+        scene.bvh.push_back(n);
+    }
+    return slot;
+}
+
 // Points a polyhedron or mesh primitive at its planes or triangles, appending them on first use.
+// A convex polyhedron of many planes is traced as the triangle mesh of its faces: the kernel
+// clips a ray against every plane, so its cost grows with the face count, where the mesh BVH
+// visits a few boxes (see kMaxPlanesTracedAsPlanes).
+// The tree keeps the half-spaces; only the tracers' view changes.
 void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel::CsgPrimitive& out,
                   std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>>& plane_slots,
-                  std::unordered_map<uint32_t, MeshSlot>& mesh_slots) {
+                  std::unordered_map<uint32_t, MeshSlot>& mesh_slots,
+                  const std::unordered_map<uint32_t, const TriangleMesh*>& polyhedron_meshes,
+                  std::unordered_map<uint32_t, MeshSlot>& polyhedron_slots) {
+    if (auto mesh = polyhedron_meshes.find(p.shape); p.kind == PrimitiveKind::ConvexPolyhedron && mesh != polyhedron_meshes.end()) {
+        auto it = polyhedron_slots.find(p.shape);
+        if (it == polyhedron_slots.end()) it = polyhedron_slots.emplace(p.shape, append_mesh(*mesh->second, scene)).first;
+        out.info.x = uint32_t(PrimitiveKind::Mesh);
+        out.shape = {it->second.bvh_root, it->second.first_triangle, it->second.count, 0};
+        return;
+    }
     if (p.kind == PrimitiveKind::ConvexPolyhedron) {
         auto it = plane_slots.find(p.shape);
         if (it == plane_slots.end()) {
@@ -141,23 +180,7 @@ void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel
         out.shape = {it->second.first, it->second.second, 0, 0};
     } else if (p.kind == PrimitiveKind::Mesh) {
         auto it = mesh_slots.find(p.shape);
-        if (it == mesh_slots.end()) {
-            const TriangleMesh& mesh = tree.meshes[p.shape];
-            MeshBvh bvh = build_mesh_bvh(mesh);
-            MeshSlot slot{uint32_t(scene.bvh.size()), uint32_t(scene.triangles.size()), uint32_t(mesh.triangles.size())};
-            uint32_t vbase = uint32_t(scene.vertices.size());
-            for (const Vec3& v : mesh.vertices) scene.vertices.push_back({float(v.x), float(v.y), float(v.z), 0});
-            for (uint32_t t : bvh.triangle_order) {
-                const auto& tri = mesh.triangles[t];
-                scene.triangles.push_back({vbase + tri[0], vbase + tri[1], vbase + tri[2], 0});
-            }
-            for (kernel::CsgBvhNode n : bvh.nodes) {
-                if (n.info.x == 1u) n.info.y += slot.first_triangle;
-                else n.info.y += slot.bvh_root, n.info.z += slot.bvh_root;
-                scene.bvh.push_back(n);
-            }
-            it = mesh_slots.emplace(p.shape, slot).first;
-        }
+        if (it == mesh_slots.end()) it = mesh_slots.emplace(p.shape, append_mesh(tree.meshes[p.shape], scene)).first;
         out.shape = {it->second.bvh_root, it->second.first_triangle, it->second.count, 0};
     }
 }
@@ -241,12 +264,27 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
     std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>> plane_slots;
     std::unordered_map<uint32_t, MeshSlot> mesh_slots;
     const bool shared_shapes = !tree.polyhedra.empty() || !tree.meshes.empty();
+    // Faces of many-planed polyhedra are rebuilt first, in parallel (1-3 ms each).
+    std::vector<uint32_t> to_mesh;
+    std::vector<char> wanted(tree.polyhedra.size(), 0);
+    for (size_t k = 0; shared_shapes && k < slots.size(); ++k) {
+        if (slots[k].leaf == kNoIndex) continue;
+        const Primitive& p = tree.primitives[bin.nodes[slots[k].bin_node].primitive];
+        if (p.kind == PrimitiveKind::ConvexPolyhedron && !wanted[p.shape] && tree.polyhedra[p.shape].planes.size() > kMaxPlanesTracedAsPlanes)
+            wanted[p.shape] = 1, to_mesh.push_back(p.shape);
+    }
+    std::vector<std::optional<TriangleMesh>> rebuilt(to_mesh.size());
+    tbb::parallel_for(size_t(0), to_mesh.size(), [&](size_t i) { rebuilt[i] = convex_polyhedron_mesh(tree.polyhedra[to_mesh[i]]); });
+    std::unordered_map<uint32_t, const TriangleMesh*> polyhedron_meshes;
+    for (size_t i = 0; i < to_mesh.size(); ++i)
+        if (rebuilt[i]) polyhedron_meshes.emplace(to_mesh[i], &*rebuilt[i]);
+    std::unordered_map<uint32_t, MeshSlot> polyhedron_slots;
     for (size_t k = 0; shared_shapes && k < slots.size(); ++k) {
         const Slot& s = slots[k];
         if (s.leaf == kNoIndex) continue;
         const Primitive& p = tree.primitives[bin.nodes[s.bin_node].primitive];
         if (p.kind == PrimitiveKind::ConvexPolyhedron || p.kind == PrimitiveKind::Mesh)
-            attach_shape(tree, p, scene, scene.primitives[s.leaf], plane_slots, mesh_slots);
+            attach_shape(tree, p, scene, scene.primitives[s.leaf], plane_slots, mesh_slots, polyhedron_meshes, polyhedron_slots);
     }
     // Every operation on the deepest path holds one frame while its child is evaluated.
     scene.stack_bound = scene.height;

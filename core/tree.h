@@ -36,6 +36,10 @@ struct Plane {
 struct ConvexPolyhedron {
     std::vector<Plane> planes;
     std::vector<Vec3> vertices;  // kept for bounds and for exporting
+    // Optional: the faces as outward triangles over `vertices`, when the producer had them (a
+    // polyhedron() or OpenSCAD's facets). The tracers use them for polyhedra of many planes;
+    // rebuilding faces from the planes is ambiguous once nearly coplanar faces meet.
+    std::vector<std::array<uint32_t, 3>> triangles;
 };
 
 struct TriangleMesh {

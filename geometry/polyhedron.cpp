@@ -155,6 +155,7 @@ PolyhedronShape make_polyhedron(const std::vector<Vec3>& points, const Polyhedro
         for (size_t i = 0; i < keys.size(); ++i)
             if (i == 0 || keys[i].first != keys[i - 1].first) out.convex.planes.push_back(planes[keys[i].second]);
         out.convex.vertices = std::move(verts);
+        out.convex.triangles = std::move(tris);
         out.kind = PolyhedronShape::Kind::Convex;
         return out;
     }

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/limits.h"
-#include "exporters/convex_faces.h"
+#include "core/convex_faces.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/polyhedron.h"
 #include "geometry/smooth_tessellation.h"
@@ -58,7 +58,7 @@ Status adopt(const geometry::Facets& facets, const Affine& place, Primitive p, T
 int fragments(double r, const TessellationOptions& o) { return geometry::openscad_fragments(r, o.fn, o.fs, o.fa); }
 
 TriangleMesh convex_mesh(const ConvexPolyhedron& poly) {
-    exporters::PolygonSoup soup = exporters::convex_faces(poly);
+    PolygonSoup soup = convex_faces(poly);
     TriangleMesh m;
     m.vertices = soup.points;
     for (const auto& f : soup.faces)

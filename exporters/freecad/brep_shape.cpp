@@ -20,7 +20,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "exporters/convex_faces.h"
+#include "core/convex_faces.h"
 #include "geometry/unit_shapes.h"
 
 namespace csgray::exporters::freecad {

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/atomic_file.h"
-#include "exporters/convex_faces.h"
+#include "core/convex_faces.h"
 #include "exporters/number_text.h"
 #include "exporters/tree_walk.h"
 

@@ -170,11 +170,14 @@ void expect_faceted_depths_match(const std::string& example, int width, bool cur
             for (int x = 1; x + 1 < width; ++x) {
                 const RayHit& h = ha[size_t(y) * width + x];
                 if (!h.hit()) continue;
+                // Same facet: a many-planed facet solid is traced as a mesh, whose triangles of
+                // one facet get normals from float corners (1e-7 apart); neighbour facets of a
+                // 100-segment circle are 3.6 degrees apart.
                 bool interior = true;
                 for (int dy = -1; dy <= 1 && interior; ++dy)
                     for (int dx = -1; dx <= 1 && interior; ++dx) {
                         const RayHit& n = ha[size_t(y + dy) * width + x + dx];
-                        interior = n.hit() && n.primitive == h.primitive && length(n.normal - h.normal) < 1e-9;
+                        interior = n.hit() && n.primitive == h.primitive && length(n.normal - h.normal) < 1e-5;
                     }
                 if (!interior) continue;
                 ++compared;
