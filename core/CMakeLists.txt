@@ -13,6 +13,7 @@ add_library(csgray_core STATIC
   camera.cpp
   axes_overlay.cpp
   color_scheme.cpp
+  convex_faces.cpp
   flatten.cpp
   frame_io.cpp
   input_file.cpp
