@@ -23,6 +23,7 @@ add_library(csgray_core STATIC
   mesh_bvh.cpp
   object_level.cpp
   render_frame.cpp
+  surface_color.cpp
   status.cpp
   tree.cpp
 )

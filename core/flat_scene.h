@@ -30,9 +30,15 @@ struct FlatScene {
     std::vector<kernel::CsgPrimitive> primitives;
     std::vector<kernel::vec4> planes;        // convex polyhedra: xyz outward normal, w offset
     std::vector<kernel::vec4> vertices;      // mesh vertices, local frames
-    std::vector<kernel::uvec4> triangles;    // mesh triangles, indices into `vertices`
+    std::vector<kernel::uvec4> triangles;    // mesh triangles, indices into `vertices`; w: index in its TriangleMesh
     std::vector<kernel::CsgBvhNode> bvh;     // mesh BVH nodes
     std::vector<SourceLocation> provenance;  // per entry of `primitives`
+    // Per-triangle colours of meshes that have them (TriangleMesh::triangle_colors), host-only
+    // (shading happens on the host): primitive k's triangle f has colour
+    // triangle_colors[triangle_colors_first[k] + f]. triangle_colors_first is empty when no mesh
+    // has colours, else one entry per primitive, kNoIndex where it has none.
+    std::vector<kernel::vec4> triangle_colors;
+    std::vector<uint32_t> triangle_colors_first;
     uint32_t height = 0;       // edges on the longest root-to-leaf path
     uint32_t stack_bound = 0;  // traversal frames a ray can need (the GPU sizes its stack from it)
     Box bounds;                // the root node's box (Cameron bounds)

@@ -110,6 +110,7 @@ void store_box(const Box& b, kernel::vec4& lo, kernel::vec4& hi) {
 
 struct MeshSlot {
     uint32_t bvh_root, first_triangle, count;
+    uint32_t first_color = kNoIndex;  // into FlatScene::triangle_colors; kNoIndex: none
 };
 
 kernel::CsgPrimitive make_primitive(const Primitive& p) {
@@ -126,9 +127,10 @@ kernel::CsgPrimitive make_primitive(const Primitive& p) {
 }
 
 // Points a polyhedron or mesh primitive at its planes or triangles, appending them on first use.
-void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel::CsgPrimitive& out,
+void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, uint32_t leaf,
                   std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>>& plane_slots,
                   std::unordered_map<uint32_t, MeshSlot>& mesh_slots) {
+    kernel::CsgPrimitive& out = scene.primitives[leaf];
     if (p.kind == PrimitiveKind::ConvexPolyhedron) {
         auto it = plane_slots.find(p.shape);
         if (it == plane_slots.end()) {
@@ -149,7 +151,13 @@ void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel
             for (const Vec3& v : mesh.vertices) scene.vertices.push_back({float(v.x), float(v.y), float(v.z), 0});
             for (uint32_t t : bvh.triangle_order) {
                 const auto& tri = mesh.triangles[t];
-                scene.triangles.push_back({vbase + tri[0], vbase + tri[1], vbase + tri[2], 0});
+                // w keeps the triangle's own index: hits report it (RayHit::face), whatever order
+                // the BVH put the triangles in.
+                scene.triangles.push_back({vbase + tri[0], vbase + tri[1], vbase + tri[2], t});
+            }
+            if (mesh.triangle_colors.size() == mesh.triangles.size() && !mesh.triangles.empty()) {
+                slot.first_color = uint32_t(scene.triangle_colors.size());
+                for (const Color& c : mesh.triangle_colors) scene.triangle_colors.push_back({c.r, c.g, c.b, c.a});
             }
             for (kernel::CsgBvhNode n : bvh.nodes) {
                 if (n.info.x == 1u) n.info.y += slot.first_triangle;
@@ -159,6 +167,10 @@ void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel
             it = mesh_slots.emplace(p.shape, slot).first;
         }
         out.shape = {it->second.bvh_root, it->second.first_triangle, it->second.count, 0};
+        if (it->second.first_color != kNoIndex) {
+            if (scene.triangle_colors_first.empty()) scene.triangle_colors_first.assign(scene.primitives.size(), kNoIndex);
+            scene.triangle_colors_first[leaf] = it->second.first_color;
+        }
     }
 }
 
@@ -246,7 +258,7 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
         if (s.leaf == kNoIndex) continue;
         const Primitive& p = tree.primitives[bin.nodes[s.bin_node].primitive];
         if (p.kind == PrimitiveKind::ConvexPolyhedron || p.kind == PrimitiveKind::Mesh)
-            attach_shape(tree, p, scene, scene.primitives[s.leaf], plane_slots, mesh_slots);
+            attach_shape(tree, p, scene, s.leaf, plane_slots, mesh_slots);
     }
     // Every operation on the deepest path holds one frame while its child is evaluated.
     scene.stack_bound = scene.height;

@@ -58,17 +58,18 @@ namespace csgray {
 // `leaf` CSG_NONE (or not a primitive of `scene`) is a miss. The GPU's result records call this
 // with their fields; CPU callers use the CsgHit form.
 // Inline: it runs once per ray on the CPU tracer's hot path.
-inline RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal) {
+inline RayHit to_ray_hit(const FlatScene& scene, uint32_t leaf, double t, Vec3 normal, uint32_t face = CSG_NONE) {
     RayHit out;
     if (leaf == CSG_NONE || leaf >= scene.primitives.size()) return out;
     out.t = t;
     out.normal = normalize(normal);
     out.primitive = leaf;
     out.id = int32_t(scene.primitives[leaf].info.y);
+    out.face = face;
     return out;
 }
 inline RayHit to_ray_hit(const FlatScene& scene, const kernel::CsgHit& h) {
-    return to_ray_hit(scene, h.leaf, h.t, {h.n.x, h.n.y, h.n.z});
+    return to_ray_hit(scene, h.leaf, h.t, {h.n.x, h.n.y, h.n.z}, h.face);
 }
 
 }  // namespace csgray

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/surface_color.h"
+
 namespace csgray {
 
 void TraceStats::merge(const TraceStats& o) {
@@ -69,7 +71,7 @@ Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const C
             frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
             frame.normal[i] = h.normal;
             frame.id[i] = h.id;
-            frame.color[i] = shade(scene.primitives[h.primitive].color, h.normal, rays[i].direction);
+            frame.color[i] = shade(surface_color(scene, h), h.normal, rays[i].direction);
         }
     });
     return Status::success();

@@ -23,6 +23,7 @@ struct RayHit {
     Vec3 normal;            // unit, pointing out of the solid
     uint32_t primitive = kNoIndex;  // index into FlatScene::primitives
     int32_t id = -1;        // the leaf's input_index (first primitive in the file = 0), -1 for a miss
+    uint32_t face = kNoIndex;  // a mesh leaf: the triangle's index in its TriangleMesh; else kNoIndex
     bool hit() const { return primitive != kNoIndex; }
 };
 

@@ -41,6 +41,9 @@ struct ConvexPolyhedron {
 struct TriangleMesh {
     std::vector<Vec3> vertices;
     std::vector<std::array<uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+    // One colour per triangle (a FreeCAD face's DiffuseColor), or empty: every triangle takes its
+    // primitive's colour. A mesh shared by several leaves colours them all alike.
+    std::vector<Color> triangle_colors;
 };
 
 struct Primitive {

@@ -163,9 +163,10 @@ Status GpuRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, Tra
         for (size_t i = 0; i < n; ++i) {
             const gpu::GpuResult& g = im.result_staging[i];
             max_steps = std::max(max_steps, g.info.z);
-            max_depth = std::max(max_depth, g.info.w);
-            aborted += g.info.y;
-            hits[begin + i] = to_ray_hit(scene_, g.info.x, g.t_normal.x, {g.t_normal.y, g.t_normal.z, g.t_normal.w});
+            max_depth = std::max(max_depth, g.info.w & 0x7fffffffu);
+            aborted += g.info.w >> 31;
+            hits[begin + i] =
+                to_ray_hit(scene_, g.info.x, g.t_normal.x, {g.t_normal.y, g.t_normal.z, g.t_normal.w}, g.info.y);
         }
     }
     glUseProgram(0);  // leaves no state behind for the next renderer sharing the context

@@ -13,7 +13,8 @@ static_assert(sizeof(GpuRay) == 32);
 
 struct GpuResult {
     kernel::vec4 t_normal;  // x t, yzw world normal (not normalised)
-    kernel::uvec4 info;     // x leaf (CSG_NONE: miss), y aborted, z iterations, w max stack depth
+    kernel::uvec4 info;     // x leaf (CSG_NONE: miss), y face (CsgHit::face), z iterations,
+                            // w max stack depth | 0x80000000 when the ray was aborted
 };
 static_assert(sizeof(GpuResult) == 32);
 

@@ -26,8 +26,21 @@ size_t torus_count(const Tree& tree) {
     return n;
 }
 
+// Formats with one colour per leaf keep a face-coloured mesh (TriangleMesh::triangle_colors, a
+// FreeCAD DiffuseColor) in its primitive's colour, which the FreeCAD reader makes the dominant
+// face colour: one warning per such leaf, naming its object.
+void warn_face_colors(const std::string& path, const Tree& tree, Diagnostics* warnings) {
+    if (!warnings) return;
+    for (const Primitive& p : tree.primitives)
+        if (p.kind == PrimitiveKind::Mesh && p.shape < tree.meshes.size() && !tree.meshes[p.shape].triangle_colors.empty())
+            warnings->push_back(Diagnostic::warning(
+                {path, 0, 0, p.where.object.empty() ? p.where.to_string() : p.where.object},
+                "per-face colours written as one colour, the one most faces have"));
+}
+
 Status encode_fcstd(const std::string& path, const Tree& tree, const SaveOptions& options, Diagnostics* warnings,
                     std::string& bytes) {
+    warn_face_colors(path, tree, warnings);
     exporters::FcstdWriteOptions o;
     if (!options.source_name.empty()) o.comment = "written by csgray from " + options.source_name;
     // FreeCAD shows the label as the document's name: the output's, or the source's for a stream.
@@ -157,6 +170,7 @@ Status encode_model(const std::string& path, const std::string& format, const Tr
         if (size_t tori = torus_count(tree); tori > 0 && warnings)
             warnings->push_back(Diagnostic::warning({path}, std::to_string(tori) + " torus leaves written as rotate_extrude of a circle: OpenSCAD facets them ($fn = " +
                                                           std::to_string(o.fragments) + ")"));
+        warn_face_colors(path, tree, warnings);
         if (Status st = exporters::write_csg_text(tree, bytes, o); !st.ok) return Status::error({path}, "cannot write: " + st.message);
         return Status::success();
     }

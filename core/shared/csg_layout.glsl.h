@@ -56,6 +56,7 @@ struct CsgHit {
     vec3 n;      // world-space normal, not normalised
     uint leaf;   // primitive index, CSG_NONE for a miss
     uint enter;  // 1: the ray enters the solid here, 0: it exits
+    uint face;   // mesh: the triangle's index in its TriangleMesh (its uvec4's w); else CSG_NONE
 };
 
 // One traversal stack frame: an operation node waiting for a child's hit.

@@ -12,6 +12,7 @@ CsgHit csg_miss() {
     h.n = vec3(0.0);
     h.leaf = CSG_NONE;
     h.enter = 0u;
+    h.face = CSG_NONE;
     return h;
 }
 
@@ -21,6 +22,7 @@ CsgHit csg_hit(real t, vec3 n, uint leaf, uint enter) {
     h.n = n;
     h.leaf = leaf;
     h.enter = enter;
+    h.face = CSG_NONE;
     return h;
 }
 
@@ -414,6 +416,7 @@ CsgHit csg_intersect_mesh(CSG_CTX_PARAM vec3 o, vec3 d, uint bvh_root, real tmin
             if (t > tmin && t < best.t) {
                 vec3 n = cross(e1, e2);
                 best = csg_hit(t, n, leaf, dot(n, d) < 0.0 ? 1u : 0u);
+                best.face = tri.w;
             }
         }
     }

@@ -131,6 +131,16 @@ std::string document_xml(const FcPlan& plan, const DocumentInfo& info) {
     return to_text(doc);
 }
 
+std::string color_list_bytes(const std::vector<Color>& colors) {
+    std::string out;
+    auto put = [&](uint32_t v) {
+        for (int k = 0; k < 4; ++k) out += char((v >> (8 * k)) & 0xff);
+    };
+    put(uint32_t(colors.size()));
+    for (const Color& c : colors) put(uint32_t(packed(c)));
+    return out;
+}
+
 std::string gui_document_xml(const FcPlan& plan) {
     pugi::xml_document doc;
     pugi::xml_node root = declared_document(doc);
@@ -142,9 +152,11 @@ std::string gui_document_xml(const FcPlan& plan) {
         vp.append_attribute("name") = o.name.c_str();
         vp.append_attribute("expanded") = 0;
         pugi::xml_node p = vp.append_child("Properties");
-        p.append_attribute("Count") = o.has_color ? 3 : 1;
+        p.append_attribute("Count") = o.has_color ? 4 : 1;
         p.append_attribute("TransientCount") = 0;
         if (o.has_color) {
+            // What FreeCAD draws: one entry colours the whole shape (ViewProviderPartExt).
+            property(p, "DiffuseColor", "App::PropertyColorList", "ColorList").append_attribute("file") = o.diffuse_file.c_str();
             property(p, "ShapeColor", "App::PropertyColor", "PropertyColor").append_attribute("value") = packed(o.color);
             property(p, "Transparency", "App::PropertyPercent", "Integer").append_attribute("value") =
                 int(std::lround(std::clamp(1.0 - o.color.a, 0.0, 1.0) * 100));

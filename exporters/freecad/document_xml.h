@@ -3,6 +3,7 @@
 // written; FreeCAD restores a property by name and type and keeps the default for the rest.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "exporters/freecad/fcstd_objects.h"
 
@@ -17,8 +18,12 @@ struct DocumentInfo {
 // archive stores no computed shapes for primitives and booleans, only for Part::Features).
 std::string document_xml(const FcPlan& plan, const DocumentInfo& info);
 
-// View providers: colours (ShapeColor, Transparency) and Visibility, which the GUI reads; the
-// App level (freecadcmd) ignores this file.
+// View providers: colours (ShapeColor, Transparency, DiffuseColor) and Visibility, which the GUI
+// reads; the App level (freecadcmd) ignores this file.
 std::string gui_document_xml(const FcPlan& plan);
+
+// A PropertyColorList's data file (FcObject::diffuse_file) as FreeCAD writes it: a uint32 count,
+// then each colour packed 0xRRGGBBTT (TT the transparency), little-endian.
+std::string color_list_bytes(const std::vector<Color>& colors);
 
 }  // namespace csgray::exporters::freecad

@@ -160,6 +160,13 @@ Status plan_document(const Tree& tree, FcPlan& plan) {
         plan.objects.push_back(std::move(o));
         return uint32_t(plan.objects.size() - 1);
     };
+    // FreeCAD draws only the top object of a boolean, in its own colour: the base's, so that a
+    // coloured model keeps its colour on what FreeCAD shows (its GUI maps the operands' colours
+    // onto the result's faces only when it recomputes the boolean itself).
+    auto take_color = [](FcObject& o, const FcObject& base) {
+        o.has_color = base.has_color;
+        o.color = base.color;
+    };
     auto boolean = [&](const char* type, const char* base_name, const std::vector<uint32_t>& shapes) {
         FcObject o;
         o.type = type;
@@ -169,6 +176,7 @@ Status plan_document(const Tree& tree, FcPlan& plan) {
             o.shapes.push_back(plan.objects[s].name);
         }
         o.dependencies = o.shapes;
+        take_color(o, plan.objects[shapes[0]]);
         return add(std::move(o));
     };
     Status broken;
@@ -213,11 +221,16 @@ Status plan_document(const Tree& tree, FcPlan& plan) {
                 plan.objects[kids[0]].visible = plan.objects[tool].visible = false;
                 cut.base = plan.objects[kids[0]].name, cut.tool = plan.objects[tool].name;
                 cut.dependencies = {cut.base, cut.tool};
+                take_color(cut, plan.objects[kids[0]]);
                 result = add(std::move(cut));
             }
             operands.back().push_back(result);
         });
     if (!st.ok) return st;
+    // FreeCAD names its colour-list data files DiffuseColor, DiffuseColor1, ...
+    size_t lists = 0;
+    for (FcObject& o : plan.objects)
+        if (o.has_color) o.diffuse_file = "DiffuseColor" + (lists++ ? std::to_string(lists - 1) : std::string());
     return broken;
 }
 

@@ -31,7 +31,8 @@ struct FcObject {
     uint32_t brep_primitive = kNoIndex;  // Part::Feature: the primitive whose world shape is stored
     std::string shape_file;              // Part::Feature: "PartShapeN.brp" in the archive
     bool has_color = false;
-    Color color;
+    Color color;                // a boolean: its base's (first operand's) colour, when that has one
+    std::string diffuse_file;   // has_color: "DiffuseColorN", the view provider's DiffuseColor data
     bool visible = true;  // FreeCAD hides the operands of a boolean; only the top shows
     std::vector<std::string> dependencies;  // the objects this one links to
 };

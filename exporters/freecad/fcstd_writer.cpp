@@ -16,6 +16,8 @@ Status write_fcstd_bytes(const Tree& tree, std::string& archive, const FcstdWrit
     std::vector<freecad::ArchiveEntry> entries;
     entries.push_back({"Document.xml", freecad::document_xml(plan, {options.document_label, options.comment})});
     entries.push_back({"GuiDocument.xml", freecad::gui_document_xml(plan)});
+    for (const freecad::FcObject& o : plan.objects)
+        if (!o.diffuse_file.empty()) entries.push_back({o.diffuse_file, freecad::color_list_bytes({o.color})});
     FcstdReport r;
     r.objects = plan.objects.size();
     for (const freecad::FcObject& o : plan.objects) {

@@ -11,7 +11,8 @@ struct GpuRay {
 };
 struct GpuResult {
     vec4 t_normal;  // x t (CSG_INF for a miss), yzw world normal, not normalised
-    uvec4 info;     // x leaf (CSG_NONE for a miss), y aborted, z iterations, w max stack depth
+    uvec4 info;     // x leaf (CSG_NONE for a miss), y face (CsgHit.face), z iterations,
+                    // w max stack depth, its top bit set when the ray was aborted
 };
 layout(std430, binding = 6) readonly buffer GpuRays { GpuRay gpu_rays[]; };
 layout(std430, binding = 7) writeonly buffer GpuResults { GpuResult gpu_results[]; };
@@ -30,6 +31,6 @@ void main() {
         : csg_trace(ray.origin_tmin.xyz, ray.direction.xyz, ray.origin_tmin.w, 0u, u_max_iterations, stats);
     GpuResult r;
     r.t_normal = vec4(h.t, h.n);
-    r.info = uvec4(h.leaf, stats.aborted, stats.iterations, stats.max_depth);
+    r.info = uvec4(h.leaf, h.face, stats.iterations, stats.max_depth | (stats.aborted != 0u ? 0x80000000u : 0u));
     gpu_results[i] = r;
 }

@@ -15,6 +15,7 @@ add_library(csgray_freecad STATIC
   fcstd_archive.cpp
   fcstd_document.cpp
   fcstd_graph.cpp
+  fcstd_look.cpp
   fcstd_reader.cpp
   fcstd_show.cpp
   part_primitives.cpp

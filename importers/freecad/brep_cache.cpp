@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 constexpr char kMagic[8] = {'C', 'S', 'G', 'B', 'R', 'P', '0', '1'};
 // Bump when brep_to_mesh_in_process or the answer's byte form changes, so old files stop matching.
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: the OCCT face of each triangle
 // An entry bigger than this is not read back (a damaged file must not allocate gigabytes).
 constexpr uint64_t kMaxEntryBytes = uint64_t(1) << 32;
 

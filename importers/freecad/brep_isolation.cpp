@@ -52,6 +52,9 @@ std::string encode_brep_result(const Status& st, const TriangleMesh& mesh, const
     for (const Vec3& v : mesh.vertices) append_bytes(out, v.x), append_bytes(out, v.y), append_bytes(out, v.z);
     append_bytes(out, uint64_t(mesh.triangles.size()));
     for (const auto& t : mesh.triangles) append_bytes(out, t[0]), append_bytes(out, t[1]), append_bytes(out, t[2]);
+    append_bytes(out, info.faces);
+    append_bytes(out, uint64_t(info.triangle_faces.size()));
+    for (uint32_t f : info.triangle_faces) append_bytes(out, f);
     return out;
 }
 
@@ -76,6 +79,11 @@ bool decode_brep_result(const std::string& bytes, const SourceLocation& where, S
         // A cache file is read back too, and a damaged one must not index past the vertices.
         if (t[0] >= nv || t[1] >= nv || t[2] >= nv) return false;
     }
+    uint64_t nf = 0;
+    if (!r.get(info.faces) || !r.get(nf) || (nf != 0 && nf != nt) || !r.fits(nf, 4)) return false;
+    info.triangle_faces.resize(nf);
+    for (uint32_t& f : info.triangle_faces)
+        if (!r.get(f) || f >= info.faces) return false;
     if (r.remaining() != 0) return false;
     info.has_solid = solid != 0;
     info.open_edges = size_t(open);

@@ -13,7 +13,9 @@
 #include <Poly_Triangulation.hxx>
 #include <Precision.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
@@ -143,6 +145,10 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
         BRepMesh_IncrementalMesh mesher(shape, chord, Standard_False, tol.angular_deflection * M_PI / 180.0,
                                         options.in_parallel ? Standard_True : Standard_False);
         Welder weld{1e-7 * diag, {}, mesh};
+        // FreeCAD numbers faces over the whole shape, each shared face once (ignoring orientation).
+        TopTools_IndexedMapOfShape face_map;
+        TopExp::MapShapes(shape, TopAbs_FACE, face_map);
+        info.faces = uint32_t(face_map.Extent());
         size_t untriangulated = 0;
         for (; solids.More(); solids.Next()) {
             for (TopExp_Explorer faces(solids.Current(), TopAbs_FACE); faces.More(); faces.Next()) {
@@ -159,6 +165,7 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
                     gp_Pnt p = tri->Node(i).Transformed(to_world);
                     ids[size_t(i)] = weld.vertex({p.X(), p.Y(), p.Z()});
                 }
+                const uint32_t face_index = uint32_t(std::max(face_map.FindIndex(face), 1) - 1);
                 bool reversed = face.Orientation() == TopAbs_REVERSED;
                 for (int i = 1; i <= tri->NbTriangles(); ++i) {
                     int a, b, c;
@@ -167,6 +174,7 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
                     uint32_t ia = ids[size_t(a)], ib = ids[size_t(b)], ic = ids[size_t(c)];
                     if (ia == ib || ib == ic || ia == ic) continue;
                     mesh.triangles.push_back({ia, ib, ic});
+                    info.triangle_faces.push_back(face_index);
                 }
             }
         }

@@ -13,6 +13,11 @@ struct BrepInfo {
     bool has_solid = false;
     double volume = 0;          // OCCT's exact volume of the solids (GProp), when measured
     size_t open_edges = 0;      // after welding; 0 for a closed mesh
+    // Per triangle of the mesh, the OCCT face it came from, numbered from 0 in the order of
+    // TopExp::MapShapes(shape, TopAbs_FACE): the order FreeCAD's DiffuseColor lists its colours in
+    // (PartGui::ViewProviderPartExt). Empty when not tessellated.
+    std::vector<uint32_t> triangle_faces;
+    uint32_t faces = 0;  // faces in that map
 };
 
 // The tessellation FreeCAD's view providers ask OCCT for (PartGui::ViewProviderPartExt):

@@ -86,6 +86,11 @@ void Reader::read_shapes_ahead() {
     std::set<size_t> seen;
     for (size_t root = 0; root < doc.objects.size(); ++root) {
         if (!nodes[root].visible) continue;
+        if (is_solid(nodes[root].role) && !look_of(root).faces.empty() && !shape_file(doc.objects[root]).empty()) {
+            // Drawn from its stored shape for its face colours (Reader::show_solid).
+            if (seen.insert(root).second) wanted.emplace_back(root, true);
+            continue;
+        }
         std::vector<size_t> stack{root};
         while (!stack.empty()) {
             size_t o = stack.back();

@@ -110,9 +110,8 @@ void Reader::note_skipped() const {
 }
 
 // GuiDocument.xml (written by the GUI only, never by freecadcmd) holds each view provider's
-// ShapeColor, packed as r << 24 | g << 16 | b << 8 | transparency, and its Visibility (the only
-// copy before FreeCAD 0.19). It is optional: a damaged one costs the colours and a warning, not
-// the model.
+// colours (fcstd_look.cpp) and its Visibility (the only copy before FreeCAD 0.19). It is
+// optional: a damaged one costs the colours and a warning, not the model.
 void Reader::read_gui_document() {
     if (!archive.has("GuiDocument.xml")) return;
     std::string text;
@@ -128,21 +127,11 @@ void Reader::read_gui_document() {
     for (pugi::xml_node vp : gui.child("Document").child("ViewProviderData").children("ViewProvider")) {
         for (pugi::xml_node p : vp.child("Properties").children("Property")) {
             std::string name = p.attribute("name").value();
-            if (name == "Visibility") {
-                std::string v = p.child("Bool").attribute("value").value();
-                if (v == "true" || v == "false") gui_visible[vp.attribute("name").value()] = v == "true";
-                continue;
-            }
-            if (name != "ShapeColor") continue;
-            pugi::xml_attribute v = p.child("PropertyColor").attribute("value");
-            if (!v) continue;
-            uint32_t packed = v.as_uint();
-            Color c;
-            c.r = float((packed >> 24) & 0xff) / 255.f;
-            c.g = float((packed >> 16) & 0xff) / 255.f;
-            c.b = float((packed >> 8) & 0xff) / 255.f;
-            colors[vp.attribute("name").value()] = c;
+            if (name != "Visibility") continue;
+            std::string v = p.child("Bool").attribute("value").value();
+            if (v == "true" || v == "false") gui_visible[vp.attribute("name").value()] = v == "true";
         }
+        read_look(vp);
     }
 }
 

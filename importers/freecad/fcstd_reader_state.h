@@ -34,6 +34,16 @@ struct Node {
     bool visible = true;               // its own Visibility (Document.xml, else GuiDocument.xml)
 };
 
+// How FreeCAD draws an object (its view provider in GuiDocument.xml).
+struct Look {
+    Color color{0.8f, 0.8f, 0.8f, 1.f};  // ShapeColor (FreeCAD's default grey), alpha 1 - Transparency/100
+    std::vector<Color> faces;  // DiffuseColor, when it lists more than one colour: one per face
+};
+
+// The colour most faces have (the first of those on a tie): what stands for a face-coloured
+// object where one colour must do (a .csg's color()).
+Color dominant_color(const std::vector<Color>& faces);
+
 struct Reader;
 
 // Everything one `read_fcstd` call shares across the documents it opens through links: the tree,
@@ -76,7 +86,8 @@ struct Reader {
         if (warnings) warnings->push_back(Diagnostic::warning(where(i), std::move(message)));
     }
 
-    std::map<std::string, Color> colors;       // ShapeColor per object, from GuiDocument.xml
+    std::map<std::string, Look> looks;         // per object, from GuiDocument.xml (fcstd_look.cpp)
+    std::map<size_t, uint32_t> face_colored_mesh_of;  // object -> its stored shape with DiffuseColor
     std::map<std::string, bool> gui_visible;   // Visibility per object, from GuiDocument.xml
     std::map<std::string, size_t> skipped;     // types without geometry, how many of each
 
@@ -99,6 +110,13 @@ struct Reader {
     // has a sub-name) and the placements of the objects between those two.
     Status resolve_link(size_t i, Reader*& target_doc, size_t& linked, size_t& target, Affine& sub_frame);
     Status show_solid(size_t i, const Affine& frame, std::vector<uint32_t>& roots);
+    // fcstd_look.cpp: the object's look (the default one when GuiDocument.xml has none), and one
+    // view provider's colours read into `looks`.
+    Look look_of(size_t i) const;
+    void read_look(pugi::xml_node view_provider);
+    // An object with per-face colours is drawn from its stored shape, each triangle in the colour
+    // of its face; `done` false: it has none that fits (the caller builds it as usual).
+    Status face_colored_leaf(size_t i, const Affine& frame, const Look& look, uint32_t& node, bool& done);
 
     Status build(size_t root, const Affine& frame, uint32_t& node);
     Status shape_leaf(size_t i, const Affine& frame, uint32_t& node);

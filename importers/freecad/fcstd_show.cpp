@@ -94,18 +94,27 @@ Status Reader::show_document(std::vector<LinkHop>& path, std::vector<uint32_t>& 
 }
 
 Status Reader::show_solid(size_t i, const Affine& frame, std::vector<uint32_t>& roots) {
-    uint32_t node;
+    uint32_t node = kNoIndex;
     size_t first_leaf = tree.primitives.size();
-    Status st = build(i, frame, node);
+    const Look look = look_of(i);
+    bool per_face = false;
+    Status st;
+    // Faces coloured one by one are faces of the object's own shape: drawn from its stored
+    // shape, whatever csgray could build from its parameters or inputs.
+    if (!look.faces.empty() && !shape_file(doc.objects[i]).empty()) st = face_colored_leaf(i, frame, look, node, per_face);
+    if (st.ok && !per_face) st = build(i, frame, node);
     if (!st.ok) return st;
     if (node != kNoIndex) roots.push_back(node);
-    // FreeCAD draws a shown object in its own colour, whatever its inputs' colours were.
-    auto color = colors.find(doc.objects[i].name);
-    if (color != colors.end())
-        for (size_t p = first_leaf; p < tree.primitives.size(); ++p) {
-            tree.primitives[p].color = color->second;
-            tree.primitives[p].has_color = true;
-        }
+    // FreeCAD draws a shown object in its own colour, whatever its inputs' colours were; one
+    // without a look of its own in FreeCAD's default grey. Per-face colours win over it in the
+    // picture (TriangleMesh::triangle_colors); the primitive keeps the dominant one for formats
+    // with one colour per leaf.
+    Color color = look.color;
+    if (per_face) color = dominant_color(look.faces);
+    for (size_t p = first_leaf; p < tree.primitives.size(); ++p) {
+        tree.primitives[p].color = color;
+        tree.primitives[p].has_color = true;
+    }
     return Status::success();
 }
 

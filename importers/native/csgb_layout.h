@@ -14,6 +14,12 @@ inline constexpr uint32_t kCsgbOldestVersion = 1;  // still read: version 1 lack
 inline constexpr uint64_t kCsgbHeaderBytes = 112;
 inline constexpr uint32_t kCsgbNone = 0xffffffffu;     // "no index": empty model, no shape, empty string
 inline constexpr uint64_t kCsgbMaxCount = 0xfffffffeu;  // indices are u32 and kCsgbNone is reserved
+// Header flags. Triangle colours (TriangleMesh::triangle_colors) follow the last section, so a
+// file without them is byte for byte what it was, and a reader that predates them refuses a file
+// with them ("unknown flags") instead of dropping them: a u64 count m of coloured meshes, m u32
+// mesh indices (increasing; zero-padded to 8 bytes), then per listed mesh one RGBA (4 x f32) per
+// triangle.
+inline constexpr uint32_t kCsgbFlagTriangleColors = 1;
 
 // Header field offsets.
 inline constexpr size_t kOffVersion = 8, kOffHeaderBytes = 12, kOffRoot = 16, kOffFlags = 20, kOffCounts = 24;

@@ -26,6 +26,7 @@ private:
     const Limits& limits_;
     CsgbSections sec_;
     uint32_t version_ = kCsgbVersion;  // from the header: record sizes depend on it
+    uint32_t flags_ = 0;
     std::vector<std::string> strings_;
 
     Status fail(uint64_t offset, const std::string& message) const {
@@ -41,6 +42,7 @@ private:
     Status strings();
     Status primitives(Tree& out);
     Status shapes(Tree& out);
+    Status triangle_colors(Tree& out);
     Status locate(const Tree& tree, const TreeIssue& issue) const;
 };
 
@@ -56,7 +58,10 @@ Status Decoder::header() {
         return fail(size_, "truncated inside the header: " + std::to_string(size_) + " bytes of " + std::to_string(kCsgbHeaderBytes));
     if (uint32_t h = u32(kOffHeaderBytes); h != kCsgbHeaderBytes)
         return fail(kOffHeaderBytes, "header size is " + std::to_string(h) + ", expected " + std::to_string(kCsgbHeaderBytes));
-    if (uint32_t f = u32(kOffFlags); f != 0) return fail(kOffFlags, "unknown flags " + std::to_string(f) + " (must be 0)");
+    flags_ = u32(kOffFlags);
+    if ((flags_ & ~kCsgbFlagTriangleColors) != 0)
+        return fail(kOffFlags, "unknown flags " + std::to_string(flags_) + " (must be 0 or " +
+                                   std::to_string(kCsgbFlagTriangleColors) + ": triangle colours)");
     std::array<uint64_t, kSectionCount> count{};
     for (int s = 0; s < kSectionCount; ++s) {
         const uint64_t at = kOffCounts + 8 * uint64_t(s);
@@ -68,7 +73,9 @@ Status Decoder::header() {
     // Counts are bounded, so the layout is computed without overflow and compared with the real
     // size before a single array is allocated.
     sec_ = csgb_sections(count, version_);
-    if (sec_.file_bytes != size_) {
+    // Triangle colours follow the sections; triangle_colors() checks their size.
+    const bool trailer = (flags_ & kCsgbFlagTriangleColors) != 0 && size_ >= sec_.file_bytes + 8;
+    if (sec_.file_bytes != size_ && !trailer) {
         for (int s = 0; s < kSectionCount; ++s)
             if (sec_.end[s] > size_)
                 return fail(size_, "truncated: the file ends inside the " + std::string(kSectionNames[s]) + " section (bytes " +
@@ -222,6 +229,35 @@ Status Decoder::shapes(Tree& out) {
     return Status::success();
 }
 
+Status Decoder::triangle_colors(Tree& out) {
+    if ((flags_ & kCsgbFlagTriangleColors) == 0) return Status::success();
+    uint64_t at = sec_.file_bytes;
+    if (size_ < at + 8) return fail(size_, "the flags promise triangle colours, but the file ends after the last section");
+    const uint64_t m = load_le<uint64_t>(base_ + at);
+    at += 8;
+    if (m > out.meshes.size()) return fail(at - 8, "triangle colours for " + std::to_string(m) + " meshes, the file has " + std::to_string(out.meshes.size()));
+    if (size_ - at < align8(4 * m)) return fail(size_, "truncated inside the triangle colours' mesh list");
+    const uint64_t list = at;
+    at += align8(4 * m);
+    for (uint64_t b = list + 4 * m; b < at; ++b)
+        if (base_[b] != 0) return fail(b, "padding after the triangle colours' mesh list is not zero");
+    for (uint64_t k = 0; k < m; ++k) {
+        const uint32_t mesh = u32(list + 4 * k);
+        if (mesh >= out.meshes.size() || (k > 0 && mesh <= u32(list + 4 * (k - 1))))
+            return fail(list + 4 * k, "triangle colours name mesh " + std::to_string(mesh) + " (indices must increase and exist)");
+        TriangleMesh& tm = out.meshes[mesh];
+        const uint64_t n = tm.triangles.size();
+        if ((size_ - at) / 16 < n) return fail(size_, "truncated inside the triangle colours of mesh " + std::to_string(mesh));
+        tm.triangle_colors.resize(n);
+        for (Color& c : tm.triangle_colors) {
+            c = {load_le<float>(base_ + at), load_le<float>(base_ + at + 4), load_le<float>(base_ + at + 8), load_le<float>(base_ + at + 12)};
+            at += 16;
+        }
+    }
+    if (at != size_) return fail(at, std::to_string(size_ - at) + " unexpected bytes after the triangle colours");
+    return Status::success();
+}
+
 // The byte where the record a TreeIssue names starts.
 Status Decoder::locate(const Tree& tree, const TreeIssue& issue) const {
     uint64_t at = 0;
@@ -263,6 +299,7 @@ Status Decoder::run(Tree& out) {
     if (Status st = nodes(out); !st.ok) return st;
     if (Status st = strings(); !st.ok) return st;
     if (Status st = shapes(out); !st.ok) return st;
+    if (Status st = triangle_colors(out); !st.ok) return st;
     if (Status st = primitives(out); !st.ok) return st;
     if (auto issue = check_all_but_primitives(out)) return locate(out, *issue);
     return Status::success();

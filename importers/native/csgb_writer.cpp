@@ -62,14 +62,26 @@ Status encode_csgb(const Tree& tree, const std::string& display_name, std::strin
                                                      " exceed the format's limit of " + std::to_string(limit));
     }
     const CsgbSections sec = csgb_sections(count);
+    std::vector<uint32_t> colored;  // meshes with triangle colours (kCsgbFlagTriangleColors)
+    uint64_t colored_triangles = 0;
+    for (size_t i = 0; i < tree.meshes.size(); ++i) {
+        const TriangleMesh& m = tree.meshes[i];
+        if (m.triangle_colors.empty()) continue;
+        if (m.triangle_colors.size() != m.triangles.size())
+            return Status::error({display_name}, "cannot write: mesh " + std::to_string(i) + " has " + std::to_string(m.triangle_colors.size()) +
+                                                     " triangle colours for " + std::to_string(m.triangles.size()) + " triangles");
+        colored.push_back(uint32_t(i));
+        colored_triangles += m.triangles.size();
+    }
+    const uint64_t trailer = colored.empty() ? 0 : 8 + align8(4 * colored.size()) + 16 * colored_triangles;
 
-    out.assign(sec.file_bytes, '\0');  // padding stays zero
+    out.assign(sec.file_bytes + trailer, '\0');  // padding stays zero
     auto* base = reinterpret_cast<unsigned char*>(out.data());
     std::memcpy(base, kCsgbMagic, 8);
     store_le<uint32_t>(base + kOffVersion, kCsgbVersion);
     store_le<uint32_t>(base + kOffHeaderBytes, uint32_t(kCsgbHeaderBytes));
     store_le<uint32_t>(base + kOffRoot, tree.root);
-    store_le<uint32_t>(base + kOffFlags, 0);
+    store_le<uint32_t>(base + kOffFlags, colored.empty() ? 0 : kCsgbFlagTriangleColors);
     for (int s = 0; s < kSectionCount; ++s) store_le<uint64_t>(base + kOffCounts + 8 * s, count[s]);
 
     unsigned char* p = base + sec.offset[kNodes];
@@ -153,6 +165,17 @@ Status encode_csgb(const Tree& tree, const std::string& display_name, std::strin
         p += 8;
         std::memcpy(text + at, s.data(), s.size());
         at += uint32_t(s.size());
+    }
+    if (!colored.empty()) {
+        unsigned char* t = base + sec.file_bytes;
+        store_le<uint64_t>(t, colored.size());
+        for (size_t k = 0; k < colored.size(); ++k) store_le<uint32_t>(t + 8 + 4 * k, colored[k]);
+        t += 8 + align8(4 * colored.size());
+        for (uint32_t i : colored)
+            for (const Color& c : tree.meshes[i].triangle_colors) {
+                store_le<float>(t, c.r), store_le<float>(t + 4, c.g), store_le<float>(t + 8, c.b), store_le<float>(t + 12, c.a);
+                t += 16;
+            }
     }
     return Status::success();
 }

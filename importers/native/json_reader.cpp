@@ -207,7 +207,7 @@ bool Decoder::polyhedron(const json& v, const Path& p, ConvexPolyhedron& out) {
 
 bool Decoder::mesh(const json& v, const Path& p, TriangleMesh& out) {
     if (!v.is_object()) return fail(p, "a mesh is {\"vertices\": [[x, y, z], ...], \"triangles\": [[a, b, c], ...]}");
-    if (!only_keys(v, p, {"vertices", "triangles"})) return false;
+    if (!only_keys(v, p, {"vertices", "triangles", "triangle_colors"})) return false;
     const json* vertices = member(v, p, "vertices", true);
     const json* triangles = member(v, p, "triangles", true);
     if (!vertices || !triangles || !array(vertices, p / "vertices") || !array(triangles, p / "triangles")) return false;
@@ -220,6 +220,22 @@ bool Decoder::mesh(const json& v, const Path& p, TriangleMesh& out) {
         if (!t.is_array() || t.size() != 3) return fail(p / "triangles" / i, "expected [a, b, c]");
         for (size_t k = 0; k < 3; ++k)
             if (!index(t[k], p / "triangles" / i / k, out.triangles[i][k])) return false;
+    }
+    if (const json* colors = member(v, p, "triangle_colors", false)) {
+        const Path at = p / "triangle_colors";
+        if (!array(colors, at)) return false;
+        if (colors->size() != triangles->size())
+            return fail(at, "has " + std::to_string(colors->size()) + " colours for " + std::to_string(triangles->size()) +
+                                " triangles (one [r, g, b, a] per triangle)");
+        out.triangle_colors.resize(colors->size());
+        for (size_t i = 0; i < colors->size(); ++i) {
+            const json& c = (*colors)[i];
+            if (!c.is_array() || c.size() != 4) return fail(at / i, "expected [r, g, b, a]");
+            double rgba[4];
+            for (size_t k = 0; k < 4; ++k)
+                if (!number(c[k], at / i / k, rgba[k])) return false;
+            out.triangle_colors[i] = {float(rgba[0]), float(rgba[1]), float(rgba[2]), float(rgba[3])};
+        }
     }
     return true;
 }

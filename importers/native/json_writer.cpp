@@ -186,7 +186,23 @@ Status encode_json(const Tree& tree, const std::string& display_name, std::strin
                 out += k ? ", [" : "[";
                 put_uint(out, t[0]), out += ", ", put_uint(out, t[1]), out += ", ", put_uint(out, t[2]), out += ']';
             }
-            out += "]}";
+            out += ']';
+            // Optional, so files without per-triangle colours read as before.
+            if (!mesh.triangle_colors.empty()) {
+                out += ",\n     \"triangle_colors\": [";
+                for (size_t k = 0; k < mesh.triangle_colors.size(); ++k) {
+                    const Color& c = mesh.triangle_colors[k];
+                    const float rgba[4] = {c.r, c.g, c.b, c.a};
+                    out += k ? ", [" : "[";
+                    for (int j = 0; j < 4; ++j) {
+                        if (j) out += ", ";
+                        put_double(out, double(rgba[j]));  // exact, as primitive colours
+                    }
+                    out += ']';
+                }
+                out += ']';
+            }
+            out += '}';
         }
         out += "\n  ]";
     }

@@ -62,6 +62,12 @@ bool same_bits(const Vec3& a, const Vec3& b) { return same_bits(a.x, b.x) && sam
         if (p.vertices.size() != q.vertices.size() || p.triangles != q.triangles) return ::testing::AssertionFailure() << "mesh " << i;
         for (size_t k = 0; k < p.vertices.size(); ++k)
             if (!same_bits(p.vertices[k], q.vertices[k])) return ::testing::AssertionFailure() << "mesh " << i << " vertex " << k;
+        if (p.triangle_colors.size() != q.triangle_colors.size()) return ::testing::AssertionFailure() << "mesh " << i << " colour count";
+        for (size_t k = 0; k < p.triangle_colors.size(); ++k) {
+            const Color &c = p.triangle_colors[k], &d = q.triangle_colors[k];
+            if (!same_bits(c.r, d.r) || !same_bits(c.g, d.g) || !same_bits(c.b, d.b) || !same_bits(c.a, d.a))
+                return ::testing::AssertionFailure() << "mesh " << i << " triangle colour " << k;
+        }
     }
     return ::testing::AssertionSuccess();
 }
@@ -140,6 +146,68 @@ TEST(NativeFormat, JsonRoundTripIsBitIdenticalOnRandomTrees) {
         ASSERT_TRUE(identical(t, back)) << "seed " << seed << "\n" << text;
         EXPECT_EQ(encode_json(back), text);
     }
+}
+
+// A tree whose last mesh carries per-triangle colours (a FreeCAD DiffuseColor), awkward values
+// included; the other meshes have none.
+Tree tree_with_triangle_colors(uint64_t seed) {
+    Tree t = awkward_tree(seed);
+    if (t.meshes.empty()) {
+        TriangleMesh m;
+        m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        m.triangles = {{{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}}};
+        t.meshes.push_back(m);
+    }
+    TriangleMesh& m = t.meshes.back();
+    m.triangle_colors.resize(m.triangles.size());
+    for (size_t k = 0; k < m.triangle_colors.size(); ++k)
+        m.triangle_colors[k] = {float(k % 3) / 2.f, -0.f, 1.f / 3.f, 0.6f};
+    return t;
+}
+
+TEST(NativeFormat, TriangleColoursRoundTripInBothFormats) {
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+        const Tree t = tree_with_triangle_colors(seed);
+        Tree back;
+        Status st = decode_binary(encode_binary(t), back);
+        ASSERT_TRUE(st.ok) << st.to_string();
+        EXPECT_TRUE(identical(t, back)) << "csgb, seed " << seed;
+        st = native::decode_json(encode_json(t), "mem.json", back);
+        ASSERT_TRUE(st.ok) << st.to_string();
+        EXPECT_TRUE(identical(t, back)) << "json, seed " << seed;
+    }
+    // Without colours the file is what it always was: no flag, no trailer.
+    const std::string plain = encode_binary(awkward_tree(1));
+    EXPECT_EQ(native::load_le<uint32_t>(reinterpret_cast<const unsigned char*>(plain.data()) + native::kOffFlags), 0u);
+    EXPECT_EQ(plain.size(), sections_of(plain).file_bytes);
+    EXPECT_EQ(encode_json(awkward_tree(1)).find("triangle_colors"), std::string::npos);
+}
+
+TEST(NativeFormat, RejectsDamagedTriangleColours) {
+    const std::string good = encode_binary(tree_with_triangle_colors(2));
+    const uint64_t trailer = sections_of(good).file_bytes;
+    expect_rejected(good.substr(0, good.size() - 4), "truncated inside the triangle colours");
+    expect_rejected(good.substr(0, trailer), "promise triangle colours");
+    std::string bad = good;
+    put_u32(bad, trailer + 8, 0xfffffff0u);
+    expect_rejected(bad, "triangle colours name mesh");
+    bad = good + std::string(16, '\0');
+    expect_rejected(bad, "unexpected bytes after the triangle colours");
+    bad = good;
+    put_u32(bad, native::kOffFlags, 2);
+    expect_rejected(bad, "unknown flags 2");
+    Tree t = tree_with_triangle_colors(3);
+    t.meshes.back().triangle_colors.pop_back();
+    std::string out;
+    EXPECT_FALSE(native::encode_csgb(t, "mem.csgb", out).ok);
+    std::string json = encode_json(tree_with_triangle_colors(3));
+    const size_t at = json.find("\"triangle_colors\": [[");
+    ASSERT_NE(at, std::string::npos);
+    json.replace(at, std::strlen("\"triangle_colors\": [["), "\"triangle_colors\": [[1, 0, 0, 1], [");
+    Tree back;
+    Status st = native::decode_json(json, "mem.json", back);
+    ASSERT_FALSE(st.ok);
+    EXPECT_NE(st.to_string().find("colours for"), std::string::npos) << st.to_string();
 }
 
 TEST(NativeFormat, EmptyModelRoundTrips) {
