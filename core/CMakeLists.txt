@@ -27,6 +27,7 @@ add_library(csgray_core STATIC
   object_level.cpp
   render_frame.cpp
   translucent_layers.cpp
+  surface_color.cpp
   status.cpp
   tree.cpp
 )

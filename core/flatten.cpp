@@ -119,6 +119,7 @@ constexpr size_t kMaxPlanesTracedAsPlanes = 192;
 
 struct MeshSlot {
     uint32_t bvh_root, first_triangle, count;
+    uint32_t first_color = kNoIndex;  // into FlatScene::triangle_colors; kNoIndex: none
 };
 
 // Per primitive of `tree`: CSG_PRIM_FLAG_CUT when it lies on the subtracted side of an odd number
@@ -169,7 +170,13 @@ MeshSlot append_mesh(const TriangleMesh& mesh, FlatScene& scene) {
     for (const Vec3& v : mesh.vertices) scene.vertices.push_back({float(v.x), float(v.y), float(v.z), 0});
     for (uint32_t t : bvh.triangle_order) {
         const auto& tri = mesh.triangles[t];
-        scene.triangles.push_back({vbase + tri[0], vbase + tri[1], vbase + tri[2], 0});
+        // w keeps the triangle's own index: hits report it (RayHit::face), whatever order the
+        // BVH put the triangles in.
+        scene.triangles.push_back({vbase + tri[0], vbase + tri[1], vbase + tri[2], t});
+    }
+    if (mesh.triangle_colors.size() == mesh.triangles.size() && !mesh.triangles.empty()) {
+        slot.first_color = uint32_t(scene.triangle_colors.size());
+        for (const Color& c : mesh.triangle_colors) scene.triangle_colors.push_back({c.r, c.g, c.b, c.a});
     }
     for (kernel::CsgBvhNode n : bvh.nodes) {
         if (n.info.x == 1u) n.info.y += slot.first_triangle;
@@ -184,11 +191,12 @@ MeshSlot append_mesh(const TriangleMesh& mesh, FlatScene& scene) {
 // clips a ray against every plane, so its cost grows with the face count, where the mesh BVH
 // visits a few boxes (see kMaxPlanesTracedAsPlanes).
 // The tree keeps the half-spaces; only the tracers' view changes.
-void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel::CsgPrimitive& out,
+void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, uint32_t leaf,
                   std::unordered_map<uint32_t, std::pair<uint32_t, uint32_t>>& plane_slots,
                   std::unordered_map<uint32_t, MeshSlot>& mesh_slots,
                   const std::unordered_map<uint32_t, const TriangleMesh*>& polyhedron_meshes,
                   std::unordered_map<uint32_t, MeshSlot>& polyhedron_slots) {
+    kernel::CsgPrimitive& out = scene.primitives[leaf];
     if (auto mesh = polyhedron_meshes.find(p.shape); p.kind == PrimitiveKind::ConvexPolyhedron && mesh != polyhedron_meshes.end()) {
         auto it = polyhedron_slots.find(p.shape);
         if (it == polyhedron_slots.end()) it = polyhedron_slots.emplace(p.shape, append_mesh(*mesh->second, scene)).first;
@@ -210,6 +218,10 @@ void attach_shape(const Tree& tree, const Primitive& p, FlatScene& scene, kernel
         auto it = mesh_slots.find(p.shape);
         if (it == mesh_slots.end()) it = mesh_slots.emplace(p.shape, append_mesh(tree.meshes[p.shape], scene)).first;
         out.shape = {it->second.bvh_root, it->second.first_triangle, it->second.count, 0};
+        if (it->second.first_color != kNoIndex) {
+            if (scene.triangle_colors_first.empty()) scene.triangle_colors_first.assign(scene.primitives.size(), kNoIndex);
+            scene.triangle_colors_first[leaf] = it->second.first_color;
+        }
     }
 }
 
@@ -313,7 +325,7 @@ FlatScene layout(const Tree& tree, const BinaryTree& bin) {
         if (s.leaf == kNoIndex) continue;
         const Primitive& p = tree.primitives[bin.nodes[s.bin_node].primitive];
         if (p.kind == PrimitiveKind::ConvexPolyhedron || p.kind == PrimitiveKind::Mesh)
-            attach_shape(tree, p, scene, scene.primitives[s.leaf], plane_slots, mesh_slots, polyhedron_meshes, polyhedron_slots);
+            attach_shape(tree, p, scene, s.leaf, plane_slots, mesh_slots, polyhedron_meshes, polyhedron_slots);
     }
     // Every operation on the deepest path holds one frame while its child is evaluated.
     scene.stack_bound = scene.height;

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/surface_color.h"
+
 namespace csgray {
 
 void TraceStats::merge(const TraceStats& o) {
@@ -90,12 +92,12 @@ Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const C
             frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
             frame.normal[i] = h.normal;
             frame.id[i] = h.id;
-            frame.color[i] = preview_shade(surface_base_color(look, scene.primitives[h.primitive]), h.normal, light);
+            frame.color[i] = preview_shade(surface_color(look, scene, h), h.normal, light);
         }
     });
     // The same light and background for the layers behind a translucent surface.
     const LayerShading shading{[&](const FlatScene& s, const RayHit& h, const Ray&) {
-                                   return preview_shade(surface_base_color(look, s.primitives[h.primitive]), h.normal, light);
+                                   return preview_shade(surface_color(look, s, h), h.normal, light);
                                },
                                [&](size_t pixel) { return background_row(look, int(pixel / width), height); }};
     // OpenSCAD's render draws neither `#` nor `%`.
