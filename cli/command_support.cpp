@@ -89,9 +89,10 @@ void add_model_options(CLI::App& cmd, pipeline::LoadOptions& load, const std::st
         ->check(CLI::Range(1, 86400));
     load.subtree_cache_dir = ground_truth::default_cache_dir() + "/subtrees";
     load.brep_cache_dir = ground_truth::default_cache_dir() + "/breps";
-    cmd.add_flag_callback("--no-cache", [&load] { load.subtree_cache_dir.clear(), load.brep_cache_dir.clear(); },
+    cmd.add_flag_callback("--no-cache", [&load] { load.subtree_cache_dir.clear(), load.brep_cache_dir.clear(), ground_truth::disable_mesh_cache(); },
                           "For .csg/.scad input: evaluate every subtree again; for .FCStd input: tessellate every "
-                          "stored shape again; instead of reading what an earlier run kept in the cache "
+                          "stored shape again; for a CGAL mesh (convert to .stl/.off/.obj/.ply/.vtp, the mesh "
+                          "renderer): evaluate it again; instead of reading what an earlier run kept in the cache "
                           "($CSGRAY_CACHE_DIR, else $XDG_CACHE_HOME/csgray, else ~/.cache/csgray)");
 }
 

@@ -7,6 +7,7 @@ add_library(csgray_ground_truth STATIC
   exact_mesh.cpp
   mesh_boolean.cpp
   mesh_cache.cpp
+  separation.cpp
   tessellate.cpp
 )
 target_link_libraries(csgray_ground_truth PUBLIC csgray_core PRIVATE csgray_geometry csgray_exporters CGAL::CGAL)

@@ -1,5 +1,9 @@
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <cstring>
 
@@ -7,13 +11,14 @@
 #include "ground_truth/exact_mesh.h"
 #include "ground_truth/ground_truth.h"
 #include "ground_truth/mesh_cache.h"
+#include "ground_truth/separation.h"
 
 namespace csgray::ground_truth {
 
 namespace {
 
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
-constexpr uint32_t kEvaluationVersion = 1;
+constexpr uint32_t kEvaluationVersion = 2;
 
 
 Box reachable_bounds(const Tree& tree) {
@@ -29,27 +34,131 @@ Box reachable_bounds(const Tree& tree) {
     return box;
 }
 
-// Booleans the evaluation will run (one per operand after the first), for progress.
-uint64_t count_booleans(const Tree& tree) {
+// A node's operands in evaluation order. With `spread`, a difference's subtracted unions give
+// their children as separate subtrahends: a - (b + c) = a - b - c, and the union of crossing
+// subtrahends (a Menger sponge's three sets of bars) is never built.
+std::vector<uint32_t> operands_of(const Tree& tree, const TreeNode& n, bool spread) {
+    if (!spread || n.kind != NodeKind::Difference) return n.children;
+    std::vector<uint32_t> out{n.children[0]};
+    for (size_t i = 1; i < n.children.size(); ++i) {
+        const TreeNode& c = tree.nodes[n.children[i]];
+        if (c.kind == NodeKind::Union) out.insert(out.end(), c.children.begin(), c.children.end());
+        else out.push_back(n.children[i]);
+    }
+    return out;
+}
+
+// Booleans the evaluation will run at most (one per operand after the first), for progress.
+uint64_t count_booleans(const Tree& tree, bool spread) {
     uint64_t count = 0;
     std::vector<uint32_t> stack{tree.root};
     while (!stack.empty()) {
         const TreeNode& n = tree.nodes[stack.back()];
         stack.pop_back();
-        if (n.kind != NodeKind::Leaf) count += n.children.size() - 1;
-        stack.insert(stack.end(), n.children.begin(), n.children.end());
+        if (n.kind == NodeKind::Leaf) continue;
+        const std::vector<uint32_t> ops = operands_of(tree, n, spread);
+        count += ops.size() - 1;
+        stack.insert(stack.end(), ops.begin(), ops.end());
     }
     return count;
 }
 
+// A union's operands kept apart: pairwise separated solids, appended only when the union is done.
+struct Part {
+    ExactMesh mesh;
+    Extent extent;
+};
+
 struct Frame {
     uint32_t node;
+    std::vector<uint32_t> operands;
     size_t next_child = 0;
     bool has_result = false;
     ExactMesh result;
+    bool extent_valid = false;  // result's extent, for difference and intersection
+    Extent extent;
+    std::vector<Part> parts;    // union with separation
 };
 
+// A line on stderr every second from its own thread, so that no phase is silent, however long a
+// single corefinement takes.
+class Heartbeat {
+public:
+    std::atomic<uint64_t> done{0};
+    std::atomic<size_t> faces{0};
+    std::atomic<int> phase{0};  // 0 tessellating and booleans, 1 rounding and checking the result
+
+    Heartbeat(bool on, uint64_t total) : total_(total), start_(std::chrono::steady_clock::now()) {
+        if (on) thread_ = std::thread([this] { run(); });
+    }
+    ~Heartbeat() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+        }
+        cv_.notify_all();
+        if (thread_.joinable()) thread_.join();
+    }
+    void enter_check(size_t triangles) {
+        check_triangles_ = triangles;
+        check_start_ = std::chrono::steady_clock::now();
+        phase = 1;
+    }
+
+private:
+    void run() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
+            const auto now = std::chrono::steady_clock::now();
+            const double t = std::chrono::duration<double>(now - start_).count();
+            if (phase == 0) {
+                const uint64_t d = done;
+                if (d != last_done_) last_done_ = d, last_change_ = now;
+                const double running = std::chrono::duration<double>(now - last_change_).count();
+                char eta[96] = "";
+                // By operands, a rough guide: the last booleans of a tree are often the largest,
+                // so a boolean running long is said as such.
+                if (running > 2) std::snprintf(eta, sizeof eta, ", this boolean running for %.0f s", running);
+                else if (d > 0 && d < total_) std::snprintf(eta, sizeof eta, ", about %.0f s left", t / double(d) * double(total_ - d));
+                std::fprintf(stderr, "csgray: CGAL: booleans %llu/%llu, %zu faces, %.1f s%s\n", (unsigned long long)d,
+                             (unsigned long long)total_, size_t(faces), t, eta);
+            } else {
+                // The check is a box-intersection sweep: about a second per 10^6 triangles here.
+                std::fprintf(stderr, "csgray: CGAL: rounding and checking %zu triangles, %.1f s (%.1f s total, about %.0f s expected)\n",
+                             check_triangles_, std::chrono::duration<double>(now - check_start_).count(), t,
+                             std::max(1.0, double(check_triangles_) * 1e-6));
+            }
+        }
+    }
+    uint64_t total_;
+    uint64_t last_done_ = 0;
+    std::chrono::steady_clock::time_point start_, check_start_, last_change_ = std::chrono::steady_clock::now();
+    size_t check_triangles_ = 0;
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool stop_ = false;
+    std::thread thread_;
+};
+
+Levers levers_from_environment(Levers l) {
+    // For measuring each lever (bench/exact_mesh_speed.py): CSGRAY_CGAL_LEVERS=none, or a list
+    // of round,separate,spread.
+    const char* e = std::getenv("CSGRAY_CGAL_LEVERS");
+    if (!e) return l;
+    const std::string s = e;
+    l.round_between = s.find("round") != std::string::npos;
+    l.separate = s.find("separate") != std::string::npos;
+    l.spread_differences = s.find("spread") != std::string::npos;
+    return l;
+}
+
 }  // namespace
+
+namespace {
+std::atomic<bool> mesh_cache_disabled{false};
+}  // namespace
+
+void disable_mesh_cache() { mesh_cache_disabled = true; }
 
 std::string default_cache_dir() {
     if (const char* d = std::getenv("CSGRAY_CACHE_DIR"); d && *d) return d;
@@ -62,6 +171,8 @@ std::string evaluation_key(const Tree& tree, const EvaluateOptions& o, double ch
     ContentDigest d;
     d.value(kEvaluationVersion);
     d.value(uint32_t(o.mode));
+    const Levers l = levers_from_environment(o.levers);
+    d.value(uint32_t(l.round_between) | uint32_t(l.separate) << 1 | uint32_t(l.spread_differences) << 2);
     if (o.mode == Tessellation::Smooth) d.value(chord_error);
     else d.value(o.fn), d.value(o.fa), d.value(o.fs);
     if (tree.empty()) return d.hex();
@@ -105,11 +216,14 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     if (input.empty()) return Status::success();
 
     std::string cache_file;
-    if (o.use_cache) {
+    if (o.use_cache && !mesh_cache_disabled) {
         cache_file = (o.cache_dir.empty() ? default_cache_dir() : o.cache_dir) + "/" + evaluation_key(input, o, chord) + ".mesh";
         // A cached mesh is held to this run's --max-triangles, as a fresh one would be.
-        if (read_cached_mesh(cache_file, out))
+        if (read_cached_mesh(cache_file, out)) {
+            if (o.progress)
+                std::fprintf(stderr, "csgray: CGAL: mesh read from the cache, %s (--no-cache evaluates again)\n", cache_file.c_str());
             return check_mesh_triangles(o.limits, out.mesh.triangles.size(), {cache_file});
+        }
     }
 
     TessellationOptions topt{o.mode, chord, o.fn, o.fa, o.fs, o.limits};
@@ -119,15 +233,26 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         if (Status st = facet_tree(input, topt, faceted_copy); !st.ok) return st;
     }
     const Tree& tree = o.mode == Tessellation::Faceted ? faceted_copy : input;
-    const uint64_t total = count_booleans(tree);
-    uint64_t done = 0;
+    const Levers lv = levers_from_environment(o.levers);
+    const uint64_t total = count_booleans(tree, lv.spread_differences);
     const auto start = std::chrono::steady_clock::now();
-    auto last_report = start;
+    Heartbeat beat(o.progress && total > 0, total);
+    const std::vector<Vec3> directions = separation_directions(tree);
+    std::vector<Vec3> corners;
+    auto extent_of_mesh = [&](const ExactMesh& m) {
+        m.corners(corners);
+        return extent_of(corners, directions);
+    };
+    auto new_frame = [&](uint32_t node) {
+        Frame f{node};
+        if (tree.nodes[node].kind != NodeKind::Leaf) f.operands = operands_of(tree, tree.nodes[node], lv.spread_differences);
+        return f;
+    };
 
     // Post-order with an explicit stack; each operation folds its operands into one result as
     // they arrive, so at most one pending result per level is alive.
     std::vector<Frame> stack;
-    stack.push_back({tree.root});
+    stack.push_back(new_frame(tree.root));
     ExactMesh final_mesh;
     while (!stack.empty()) {
         const size_t top = stack.size() - 1;
@@ -139,9 +264,9 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
             if (p.kind == PrimitiveKind::ConvexPolyhedron && p.shape < tree.polyhedra.size() && is_invertible(p.transform)) {
                 // Faceted spheres of $fn = 100 have facets too thin to rebuild faces from planes
                 // reliably; the exact hull of the corners is the same convex solid.
-                std::vector<Vec3> corners;
-                for (const Vec3& v : tree.polyhedra[p.shape].vertices) corners.push_back(p.transform.point(v));
-                if (Status st = ExactMesh::from_convex_points(corners, int32_t(p.input_index), p.where, produced); !st.ok)
+                std::vector<Vec3> pts;
+                for (const Vec3& v : tree.polyhedra[p.shape].vertices) pts.push_back(p.transform.point(v));
+                if (Status st = ExactMesh::from_convex_points(pts, int32_t(p.input_index), p.where, produced); !st.ok)
                     return st;
             } else {
                 // Only a Mesh leaf comes from outside; every other tessellation is simple by construction.
@@ -150,9 +275,13 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                 if (Status st = ExactMesh::from_triangles(leaf, int32_t(p.input_index), p.where, foreign, produced); !st.ok)
                     return st;
             }
-        } else if (stack[top].next_child < n.children.size()) {
-            stack.push_back({n.children[stack[top].next_child++]});
+        } else if (stack[top].next_child < stack[top].operands.size()) {
+            const uint32_t child = stack[top].operands[stack[top].next_child++];
+            stack.push_back(new_frame(child));
             continue;
+        } else if (!stack[top].parts.empty()) {
+            // The union's parts are apart: side by side they are the union.
+            for (Part& part : stack[top].parts) produced.append(std::move(part.mesh));
         } else {
             produced = std::move(stack[top].result);
         }
@@ -163,53 +292,91 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         }
         Frame& parent = stack.back();
         const TreeNode& pn = tree.nodes[parent.node];
+        // Name the operand that made it fail: its first leaf's location.
+        auto located = [&](Status st) {
+            uint32_t at = parent.operands[parent.next_child - 1];
+            while (tree.nodes[at].kind != NodeKind::Leaf) at = tree.nodes[at].children[0];
+            st.where = tree.primitives[tree.nodes[at].primitive].where;
+            return st;
+        };
+        const bool first = parent.next_child == 1;
+        if (pn.kind == NodeKind::Union && lv.separate) {
+            if (!first) beat.done++;
+            if (!produced.empty()) {
+                Part part{std::move(produced), {}};
+                part.extent = extent_of_mesh(part.mesh);
+                // Merge with every part it is not apart from, until it is apart from all the rest.
+                for (bool merged = true; merged;) {
+                    merged = false;
+                    for (size_t i = 0; i < parent.parts.size(); ++i) {
+                        if (separated(part.extent, parent.parts[i].extent)) continue;
+                        ExactMesh other = std::move(parent.parts[i].mesh);
+                        parent.parts.erase(parent.parts.begin() + std::ptrdiff_t(i));
+                        if (Status st = other.combine(NodeKind::Union, std::move(part.mesh), lv.round_between); !st.ok)
+                            return located(st);
+                        part.mesh = std::move(other);
+                        part.extent = extent_of_mesh(part.mesh);
+                        beat.faces = part.mesh.face_count();
+                        merged = true;
+                        break;
+                    }
+                }
+                parent.parts.push_back(std::move(part));
+            }
+            continue;
+        }
         if (!parent.has_result) {
             parent.result = std::move(produced);
             parent.has_result = true;
+            parent.extent_valid = false;
         } else {
-            if (Status st = parent.result.combine(pn.kind, std::move(produced)); !st.ok) {
-                // Name the operand that made it fail: its first leaf's location.
-                uint32_t at = pn.children[parent.next_child - 1];
-                while (tree.nodes[at].kind != NodeKind::Leaf) at = tree.nodes[at].children[0];
-                st.where = tree.primitives[tree.nodes[at].primitive].where;
-                return st;
+            bool apart = false;
+            if (lv.separate && pn.kind != NodeKind::Union && !parent.result.empty() && !produced.empty()) {
+                if (!parent.extent_valid) parent.extent = extent_of_mesh(parent.result), parent.extent_valid = true;
+                apart = separated(parent.extent, extent_of_mesh(produced));
             }
-            ++done;
-            auto now = std::chrono::steady_clock::now();
-            if (o.progress && now - last_report > std::chrono::seconds(1)) {
-                last_report = now;
-                std::fprintf(stderr, "csgray: CGAL: %llu/%llu booleans, %zu faces, %.1f s\n", (unsigned long long)done,
-                             (unsigned long long)total, parent.result.face_count(),
-                             std::chrono::duration<double>(now - start).count());
+            if (apart) {
+                // Apart: a difference keeps its first operand, an intersection is empty.
+                if (pn.kind == NodeKind::Intersection) parent.result = ExactMesh();
+            } else {
+                if (Status st = parent.result.combine(pn.kind, std::move(produced), lv.round_between); !st.ok) return located(st);
+                parent.extent_valid = false;
             }
+            beat.done++;
+            beat.faces = parent.result.face_count();
         }
         // Nothing the remaining operands do can revive an empty intersection or difference.
         if (parent.result.empty() && pn.kind != NodeKind::Union) {
-            done += pn.children.size() - parent.next_child;
-            parent.next_child = pn.children.size();
+            beat.done += parent.operands.size() - parent.next_child;
+            parent.next_child = parent.operands.size();
         }
     }
 
     const auto booleans_done = std::chrono::steady_clock::now();
+    beat.enter_check(final_mesh.face_count());
     final_mesh.to_triangles(out.mesh, out.face_leaf);
     size_t folded = 0;
     if (Status st = check_rounded_mesh(out.mesh, folded); !st.ok) return st;
     if (folded > 0)
         out.warnings.push_back(Diagnostic::warning({}, std::to_string(folded) +
                                                      " pairs of faces intersect once the exact result is rounded to doubles "
-                                                     "(thin slivers folded by rounding; harmless for ray casting)"));
+                                                     "(thin slivers folded by an ulp where the exact result had faces nearly touching): a ray cast "
+                                                     "is off by rounding at most there, but a slicer or a mesh check may report the mesh as "
+                                                     "self-intersecting; most slicers repair it or print it as is"));
     out.volume = final_mesh.volume();
     out.chord_error = chord;
     const auto end = std::chrono::steady_clock::now();
     if (o.progress && total > 0)
         std::fprintf(stderr, "csgray: CGAL: %llu booleans, %zu triangles, %.1f s (of which checking and rounding the result %.1f s)\n",
-                     (unsigned long long)total, out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),
+                     (unsigned long long)beat.done.load(), out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),
                      std::chrono::duration<double>(end - booleans_done).count());
     if (!cache_file.empty()) {
         out.cache_file = cache_file;
         // A cache that cannot be written costs only time: warn, keep the result.
         if (Status st = write_cached_mesh(cache_file, out); !st.ok)
             std::fprintf(stderr, "csgray: warning: %s\n", st.to_string().c_str());
+        else if (o.progress)
+            std::fprintf(stderr, "csgray: CGAL: mesh stored in the cache, %s\n", cache_file.c_str());
     }
     return Status::success();
 }

@@ -15,6 +15,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <iterator>
@@ -57,7 +58,44 @@ struct LeafVisitor : PMP::Corefinement::Default_visitor<Mesh> {
     }
 };
 
+using Inexact = CGAL::Exact_predicates_inexact_constructions_kernel;
+using DoubleMesh = CGAL::Surface_mesh<Inexact::Point_3>;
+
+std::atomic<size_t> kept_exact{0};
+
+// The mesh's corners rounded to doubles, if the rounded surface is still manifold and free of
+// self-intersections (Epick's predicates are exact on doubles; the test is CGAL's box-intersection
+// sweep, n log n). Then the lazy numbers' history is dropped: each corner becomes a double again.
+bool round_if_valid(Mesh& mesh) {
+    std::vector<Inexact::Point_3> rounded;
+    rounded.reserve(mesh.number_of_vertices());
+    DoubleMesh copy;
+    std::unordered_map<uint32_t, DoubleMesh::Vertex_index> index;
+    index.reserve(mesh.number_of_vertices());
+    for (VertexIndex v : mesh.vertices()) {
+        const Kernel::Point_3& p = mesh.point(v);
+        rounded.emplace_back(nearest_double(p.x()), nearest_double(p.y()), nearest_double(p.z()));
+        index[uint32_t(v)] = copy.add_vertex(rounded.back());
+    }
+    for (FaceIndex f : mesh.faces()) {
+        std::array<DoubleMesh::Vertex_index, 3> t;
+        int k = 0;
+        for (VertexIndex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+            if (k < 3) t[size_t(k++)] = index[uint32_t(v)];
+        if (k != 3 || copy.add_face(t[0], t[1], t[2]) == DoubleMesh::null_face()) return false;
+    }
+    if (PMP::does_self_intersect(copy)) return false;
+    size_t i = 0;
+    for (VertexIndex v : mesh.vertices()) {
+        const Inexact::Point_3& r = rounded[i++];
+        mesh.point(v) = Kernel::Point_3(r.x(), r.y(), r.z());
+    }
+    return true;
+}
+
 }  // namespace
+
+size_t ExactMesh::kept_exact_count() { return kept_exact.load(); }
 
 struct ExactMesh::Impl {
     Mesh mesh;
@@ -141,7 +179,7 @@ Status ExactMesh::from_convex_points(const std::vector<Vec3>& points, int32_t le
     return Status::success();
 }
 
-Status ExactMesh::combine(NodeKind op, ExactMesh&& other) {
+Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
     // Empty operands: the identities, and CGAL need not see them.
     if (op == NodeKind::Union) {
         if (other.empty()) return Status::success();
@@ -170,11 +208,35 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other) {
             return Status::error({}, std::string("the ") + to_string(op) +
                                          " has no manifold result (operands touch along an edge or at a vertex)");
         a.collect_garbage();
+        if (round_result && a.number_of_faces() > 0 && !round_if_valid(a)) {
+            // Kept exact, but with each corner's history dropped: exact() evaluates a lazy
+            // point once and prunes the construction DAG behind it.
+            ++kept_exact;
+            for (VertexIndex v : a.vertices()) CGAL::exact(a.point(v));
+        }
     } catch (const std::exception& e) {
         return Status::error({}, std::string("CGAL corefinement failed: ") + e.what());
     }
     other = ExactMesh();
     return Status::success();
+}
+
+void ExactMesh::append(ExactMesh&& other) {
+    if (other.empty()) return;
+    if (empty()) return std::swap(impl_, other.impl_);
+    // Surface_mesh's join copies the properties both meshes have: the leaf ids come along.
+    impl_->mesh += other.impl_->mesh;
+    other = ExactMesh();
+}
+
+void ExactMesh::corners(std::vector<Vec3>& out) const {
+    out.clear();
+    if (empty()) return;
+    out.reserve(impl_->mesh.number_of_vertices());
+    for (VertexIndex v : impl_->mesh.vertices()) {
+        const Kernel::Point_3& p = impl_->mesh.point(v);
+        out.push_back({nearest_double(p.x()), nearest_double(p.y()), nearest_double(p.z())});
+    }
 }
 
 void ExactMesh::to_triangles(TriangleMesh& out, std::vector<int32_t>& face_leaf) const {
@@ -215,8 +277,6 @@ Status check_rounded_mesh(const TriangleMesh& m, size_t& intersecting_pairs) {
     // The rounded doubles are what every consumer gets, so they are what is checked: Epick's
     // predicates are exact on double input and far faster than Epeck's lazy intersection points,
     // whose exact evaluation (forced by coplanar neighbours) took seconds per thousand faces.
-    using Inexact = CGAL::Exact_predicates_inexact_constructions_kernel;
-    using DoubleMesh = CGAL::Surface_mesh<Inexact::Point_3>;
     try {
         DoubleMesh mesh;
         std::vector<DoubleMesh::Vertex_index> vertex;

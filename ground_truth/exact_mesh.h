@@ -31,7 +31,17 @@ public:
     bool empty() const;
     size_t face_count() const;
     // this = this (op) other, by corefinement; face leaf ids are carried into the result.
-    Status combine(NodeKind op, ExactMesh&& other);
+    // With `round_result`, the result's corners are then rounded to doubles if that leaves it
+    // free of self-intersections (checked with exact predicates on the doubles), else kept
+    // exact: the next corefinement then starts from doubles instead of a growing chain of lazy
+    // exact numbers (the chain is what made long sequences of booleans slow).
+    Status combine(NodeKind op, ExactMesh&& other, bool round_result = false);
+    // this = this + other for solids known to be apart (no common point): the meshes side by side.
+    void append(ExactMesh&& other);
+    // The corners, rounded to doubles (for separation tests).
+    void corners(std::vector<Vec3>& out) const;
+    // How many combine() calls kept their result exact because rounding would fold it.
+    static size_t kept_exact_count();
     // Vertices rounded to double; per triangle the leaf id it came from.
     void to_triangles(TriangleMesh& mesh, std::vector<int32_t>& face_leaf) const;
     double volume() const;  // exact, then rounded

@@ -13,6 +13,14 @@
 
 namespace csgray::ground_truth {
 
+// The shortcuts of the evaluation (docs/ground_truth.md, "Speed"); all on by default, each can be
+// turned off to measure it or to test that it changes nothing.
+struct Levers {
+    bool round_between = true;       // corners rounded to doubles after each boolean when still valid
+    bool separate = true;            // operands apart by a plane: appended / skipped, not corefined
+    bool spread_differences = true;  // a - (b + c) evaluated as a - b - c
+};
+
 struct EvaluateOptions {
     Tessellation mode = Tessellation::Smooth;
     // Smooth: the chord error; 0 means chord_fraction times the model's bounding-box diagonal.
@@ -23,6 +31,7 @@ struct EvaluateOptions {
     std::string cache_dir;  // empty: default_cache_dir()
     bool progress = false;  // a line on stderr about every second while booleans run
     Limits limits;          // --max-triangles for the faceted leaves
+    Levers levers;          // $CSGRAY_CGAL_LEVERS overrides (none, or a list of round,separate,spread)
 };
 
 struct EvaluatedMesh {
@@ -40,6 +49,10 @@ struct EvaluatedMesh {
 // does). Errors name the leaf involved: a leaf mesh that is not a closed manifold, or an
 // operation CGAL cannot give a manifold result for.
 Status evaluate(const Tree& tree, const EvaluateOptions& options, EvaluatedMesh& out);
+
+// For the rest of the process, evaluate() neither reads nor writes the cache whatever
+// EvaluateOptions::use_cache says: the CLI's --no-cache.
+void disable_mesh_cache();
 
 // $CSGRAY_CACHE_DIR, else $XDG_CACHE_HOME/csgray, else ~/.cache/csgray.
 std::string default_cache_dir();

@@ -56,7 +56,9 @@ Status encode_mesh_model(const std::string& path, exporters::MeshFormat mesh_for
                          Diagnostics* warnings, std::string& bytes) {
     ground_truth::EvaluateOptions o;
     o.limits = limits;
-    o.use_cache = false;  // a conversion leaves nothing behind but its output
+    // The cache render and compare use: a second conversion of the same tree, or a conversion
+    // after a mesh render, skips CGAL (--no-cache turns it off: disable_mesh_cache()).
+    o.use_cache = true;
     o.progress = true;
     ground_truth::EvaluatedMesh evaluated;
     if (Status st = ground_truth::evaluate(tree, o, evaluated); !st.ok) return st;
