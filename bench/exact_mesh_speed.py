@@ -83,6 +83,12 @@ def run_model(path, a):
     os.makedirs(env["HOME"])
     env["XDG_CACHE_HOME"] = os.path.join(env["HOME"], ".cache")
     env["CSGRAY_CACHE_DIR"] = os.path.join(work, "cache")
+    # The .csg's relative paths (import, surface) resolve against its own folder: the model's
+    # files are linked beside it.
+    for f in os.listdir(cwd):
+        # Never a name this script writes (the examples' own Old/x.csg): a write would go through the link.
+        if f not in ("x.csg", "o.stl", "c.stl", "home", "cache", "report") and not os.path.exists(os.path.join(work, f)):
+            os.symlink(os.path.join(cwd, f), os.path.join(work, f))
     try:
         csg = os.path.join(work, "x.csg")
         s, rc, _, err, _ = timed(["openscad", "-o", csg, path], cwd, env)
@@ -96,7 +102,6 @@ def run_model(path, a):
             return r
         r["openscad_s"] = s if rc == 0 else None
         r["openscad_status"] = "ok" if rc == 0 else str(rc)
-        # The .csg's relative paths (import, surface) resolve against its folder: run where the model is.
         cmd = [a.csgray, "convert", csg, os.path.join(work, "c.stl"), "--fidelity", "faceted"]
         s, rc, _, err, gap = timed(cmd, cwd, env, a.timeout)
         r["convert_s"] = s if rc == 0 else None
@@ -172,18 +177,28 @@ def main():
     ap.add_argument("--no-agree", action="store_true")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "exact_mesh_speed.md"))
     ap.add_argument("--jsonl", default=os.path.join(ROOT, "bench", "exact_mesh_speed.jsonl"))
+    ap.add_argument("--merge", action="store_true",
+                    help="keep the rows of --jsonl for the models not run this time (a rerun of --only models)")
     a = ap.parse_args()
     paths = sorted(glob.glob(os.path.join(EXAMPLES, "*", "*.scad")))
     if a.only:
         paths = [p for p in paths if any(s in p for s in a.only)]
-    rows = []
+    kept = {}
+    if a.merge and os.path.exists(a.jsonl):
+        for line in open(a.jsonl):
+            r = json.loads(line)
+            kept[r["model"]] = r
+    done = {}
+    for p in paths:
+        r = run_model(p, a)
+        r["csgray"] = a.csgray
+        done[r["model"]] = r
+        print(json.dumps(r), file=sys.stderr, flush=True)
+    kept.update(done)
+    rows = [kept[k] for k in sorted(kept)]
     with open(a.jsonl, "w") as log:
-        for p in paths:
-            r = run_model(p, a)
-            rows.append(r)
+        for r in rows:
             log.write(json.dumps(r) + "\n")
-            log.flush()
-            print(json.dumps(r), file=sys.stderr, flush=True)
     text = table(rows, a)
     with open(a.out, "w") as f:
         f.write("# Exact meshes: csgray convert against openscad -o x.stl\n\n")

@@ -63,6 +63,125 @@ uint64_t count_booleans(const Tree& tree, bool spread) {
     return count;
 }
 
+
+// A rotation a subtree's leaves share (up to axis permutations and scales): evaluated in that
+// rotation's frame, the faces of a rotated Menger sponge's cubes are axis-aligned again, so
+// coplanar faces have equal coordinates and CGAL's interval filters decide their predicates,
+// where in world coordinates every coplanarity falls to exact rationals (gmp's gcd was 80% of
+// example024's time).
+struct Rotation {
+    double r[3][3];  // columns: the frame's axes in world space
+};
+
+bool orthogonal_columns(const Affine& t, Rotation& out) {
+    Vec3 c[3];
+    for (int j = 0; j < 3; ++j) c[j] = {t.m[0][size_t(j)], t.m[1][size_t(j)], t.m[2][size_t(j)]};
+    for (int j = 0; j < 3; ++j) {
+        const double n = length(c[j]);
+        if (!(n > 0) || !std::isfinite(n)) return false;
+        c[j] = c[j] / n;
+    }
+    if (std::fabs(dot(c[0], c[1])) > 1e-9 || std::fabs(dot(c[0], c[2])) > 1e-9 || std::fabs(dot(c[1], c[2])) > 1e-9) return false;
+    if (dot(cross(c[0], c[1]), c[2]) < 0) c[2] = c[2] * -1.0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out.r[i][j] = j == 0 ? c[0][i] : j == 1 ? c[1][i] : c[2][i];
+    return true;
+}
+
+// Whether the columns of R^T * M each have one entry that is not negligible.
+bool aligned(const Rotation& r, const double (*m)[3]) {
+    for (int j = 0; j < 3; ++j) {
+        double col[3], big = 0;
+        for (int i = 0; i < 3; ++i) {
+            col[i] = r.r[0][i] * m[0][j] + r.r[1][i] * m[1][j] + r.r[2][i] * m[2][j];
+            big = std::max(big, std::fabs(col[i]));
+        }
+        int count = 0;
+        for (double x : col) count += std::fabs(x) > 1e-9 * big;
+        if (count != 1) return false;
+    }
+    return true;
+}
+
+bool compatible(const Rotation& a, const Rotation& b) { return aligned(a, b.r); }
+
+bool is_axis_aligned(const Rotation& r) {
+    const double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    Rotation world;
+    std::memcpy(world.r, id, sizeof id);
+    return aligned(world, r.r);
+}
+
+// Per node: the index of its shared rotation in `rotations`, or -1.
+std::vector<int> shared_rotations(const Tree& tree, std::vector<Rotation>& rotations) {
+    std::vector<int> id(tree.nodes.size(), -1);
+    std::vector<std::pair<uint32_t, bool>> stack{{tree.root, false}};
+    while (!stack.empty()) {
+        auto [node, expanded] = stack.back();
+        stack.pop_back();
+        const TreeNode& n = tree.nodes[node];
+        if (n.kind == NodeKind::Leaf) {
+            Rotation r;
+            if (orthogonal_columns(tree.primitives[n.primitive].transform, r)) {
+                int found = -1;
+                for (size_t k = 0; k < rotations.size() && found < 0; ++k)
+                    if (compatible(rotations[k], r)) found = int(k);
+                if (found < 0 && rotations.size() < 64) rotations.push_back(r), found = int(rotations.size() - 1);
+                id[node] = found;
+            }
+            continue;
+        }
+        if (!expanded) {
+            stack.push_back({node, true});
+            for (uint32_t c : n.children) stack.push_back({c, false});
+            continue;
+        }
+        int shared = id[n.children[0]];
+        for (uint32_t c : n.children)
+            if (id[c] != shared) shared = -1;
+        id[node] = shared;
+    }
+    return id;
+}
+
+// t's entries rounded to 12 significant digits (translations below 1e-9 of the scale to zero):
+// the frame change R^T * (R * M) gives M within ulps, and faces meant to be coplanar must get
+// equal coordinates again. Moves no point by more than 1e-11 of the model's size.
+Affine snapped(const Affine& t) {
+    double scale = 0;
+    for (const auto& row : t.m)
+        for (double x : row) scale = std::max(scale, std::fabs(x));
+    Affine out = t;
+    for (auto& row : out.m)
+        for (double& x : row) {
+            if (std::fabs(x) < 1e-9 * scale) {
+                x = 0;
+                continue;
+            }
+            const double q = std::pow(10.0, 11 - std::floor(std::log10(std::fabs(x))));
+            x = std::round(x * q) / q;
+        }
+    return out;
+}
+
+Affine to_local(const Rotation& r, const Affine& t) {
+    Affine out;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+            double s = 0;
+            for (int k = 0; k < 3; ++k) s += r.r[k][i] * t.m[size_t(k)][size_t(j)];
+            out.m[size_t(i)][size_t(j)] = s;
+        }
+    return snapped(out);
+}
+
+Affine to_world(const Rotation& r) {
+    Affine out;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) out.m[size_t(i)][size_t(j)] = j < 3 ? r.r[i][j] : 0;
+    return out;
+}
+
 // A union's operands kept apart: pairwise separated solids, appended only when the union is done.
 struct Part {
     ExactMesh mesh;
@@ -78,6 +197,7 @@ struct Frame {
     bool extent_valid = false;  // result's extent, for difference and intersection
     Extent extent;
     std::vector<Part> parts;    // union with separation
+    bool frame_root = false;    // its subtree is evaluated in `active` rotation's frame
 };
 
 // A line on stderr every second from its own thread, so that no phase is silent, however long a
@@ -149,6 +269,7 @@ Levers levers_from_environment(Levers l) {
     l.round_between = s.find("round") != std::string::npos;
     l.separate = s.find("separate") != std::string::npos;
     l.spread_differences = s.find("spread") != std::string::npos;
+    l.common_frame = s.find("frame") != std::string::npos;
     return l;
 }
 
@@ -172,7 +293,8 @@ std::string evaluation_key(const Tree& tree, const EvaluateOptions& o, double ch
     d.value(kEvaluationVersion);
     d.value(uint32_t(o.mode));
     const Levers l = levers_from_environment(o.levers);
-    d.value(uint32_t(l.round_between) | uint32_t(l.separate) << 1 | uint32_t(l.spread_differences) << 2);
+    d.value(uint32_t(l.round_between) | uint32_t(l.separate) << 1 | uint32_t(l.spread_differences) << 2 |
+            uint32_t(l.common_frame) << 3);
     if (o.mode == Tessellation::Smooth) d.value(chord_error);
     else d.value(o.fn), d.value(o.fa), d.value(o.fs);
     if (tree.empty()) return d.hex();
@@ -243,9 +365,16 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         m.corners(corners);
         return extent_of(corners, directions);
     };
+    std::vector<Rotation> rotations;
+    const std::vector<int> rotation_of = lv.common_frame ? shared_rotations(tree, rotations) : std::vector<int>();
+    int active = -1;  // the rotation whose frame the leaves are evaluated in, or -1: world
     auto new_frame = [&](uint32_t node) {
         Frame f{node};
-        if (tree.nodes[node].kind != NodeKind::Leaf) f.operands = operands_of(tree, tree.nodes[node], lv.spread_differences);
+        if (tree.nodes[node].kind != NodeKind::Leaf) {
+            f.operands = operands_of(tree, tree.nodes[node], lv.spread_differences);
+            if (active < 0 && lv.common_frame && rotation_of[node] >= 0 && !is_axis_aligned(rotations[size_t(rotation_of[node])]))
+                f.frame_root = true, active = rotation_of[node];
+        }
         return f;
     };
 
@@ -259,7 +388,8 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         const TreeNode& n = tree.nodes[stack[top].node];
         ExactMesh produced;
         if (n.kind == NodeKind::Leaf) {
-            const Primitive& p = tree.primitives[n.primitive];
+            Primitive p = tree.primitives[n.primitive];
+            if (active >= 0) p.transform = to_local(rotations[size_t(active)], p.transform);
             TriangleMesh leaf;
             if (p.kind == PrimitiveKind::ConvexPolyhedron && p.shape < tree.polyhedra.size() && is_invertible(p.transform)) {
                 // Faceted spheres of $fn = 100 have facets too thin to rebuild faces from planes
@@ -284,6 +414,10 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
             for (Part& part : stack[top].parts) produced.append(std::move(part.mesh));
         } else {
             produced = std::move(stack[top].result);
+        }
+        if (stack[top].frame_root) {
+            produced.transform(to_world(rotations[size_t(active)]));
+            active = -1;
         }
         stack.pop_back();
         if (stack.empty()) {

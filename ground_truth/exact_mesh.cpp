@@ -66,7 +66,7 @@ std::atomic<size_t> kept_exact{0};
 // The mesh's corners rounded to doubles, if the rounded surface is still manifold and free of
 // self-intersections (Epick's predicates are exact on doubles; the test is CGAL's box-intersection
 // sweep, n log n). Then the lazy numbers' history is dropped: each corner becomes a double again.
-bool round_if_valid(Mesh& mesh) {
+bool round_if_valid(Mesh& mesh, const Affine* map = nullptr) {
     std::vector<Inexact::Point_3> rounded;
     rounded.reserve(mesh.number_of_vertices());
     DoubleMesh copy;
@@ -74,7 +74,9 @@ bool round_if_valid(Mesh& mesh) {
     index.reserve(mesh.number_of_vertices());
     for (VertexIndex v : mesh.vertices()) {
         const Kernel::Point_3& p = mesh.point(v);
-        rounded.emplace_back(nearest_double(p.x()), nearest_double(p.y()), nearest_double(p.z()));
+        Vec3 d{nearest_double(p.x()), nearest_double(p.y()), nearest_double(p.z())};
+        if (map) d = map->point(d);
+        rounded.emplace_back(d.x, d.y, d.z);
         index[uint32_t(v)] = copy.add_vertex(rounded.back());
     }
     for (FaceIndex f : mesh.faces()) {
@@ -219,6 +221,19 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
     }
     other = ExactMesh();
     return Status::success();
+}
+
+void ExactMesh::transform(const Affine& a) {
+    if (empty()) return;
+    Mesh& mesh = impl_->mesh;
+    if (round_if_valid(mesh, &a)) return;
+    const auto& m = a.m;
+    for (VertexIndex v : mesh.vertices()) {
+        const Kernel::Point_3 p = mesh.point(v);
+        mesh.point(v) = Kernel::Point_3(m[0][0] * p.x() + m[0][1] * p.y() + m[0][2] * p.z() + m[0][3],
+                                        m[1][0] * p.x() + m[1][1] * p.y() + m[1][2] * p.z() + m[1][3],
+                                        m[2][0] * p.x() + m[2][1] * p.y() + m[2][2] * p.z() + m[2][3]);
+    }
 }
 
 void ExactMesh::append(ExactMesh&& other) {

@@ -40,6 +40,9 @@ public:
     void append(ExactMesh&& other);
     // The corners, rounded to doubles (for separation tests).
     void corners(std::vector<Vec3>& out) const;
+    // this = a(this) for an affine map with positive determinant: the corners mapped in doubles
+    // when the mapped mesh is checked free of self-intersections, else mapped exactly.
+    void transform(const Affine& a);
     // How many combine() calls kept their result exact because rounding would fold it.
     static size_t kept_exact_count();
     // Vertices rounded to double; per triangle the leaf id it came from.

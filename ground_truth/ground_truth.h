@@ -19,6 +19,7 @@ struct Levers {
     bool round_between = true;       // corners rounded to doubles after each boolean when still valid
     bool separate = true;            // operands apart by a plane: appended / skipped, not corefined
     bool spread_differences = true;  // a - (b + c) evaluated as a - b - c
+    bool common_frame = true;        // a subtree whose leaves share a rotation evaluated in its frame
 };
 
 struct EvaluateOptions {
@@ -31,7 +32,7 @@ struct EvaluateOptions {
     std::string cache_dir;  // empty: default_cache_dir()
     bool progress = false;  // a line on stderr about every second while booleans run
     Limits limits;          // --max-triangles for the faceted leaves
-    Levers levers;          // $CSGRAY_CGAL_LEVERS overrides (none, or a list of round,separate,spread)
+    Levers levers;          // $CSGRAY_CGAL_LEVERS overrides (none, or a list of round,separate,spread,frame)
 };
 
 struct EvaluatedMesh {

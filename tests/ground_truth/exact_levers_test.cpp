@@ -1,6 +1,6 @@
 // The evaluation's shortcuts (issue 19) change nothing but time: the separation test calls apart
-// only solids a plane separates, appending apart operands and spreading a difference's unions give
-// the volume and closedness plain corefinement gives (CGAL with every lever off is the judge), and
+// only solids a plane separates; appending apart operands, spreading a difference's unions and
+// evaluating a rotated subtree in its own frame give the volume and closedness plain corefinement gives (CGAL with every lever off is the judge), and
 // the CLI's mesh cache serves a second conversion, with progress lines on stderr.
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ std::vector<Vec3> box_corners(const Affine& t) {
 ground_truth::EvaluateOptions options(bool levers) {
     ground_truth::EvaluateOptions o;
     o.use_cache = false;
-    o.levers = levers ? ground_truth::Levers{} : ground_truth::Levers{false, false, false};
+    o.levers = levers ? ground_truth::Levers{} : ground_truth::Levers{false, false, false, false};
     return o;
 }
 
