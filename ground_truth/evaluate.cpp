@@ -70,8 +70,22 @@ uint64_t count_booleans(const Tree& tree, bool spread) {
 // where in world coordinates every coplanarity falls to exact rationals (gmp's gcd was 80% of
 // example024's time).
 struct Rotation {
-    double r[3][3];  // columns: the frame's axes in world space
+    double r[3][3];    // columns: the frame's axes in world space (unit, orthogonal to ~1e-6:
+                       // a .csg prints its matrices to 6 digits)
+    double inv[3][3];  // r's inverse: the frame's map is r itself, not an orthonormalised one
 };
+
+bool invert(const double (*a)[3], double (*out)[3]) {
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    if (!(std::fabs(det) > 1e-6) || !std::isfinite(det)) return false;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+            out[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / det;
+        }
+    return true;
+}
 
 bool orthogonal_columns(const Affine& t, Rotation& out) {
     Vec3 c[3];
@@ -81,19 +95,19 @@ bool orthogonal_columns(const Affine& t, Rotation& out) {
         if (!(n > 0) || !std::isfinite(n)) return false;
         c[j] = c[j] / n;
     }
-    if (std::fabs(dot(c[0], c[1])) > 1e-9 || std::fabs(dot(c[0], c[2])) > 1e-9 || std::fabs(dot(c[1], c[2])) > 1e-9) return false;
+    if (std::fabs(dot(c[0], c[1])) > 1e-4 || std::fabs(dot(c[0], c[2])) > 1e-4 || std::fabs(dot(c[1], c[2])) > 1e-4) return false;
     if (dot(cross(c[0], c[1]), c[2]) < 0) c[2] = c[2] * -1.0;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) out.r[i][j] = j == 0 ? c[0][i] : j == 1 ? c[1][i] : c[2][i];
-    return true;
+    return invert(out.r, out.inv);
 }
 
-// Whether the columns of R^T * M each have one entry that is not negligible.
+// Whether the columns of R^-1 * M each have one entry that is not negligible.
 bool aligned(const Rotation& r, const double (*m)[3]) {
     for (int j = 0; j < 3; ++j) {
         double col[3], big = 0;
         for (int i = 0; i < 3; ++i) {
-            col[i] = r.r[0][i] * m[0][j] + r.r[1][i] * m[1][j] + r.r[2][i] * m[2][j];
+            col[i] = r.inv[i][0] * m[0][j] + r.inv[i][1] * m[1][j] + r.inv[i][2] * m[2][j];
             big = std::max(big, std::fabs(col[i]));
         }
         int count = 0;
@@ -109,6 +123,7 @@ bool is_axis_aligned(const Rotation& r) {
     const double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     Rotation world;
     std::memcpy(world.r, id, sizeof id);
+    std::memcpy(world.inv, id, sizeof id);
     return aligned(world, r.r);
 }
 
@@ -169,7 +184,7 @@ Affine to_local(const Rotation& r, const Affine& t) {
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 4; ++j) {
             double s = 0;
-            for (int k = 0; k < 3; ++k) s += r.r[k][i] * t.m[size_t(k)][size_t(j)];
+            for (int k = 0; k < 3; ++k) s += r.inv[i][k] * t.m[size_t(k)][size_t(j)];
             out.m[size_t(i)][size_t(j)] = s;
         }
     return snapped(out);
@@ -243,10 +258,11 @@ private:
                 std::fprintf(stderr, "csgray: CGAL: booleans %llu/%llu, %zu faces, %.1f s%s\n", (unsigned long long)d,
                              (unsigned long long)total_, size_t(faces), t, eta);
             } else {
-                // The check is a box-intersection sweep: about a second per 10^6 triangles here.
+                // Rounding and the box-intersection sweep: about 2 s per 10^4 triangles on the 2
+                // loaded cores this was measured on (example024: 67042 in 14 s).
                 std::fprintf(stderr, "csgray: CGAL: rounding and checking %zu triangles, %.1f s (%.1f s total, about %.0f s expected)\n",
                              check_triangles_, std::chrono::duration<double>(now - check_start_).count(), t,
-                             std::max(1.0, double(check_triangles_) * 1e-6));
+                             std::max(1.0, double(check_triangles_) * 2e-4));
             }
         }
     }
