@@ -1,5 +1,9 @@
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <cstring>
 
@@ -7,13 +11,14 @@
 #include "ground_truth/exact_mesh.h"
 #include "ground_truth/ground_truth.h"
 #include "ground_truth/mesh_cache.h"
+#include "ground_truth/separation.h"
 
 namespace csgray::ground_truth {
 
 namespace {
 
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
-constexpr uint32_t kEvaluationVersion = 1;
+constexpr uint32_t kEvaluationVersion = 2;
 
 
 Box reachable_bounds(const Tree& tree) {
@@ -29,27 +34,268 @@ Box reachable_bounds(const Tree& tree) {
     return box;
 }
 
-// Booleans the evaluation will run (one per operand after the first), for progress.
-uint64_t count_booleans(const Tree& tree) {
+// A node's operands in evaluation order. With `spread`, a difference's subtracted unions give
+// their children as separate subtrahends: a - (b + c) = a - b - c, and the union of crossing
+// subtrahends (a Menger sponge's three sets of bars) is never built.
+std::vector<uint32_t> operands_of(const Tree& tree, const TreeNode& n, bool spread) {
+    if (!spread || n.kind != NodeKind::Difference) return n.children;
+    std::vector<uint32_t> out{n.children[0]};
+    for (size_t i = 1; i < n.children.size(); ++i) {
+        const TreeNode& c = tree.nodes[n.children[i]];
+        if (c.kind == NodeKind::Union) out.insert(out.end(), c.children.begin(), c.children.end());
+        else out.push_back(n.children[i]);
+    }
+    return out;
+}
+
+// Booleans the evaluation will run at most (one per operand after the first), for progress.
+uint64_t count_booleans(const Tree& tree, bool spread) {
     uint64_t count = 0;
     std::vector<uint32_t> stack{tree.root};
     while (!stack.empty()) {
         const TreeNode& n = tree.nodes[stack.back()];
         stack.pop_back();
-        if (n.kind != NodeKind::Leaf) count += n.children.size() - 1;
-        stack.insert(stack.end(), n.children.begin(), n.children.end());
+        if (n.kind == NodeKind::Leaf) continue;
+        const std::vector<uint32_t> ops = operands_of(tree, n, spread);
+        count += ops.size() - 1;
+        stack.insert(stack.end(), ops.begin(), ops.end());
     }
     return count;
 }
 
+
+// A rotation a subtree's leaves share (up to axis permutations and scales): evaluated in that
+// rotation's frame, the faces of a rotated Menger sponge's cubes are axis-aligned again, so
+// coplanar faces have equal coordinates and CGAL's interval filters decide their predicates,
+// where in world coordinates every coplanarity falls to exact rationals (gmp's gcd was 80% of
+// example024's time).
+struct Rotation {
+    double r[3][3];    // columns: the frame's axes in world space (unit, orthogonal to ~1e-6:
+                       // a .csg prints its matrices to 6 digits)
+    double inv[3][3];  // r's inverse: the frame's map is r itself, not an orthonormalised one
+};
+
+bool invert(const double (*a)[3], double (*out)[3]) {
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    if (!(std::fabs(det) > 1e-6) || !std::isfinite(det)) return false;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+            out[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / det;
+        }
+    return true;
+}
+
+bool orthogonal_columns(const Affine& t, Rotation& out) {
+    Vec3 c[3];
+    for (int j = 0; j < 3; ++j) c[j] = {t.m[0][size_t(j)], t.m[1][size_t(j)], t.m[2][size_t(j)]};
+    for (int j = 0; j < 3; ++j) {
+        const double n = length(c[j]);
+        if (!(n > 0) || !std::isfinite(n)) return false;
+        c[j] = c[j] / n;
+    }
+    if (std::fabs(dot(c[0], c[1])) > 1e-4 || std::fabs(dot(c[0], c[2])) > 1e-4 || std::fabs(dot(c[1], c[2])) > 1e-4) return false;
+    if (dot(cross(c[0], c[1]), c[2]) < 0) c[2] = c[2] * -1.0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out.r[i][j] = j == 0 ? c[0][i] : j == 1 ? c[1][i] : c[2][i];
+    return invert(out.r, out.inv);
+}
+
+// Whether the columns of R^-1 * M each have one entry that is not negligible.
+bool aligned(const Rotation& r, const double (*m)[3]) {
+    for (int j = 0; j < 3; ++j) {
+        double col[3], big = 0;
+        for (int i = 0; i < 3; ++i) {
+            col[i] = r.inv[i][0] * m[0][j] + r.inv[i][1] * m[1][j] + r.inv[i][2] * m[2][j];
+            big = std::max(big, std::fabs(col[i]));
+        }
+        int count = 0;
+        for (double x : col) count += std::fabs(x) > 1e-9 * big;
+        if (count != 1) return false;
+    }
+    return true;
+}
+
+bool compatible(const Rotation& a, const Rotation& b) { return aligned(a, b.r); }
+
+bool is_axis_aligned(const Rotation& r) {
+    const double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    Rotation world;
+    std::memcpy(world.r, id, sizeof id);
+    std::memcpy(world.inv, id, sizeof id);
+    return aligned(world, r.r);
+}
+
+// Per node: the index of its shared rotation in `rotations`, or -1.
+std::vector<int> shared_rotations(const Tree& tree, std::vector<Rotation>& rotations) {
+    std::vector<int> id(tree.nodes.size(), -1);
+    std::vector<std::pair<uint32_t, bool>> stack{{tree.root, false}};
+    while (!stack.empty()) {
+        auto [node, expanded] = stack.back();
+        stack.pop_back();
+        const TreeNode& n = tree.nodes[node];
+        if (n.kind == NodeKind::Leaf) {
+            Rotation r;
+            if (orthogonal_columns(tree.primitives[n.primitive].transform, r)) {
+                int found = -1;
+                for (size_t k = 0; k < rotations.size() && found < 0; ++k)
+                    if (compatible(rotations[k], r)) found = int(k);
+                if (found < 0 && rotations.size() < 64) rotations.push_back(r), found = int(rotations.size() - 1);
+                id[node] = found;
+            }
+            continue;
+        }
+        if (!expanded) {
+            stack.push_back({node, true});
+            for (uint32_t c : n.children) stack.push_back({c, false});
+            continue;
+        }
+        int shared = id[n.children[0]];
+        for (uint32_t c : n.children)
+            if (id[c] != shared) shared = -1;
+        id[node] = shared;
+    }
+    return id;
+}
+
+// t's entries rounded to 12 significant digits (translations below 1e-9 of the scale to zero):
+// the frame change R^T * (R * M) gives M within ulps, and faces meant to be coplanar must get
+// equal coordinates again. Moves no point by more than 1e-11 of the model's size.
+Affine snapped(const Affine& t) {
+    double scale = 0;
+    for (const auto& row : t.m)
+        for (double x : row) scale = std::max(scale, std::fabs(x));
+    Affine out = t;
+    for (auto& row : out.m)
+        for (double& x : row) {
+            if (std::fabs(x) < 1e-9 * scale) {
+                x = 0;
+                continue;
+            }
+            const double q = std::pow(10.0, 11 - std::floor(std::log10(std::fabs(x))));
+            x = std::round(x * q) / q;
+        }
+    return out;
+}
+
+Affine to_local(const Rotation& r, const Affine& t) {
+    Affine out;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+            double s = 0;
+            for (int k = 0; k < 3; ++k) s += r.inv[i][k] * t.m[size_t(k)][size_t(j)];
+            out.m[size_t(i)][size_t(j)] = s;
+        }
+    return snapped(out);
+}
+
+Affine to_world(const Rotation& r) {
+    Affine out;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) out.m[size_t(i)][size_t(j)] = j < 3 ? r.r[i][j] : 0;
+    return out;
+}
+
+// A union's operands kept apart: pairwise separated solids, appended only when the union is done.
+struct Part {
+    ExactMesh mesh;
+    Extent extent;
+};
+
 struct Frame {
     uint32_t node;
+    std::vector<uint32_t> operands;
     size_t next_child = 0;
     bool has_result = false;
     ExactMesh result;
+    bool extent_valid = false;  // result's extent, for difference and intersection
+    Extent extent;
+    std::vector<Part> parts;    // union with separation
+    bool frame_root = false;    // its subtree is evaluated in `active` rotation's frame
 };
 
+// A line on stderr every second from its own thread, so that no phase is silent, however long a
+// single corefinement takes.
+class Heartbeat {
+public:
+    std::atomic<uint64_t> done{0};
+    std::atomic<size_t> faces{0};
+    std::atomic<int> phase{0};  // 0 tessellating and booleans, 1 rounding and checking the result
+
+    Heartbeat(bool on, uint64_t total) : total_(total), start_(std::chrono::steady_clock::now()) {
+        if (on) thread_ = std::thread([this] { run(); });
+    }
+    ~Heartbeat() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+        }
+        cv_.notify_all();
+        if (thread_.joinable()) thread_.join();
+    }
+    void enter_check(size_t triangles) {
+        check_triangles_ = triangles;
+        check_start_ = std::chrono::steady_clock::now();
+        phase = 1;
+    }
+
+private:
+    void run() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
+            const auto now = std::chrono::steady_clock::now();
+            const double t = std::chrono::duration<double>(now - start_).count();
+            if (phase == 0) {
+                const uint64_t d = done;
+                if (d != last_done_) last_done_ = d, last_change_ = now;
+                const double running = std::chrono::duration<double>(now - last_change_).count();
+                char eta[96] = "";
+                // By operands, a rough guide: the last booleans of a tree are often the largest,
+                // so a boolean running long is said as such.
+                if (running > 2) std::snprintf(eta, sizeof eta, ", this boolean running for %.0f s", running);
+                else if (d > 0 && d < total_) std::snprintf(eta, sizeof eta, ", about %.0f s left", t / double(d) * double(total_ - d));
+                std::fprintf(stderr, "csgray: CGAL: booleans %llu/%llu, %zu faces, %.1f s%s\n", (unsigned long long)d,
+                             (unsigned long long)total_, size_t(faces), t, eta);
+            } else {
+                // Rounding and the box-intersection sweep: about 2 s per 10^4 triangles on the 2
+                // loaded cores this was measured on (example024: 67042 in 14 s).
+                std::fprintf(stderr, "csgray: CGAL: rounding and checking %zu triangles, %.1f s (%.1f s total, about %.0f s expected)\n",
+                             check_triangles_, std::chrono::duration<double>(now - check_start_).count(), t,
+                             std::max(1.0, double(check_triangles_) * 2e-4));
+            }
+        }
+    }
+    uint64_t total_;
+    uint64_t last_done_ = 0;
+    std::chrono::steady_clock::time_point start_, check_start_, last_change_ = std::chrono::steady_clock::now();
+    size_t check_triangles_ = 0;
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool stop_ = false;
+    std::thread thread_;
+};
+
+Levers levers_from_environment(Levers l) {
+    // For measuring each lever (bench/exact_mesh_speed.py): CSGRAY_CGAL_LEVERS=none, or a list
+    // of round,separate,spread.
+    const char* e = std::getenv("CSGRAY_CGAL_LEVERS");
+    if (!e) return l;
+    const std::string s = e;
+    l.round_between = s.find("round") != std::string::npos;
+    l.separate = s.find("separate") != std::string::npos;
+    l.spread_differences = s.find("spread") != std::string::npos;
+    l.common_frame = s.find("frame") != std::string::npos;
+    return l;
+}
+
 }  // namespace
+
+namespace {
+std::atomic<bool> mesh_cache_disabled{false};
+}  // namespace
+
+void disable_mesh_cache() { mesh_cache_disabled = true; }
 
 std::string default_cache_dir() {
     if (const char* d = std::getenv("CSGRAY_CACHE_DIR"); d && *d) return d;
@@ -62,6 +308,9 @@ std::string evaluation_key(const Tree& tree, const EvaluateOptions& o, double ch
     ContentDigest d;
     d.value(kEvaluationVersion);
     d.value(uint32_t(o.mode));
+    const Levers l = levers_from_environment(o.levers);
+    d.value(uint32_t(l.round_between) | uint32_t(l.separate) << 1 | uint32_t(l.spread_differences) << 2 |
+            uint32_t(l.common_frame) << 3);
     if (o.mode == Tessellation::Smooth) d.value(chord_error);
     else d.value(o.fn), d.value(o.fa), d.value(o.fs);
     if (tree.empty()) return d.hex();
@@ -105,11 +354,14 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     if (input.empty()) return Status::success();
 
     std::string cache_file;
-    if (o.use_cache) {
+    if (o.use_cache && !mesh_cache_disabled) {
         cache_file = (o.cache_dir.empty() ? default_cache_dir() : o.cache_dir) + "/" + evaluation_key(input, o, chord) + ".mesh";
         // A cached mesh is held to this run's --max-triangles, as a fresh one would be.
-        if (read_cached_mesh(cache_file, out))
+        if (read_cached_mesh(cache_file, out)) {
+            if (o.progress)
+                std::fprintf(stderr, "csgray: CGAL: mesh read from the cache, %s (--no-cache evaluates again)\n", cache_file.c_str());
             return check_mesh_triangles(o.limits, out.mesh.triangles.size(), {cache_file});
+        }
     }
 
     TessellationOptions topt{o.mode, chord, o.fn, o.fa, o.fs, o.limits};
@@ -119,29 +371,48 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         if (Status st = facet_tree(input, topt, faceted_copy); !st.ok) return st;
     }
     const Tree& tree = o.mode == Tessellation::Faceted ? faceted_copy : input;
-    const uint64_t total = count_booleans(tree);
-    uint64_t done = 0;
+    const Levers lv = levers_from_environment(o.levers);
+    const uint64_t total = count_booleans(tree, lv.spread_differences);
     const auto start = std::chrono::steady_clock::now();
-    auto last_report = start;
+    Heartbeat beat(o.progress && total > 0, total);
+    const std::vector<Vec3> directions = separation_directions(tree);
+    std::vector<Vec3> corners;
+    auto extent_of_mesh = [&](const ExactMesh& m) {
+        m.corners(corners);
+        return extent_of(corners, directions);
+    };
+    std::vector<Rotation> rotations;
+    const std::vector<int> rotation_of = lv.common_frame ? shared_rotations(tree, rotations) : std::vector<int>();
+    int active = -1;  // the rotation whose frame the leaves are evaluated in, or -1: world
+    auto new_frame = [&](uint32_t node) {
+        Frame f{node};
+        if (tree.nodes[node].kind != NodeKind::Leaf) {
+            f.operands = operands_of(tree, tree.nodes[node], lv.spread_differences);
+            if (active < 0 && lv.common_frame && rotation_of[node] >= 0 && !is_axis_aligned(rotations[size_t(rotation_of[node])]))
+                f.frame_root = true, active = rotation_of[node];
+        }
+        return f;
+    };
 
     // Post-order with an explicit stack; each operation folds its operands into one result as
     // they arrive, so at most one pending result per level is alive.
     std::vector<Frame> stack;
-    stack.push_back({tree.root});
+    stack.push_back(new_frame(tree.root));
     ExactMesh final_mesh;
     while (!stack.empty()) {
         const size_t top = stack.size() - 1;
         const TreeNode& n = tree.nodes[stack[top].node];
         ExactMesh produced;
         if (n.kind == NodeKind::Leaf) {
-            const Primitive& p = tree.primitives[n.primitive];
+            Primitive p = tree.primitives[n.primitive];
+            if (active >= 0) p.transform = to_local(rotations[size_t(active)], p.transform);
             TriangleMesh leaf;
             if (p.kind == PrimitiveKind::ConvexPolyhedron && p.shape < tree.polyhedra.size() && is_invertible(p.transform)) {
                 // Faceted spheres of $fn = 100 have facets too thin to rebuild faces from planes
                 // reliably; the exact hull of the corners is the same convex solid.
-                std::vector<Vec3> corners;
-                for (const Vec3& v : tree.polyhedra[p.shape].vertices) corners.push_back(p.transform.point(v));
-                if (Status st = ExactMesh::from_convex_points(corners, int32_t(p.input_index), p.where, produced); !st.ok)
+                std::vector<Vec3> pts;
+                for (const Vec3& v : tree.polyhedra[p.shape].vertices) pts.push_back(p.transform.point(v));
+                if (Status st = ExactMesh::from_convex_points(pts, int32_t(p.input_index), p.where, produced); !st.ok)
                     return st;
             } else {
                 // Only a Mesh leaf comes from outside; every other tessellation is simple by construction.
@@ -150,11 +421,19 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                 if (Status st = ExactMesh::from_triangles(leaf, int32_t(p.input_index), p.where, foreign, produced); !st.ok)
                     return st;
             }
-        } else if (stack[top].next_child < n.children.size()) {
-            stack.push_back({n.children[stack[top].next_child++]});
+        } else if (stack[top].next_child < stack[top].operands.size()) {
+            const uint32_t child = stack[top].operands[stack[top].next_child++];
+            stack.push_back(new_frame(child));
             continue;
+        } else if (!stack[top].parts.empty()) {
+            // The union's parts are apart: side by side they are the union.
+            for (Part& part : stack[top].parts) produced.append(std::move(part.mesh));
         } else {
             produced = std::move(stack[top].result);
+        }
+        if (stack[top].frame_root) {
+            produced.transform(to_world(rotations[size_t(active)]));
+            active = -1;
         }
         stack.pop_back();
         if (stack.empty()) {
@@ -163,53 +442,91 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         }
         Frame& parent = stack.back();
         const TreeNode& pn = tree.nodes[parent.node];
+        // Name the operand that made it fail: its first leaf's location.
+        auto located = [&](Status st) {
+            uint32_t at = parent.operands[parent.next_child - 1];
+            while (tree.nodes[at].kind != NodeKind::Leaf) at = tree.nodes[at].children[0];
+            st.where = tree.primitives[tree.nodes[at].primitive].where;
+            return st;
+        };
+        const bool first = parent.next_child == 1;
+        if (pn.kind == NodeKind::Union && lv.separate) {
+            if (!first) beat.done++;
+            if (!produced.empty()) {
+                Part part{std::move(produced), {}};
+                part.extent = extent_of_mesh(part.mesh);
+                // Merge with every part it is not apart from, until it is apart from all the rest.
+                for (bool merged = true; merged;) {
+                    merged = false;
+                    for (size_t i = 0; i < parent.parts.size(); ++i) {
+                        if (separated(part.extent, parent.parts[i].extent)) continue;
+                        ExactMesh other = std::move(parent.parts[i].mesh);
+                        parent.parts.erase(parent.parts.begin() + std::ptrdiff_t(i));
+                        if (Status st = other.combine(NodeKind::Union, std::move(part.mesh), lv.round_between); !st.ok)
+                            return located(st);
+                        part.mesh = std::move(other);
+                        part.extent = extent_of_mesh(part.mesh);
+                        beat.faces = part.mesh.face_count();
+                        merged = true;
+                        break;
+                    }
+                }
+                parent.parts.push_back(std::move(part));
+            }
+            continue;
+        }
         if (!parent.has_result) {
             parent.result = std::move(produced);
             parent.has_result = true;
+            parent.extent_valid = false;
         } else {
-            if (Status st = parent.result.combine(pn.kind, std::move(produced)); !st.ok) {
-                // Name the operand that made it fail: its first leaf's location.
-                uint32_t at = pn.children[parent.next_child - 1];
-                while (tree.nodes[at].kind != NodeKind::Leaf) at = tree.nodes[at].children[0];
-                st.where = tree.primitives[tree.nodes[at].primitive].where;
-                return st;
+            bool apart = false;
+            if (lv.separate && pn.kind != NodeKind::Union && !parent.result.empty() && !produced.empty()) {
+                if (!parent.extent_valid) parent.extent = extent_of_mesh(parent.result), parent.extent_valid = true;
+                apart = separated(parent.extent, extent_of_mesh(produced));
             }
-            ++done;
-            auto now = std::chrono::steady_clock::now();
-            if (o.progress && now - last_report > std::chrono::seconds(1)) {
-                last_report = now;
-                std::fprintf(stderr, "csgray: CGAL: %llu/%llu booleans, %zu faces, %.1f s\n", (unsigned long long)done,
-                             (unsigned long long)total, parent.result.face_count(),
-                             std::chrono::duration<double>(now - start).count());
+            if (apart) {
+                // Apart: a difference keeps its first operand, an intersection is empty.
+                if (pn.kind == NodeKind::Intersection) parent.result = ExactMesh();
+            } else {
+                if (Status st = parent.result.combine(pn.kind, std::move(produced), lv.round_between); !st.ok) return located(st);
+                parent.extent_valid = false;
             }
+            beat.done++;
+            beat.faces = parent.result.face_count();
         }
         // Nothing the remaining operands do can revive an empty intersection or difference.
         if (parent.result.empty() && pn.kind != NodeKind::Union) {
-            done += pn.children.size() - parent.next_child;
-            parent.next_child = pn.children.size();
+            beat.done += parent.operands.size() - parent.next_child;
+            parent.next_child = parent.operands.size();
         }
     }
 
     const auto booleans_done = std::chrono::steady_clock::now();
+    beat.enter_check(final_mesh.face_count());
     final_mesh.to_triangles(out.mesh, out.face_leaf);
     size_t folded = 0;
     if (Status st = check_rounded_mesh(out.mesh, folded); !st.ok) return st;
     if (folded > 0)
         out.warnings.push_back(Diagnostic::warning({}, std::to_string(folded) +
                                                      " pairs of faces intersect once the exact result is rounded to doubles "
-                                                     "(thin slivers folded by rounding; harmless for ray casting)"));
+                                                     "(thin slivers folded by an ulp where the exact result had faces nearly touching): a ray cast "
+                                                     "is off by rounding at most there, but a slicer or a mesh check may report the mesh as "
+                                                     "self-intersecting; most slicers repair it or print it as is"));
     out.volume = final_mesh.volume();
     out.chord_error = chord;
     const auto end = std::chrono::steady_clock::now();
     if (o.progress && total > 0)
         std::fprintf(stderr, "csgray: CGAL: %llu booleans, %zu triangles, %.1f s (of which checking and rounding the result %.1f s)\n",
-                     (unsigned long long)total, out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),
+                     (unsigned long long)beat.done.load(), out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),
                      std::chrono::duration<double>(end - booleans_done).count());
     if (!cache_file.empty()) {
         out.cache_file = cache_file;
         // A cache that cannot be written costs only time: warn, keep the result.
         if (Status st = write_cached_mesh(cache_file, out); !st.ok)
             std::fprintf(stderr, "csgray: warning: %s\n", st.to_string().c_str());
+        else if (o.progress)
+            std::fprintf(stderr, "csgray: CGAL: mesh stored in the cache, %s\n", cache_file.c_str());
     }
     return Status::success();
 }
