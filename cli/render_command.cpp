@@ -127,6 +127,7 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     pipeline::LoadOptions load_options = a.load;
     load_options.limits = context.limits;
     load_options.optimize = !a.no_optimize;
+    load_options.overlays = true;  // `#` and `%` as OpenSCAD's preview draws them
     if (a.optimize && a.no_optimize) return usage_error(Status::error({}, "give --optimize or --no-optimize, not both"));
     // One frame on the CPU tracer: optimize only where it pays back within it (optimizer/one_shot.h).
     // The GPU traces the root union as one tree, so there the optimizer always runs.
@@ -211,7 +212,7 @@ void add_render_command(CLI::App& app, const CliContext& context) {
     cmd->add_option("--target", args->target, "Point the camera looks at X,Y,Z (default: the model's center)");
     cmd->add_option("--up", args->up, "Camera up vector X,Y,Z")->capture_default_str();
     cmd->add_option("--fov", args->fov, "Vertical field of view in degrees")->capture_default_str();
-    cmd->add_option("--depth", args->depth, "Write depth (distance from the eye, +inf for a miss) as a 1-channel PFM");
+    cmd->add_option("--depth", args->depth, "Write depth (distance from the eye; with --projection=o from OpenSCAD's near plane; +inf for a miss) as a 1-channel PFM");
     cmd->add_option("--normals", args->normals, "Write unit normals as a 3-channel PFM (zero for a miss)");
     cmd->add_option("--ids", args->ids, "Write primitive ids (input order, first = 0; -1 for a miss) as a 1-channel PFM");
     cmd->add_flag("--stats", args->stats,

@@ -125,7 +125,7 @@ void add_view_command(CLI::App& app, const CliContext& context) {
     CLI::App* cmd = app.add_subcommand(
         "view", "Interactive viewer: left drag rotates, right drag pans, wheel zooms; OpenSCAD's view presets "
                 "(Ctrl+4 top, 5 bottom, 6 left, 7 right, 8 front, 9 back, 0 diagonal; also the plain digits), C centres, "
-                "F fits, R resets, Ctrl+] / Ctrl+[ zoom, Ctrl+2 axes and grid, O toggles the optimizer, I the overlay, "
+                "F fits, R resets, Ctrl+] / Ctrl+[ zoom, Ctrl+2 axes and grid, P perspective/orthogonal, O toggles the optimizer, I the overlay, "
                 "? the key help, Q quits; click picks a primitive; reloads when the file changes. Traces on the CPU "
                 "where GL is a software rasterizer (llvmpipe), else on the GPU");
     cmd->add_option("input", args->input, model_argument_help(true))->required();

@@ -87,7 +87,8 @@ Status load(const std::string& path, const LoadOptions& options, Model& out) {
         if (!format && !std::filesystem::exists(path, ec))
             return Status::error({path}, "no such file (nor one of the paper's scenes " + paper_scene_names_text() + ")");
         if (format) out.format = format->name;
-        if (Status st = load_tree(path, options, out.tree, out.diagnostics, &overlays); !st.ok) return st;
+        if (Status st = load_tree(path, options, out.tree, out.diagnostics, options.overlays ? &overlays : nullptr); !st.ok)
+            return st;
     }
     out.read_seconds = seconds_since(t0);
     build_scene(options, out);

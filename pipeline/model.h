@@ -30,6 +30,9 @@ struct LoadOptions {
     // > 0: the scene is for one frame of this many pixels on the CPU tracer (`csgray render`), and
     // the optimizer runs only where optimizer/one_shot.h says it pays back within that frame.
     uint64_t one_shot_pixels = 0;
+    // Build OpenSCAD's `#` and `%` subtrees as overlay scenes too (render draws them; nothing
+    // else does, so nothing else pays for evaluating `%` parts).
+    bool overlays = false;
     optimizer::OptimizeOptions optimizer;
     FlattenOptions flatten;  // root operands as objects, for moving them (--animate)
     // .scad/.csg subtrees kept between processes (importers/openscad/subtree_disk_cache.h);

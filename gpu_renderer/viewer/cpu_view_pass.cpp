@@ -7,13 +7,15 @@
 #include <cmath>
 
 #include "cpu_reference/embree_renderer.h"
+#include <limits>
+
 #include "gpu_renderer/kViewCpuFrameFrag.h"
 #include "gpu_renderer/kViewDisplayVert.h"
 
 namespace csgray::viewer {
 
 CpuViewPass::~CpuViewPass() {
-    glDeleteTextures(2, textures_);
+    if (textures_[0]) glDeleteTextures(2, textures_);
     if (empty_vao_) glDeleteVertexArrays(1, &empty_vao_);
 }
 
@@ -70,7 +72,8 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
                 }
                 upload_color_[i] = c;
                 if (f.id[i] < 0) {
-                    upload_depth_[i] = 0.0f;
+                    // Not 0: an ortho view's depth is negative where the model lies behind the eye.
+                    upload_depth_[i] = std::numeric_limits<float>::infinity();
                     continue;
                 }
                 const Ray r = camera.primary_ray(x, y, w, h);

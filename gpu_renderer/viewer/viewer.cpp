@@ -108,7 +108,8 @@ private:
 
 bool same_view(const Camera& a, const Camera& b) {
     auto eq = [](Vec3 u, Vec3 v) { return u.x == v.x && u.y == v.y && u.z == v.z; };
-    return eq(a.eye, b.eye) && eq(a.target, b.target) && eq(a.up, b.up) && a.fov_degrees == b.fov_degrees;
+    return eq(a.eye, b.eye) && eq(a.target, b.target) && eq(a.up, b.up) && a.fov_degrees == b.fov_degrees &&
+           a.projection == b.projection;
 }
 
 bool ViewerApp::load(bool optimize) {
@@ -345,8 +346,9 @@ void ViewerApp::print_camera() const {
     // OpenSCAD's gimbal --camera (translate, rot, distance): `csgray render --camera=...` (and
     // openscad) show the same view.
     Vec3 t = camera_.target();
-    std::printf("csgray view: camera --camera=%.9g,%.9g,%.9g,%.9g,0,%.9g,%.9g\n", t.x, t.y, t.z, camera_.tilt(),
-                camera_.azimuth(), camera_.distance());
+    std::printf("csgray view: camera --camera=%.9g,%.9g,%.9g,%.9g,0,%.9g,%.9g%s\n", t.x, t.y, t.z, camera_.tilt(),
+                camera_.azimuth(), camera_.distance(),
+                camera_.projection == Projection::Orthographic ? " --projection=o" : "");
     std::fflush(stdout);
 }
 

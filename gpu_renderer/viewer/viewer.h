@@ -6,7 +6,8 @@
 // or with --renderer gpu, by the GL compute tracer. stderr says which runs and why.
 // OpenSCAD-like controls (left drag rotates, right drag pans, wheel zooms; OpenSCAD's view
 // presets Ctrl+4 top .. Ctrl+0 diagonal, also on the plain digits; C centres, F or Ctrl+Shift+V
-// fits, R resets, Ctrl+] / Ctrl+[ zoom, Ctrl+2 hides the axes and grid, O toggles the optimizer,
+// fits, R resets, Ctrl+] / Ctrl+[ zoom, Ctrl+2 hides the axes and grid, P toggles perspective and
+// orthogonal, O toggles the optimizer,
 // I the overlay, ? the key help, Q/Esc quits). An overlay shows FPS, the renderer and the
 // primitive count (the FPS is in the title too); click to pick a primitive (highlighted, its
 // file:line printed); reload when the file changes and has stopped changing (camera kept; a

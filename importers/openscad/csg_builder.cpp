@@ -119,6 +119,12 @@ public:
     }
     // The overlays' subtrees, each copied out of the tree into one of its own.
     void extract_overlays();
+    // Whether the statement being built lies inside a `#` or `%` subtree.
+    bool inside_overlay() const {
+        for (const Frame& f : frames_)
+            if (f.overlay) return true;
+        return false;
+    }
 
 private:
     // Before / After: outside the `!` root, where statements only count for input_index.
@@ -528,8 +534,17 @@ Status build_tree(std::string_view text, int max_value_depth, const ReadContext&
         if (!s.ok) return s;
         root = finder.root();
     }
+    const size_t warned = diag.warnings ? diag.warnings->size() : 0;
     Builder builder(diag, out, root, text, evaluate, faceted, overlays);
     Status s = parse_statements(text, diag.file, max_value_depth, builder, diag.warnings);
+    if (!s.ok && overlays && builder.inside_overlay()) {
+        // A `%` part is no part of the model, and a `#` one is drawn plain without its overlay:
+        // one that cannot be built must not stop a model that never needed it. Built again
+        // without overlays (evaluated subtrees come from the evaluator's cache).
+        if (diag.warnings) diag.warnings->resize(warned);  // the second pass says them again
+        diag.warn(s.where, "the # and % parts are not drawn as OpenSCAD's preview draws them: " + s.message);
+        return build_tree(text, max_value_depth, diag, out, evaluate, faceted, nullptr);
+    }
     if (!s.ok) return s;
     builder.finish();
     builder.extract_overlays();

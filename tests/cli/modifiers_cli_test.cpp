@@ -40,6 +40,25 @@ TEST(ModifiersCli, ConvertLeavesTheBackgroundObjectOut) {
     EXPECT_NEAR(max_z, 25, 1e-6);  // the `#` box is (to z = 25)
 }
 
+// A `%` part that cannot be built (here an import of a missing file) is no part of the model:
+// render still draws the model and says what it left out; convert never reads the `%` part.
+TEST(ModifiersCli, ABackgroundPartThatCannotBeBuiltDoesNotStopTheModel) {
+    test::TempDir dir;
+    test::write_file(dir.file("m.csg"), "cube(size = [20, 20, 20], center = false);\n"
+                                        "%import(file = \"" + dir.file("missing.stl") + "\", layer = \"\", origin = [0, 0], scale = 1, "
+                                        "convexity = 1, $fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n");
+    std::string out;
+    EXPECT_EQ(test::run_command(csgray("render " + dir.file("m.csg") + " --size 40x30 -o " + dir.file("m.png")), &out), 0) << out;
+    EXPECT_NE(out.find("not drawn as OpenSCAD's preview draws them"), std::string::npos) << out;
+    EXPECT_NE(out.find("missing.stl"), std::string::npos) << out;
+    EXPECT_EQ(test::run_command(csgray("convert " + dir.file("m.csg") + " " + dir.file("o.csg")), &out), 0) << out;
+    // A `#` part is part of the model: the same failure there is the model's.
+    test::write_file(dir.file("h.csg"), "cube(size = [20, 20, 20], center = false);\n"
+                                        "#import(file = \"" + dir.file("missing.stl") + "\", layer = \"\", origin = [0, 0], scale = 1, "
+                                        "convexity = 1, $fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n");
+    EXPECT_NE(test::run_command(csgray("render " + dir.file("h.csg") + " --size 40x30 -o " + dir.file("h.png")), &out), 0) << out;
+}
+
 TEST(ModifiersCli, CompareAndTheExactMeshSeeOnlyTheModel) {
     test::TempDir dir;
     test::write_file(dir.file("m.csg"), kWithBackground);

@@ -124,8 +124,9 @@ TEST(RenderCli, HundredThousandNestedUnionsRender) {
     ASSERT_EQ(rc, 0) << out.substr(0, 2000);
     EXPECT_NE(out.find("tree height     100000\n"), std::string::npos) << out.substr(0, 2000);
     EXPECT_TRUE(fs::exists(dir.file("deep.png")));
-    // The optimizer rebalances the same chain to logarithmic height.
-    rc = test::run_command(render_cmd(dir.file("deep.csg") + " -o " + dir.file("opt.png") + " --size 32x24 --stats"), &out);
+    // The optimizer rebalances the same chain to logarithmic height (forced: a frame this small
+    // would not pay for it, optimizer/one_shot.h).
+    rc = test::run_command(render_cmd(dir.file("deep.csg") + " -o " + dir.file("opt.png") + " --size 32x24 --stats --optimize"), &out);
     ASSERT_EQ(rc, 0) << out.substr(0, 2000);
     size_t at = out.find("tree height");
     ASSERT_NE(at, std::string::npos);

@@ -33,7 +33,7 @@ TEST(ViewLook, ScreenshotMatchesOpenScadPreviewOnTheModel) {
     int rc = -1;
     for (int attempt = 0; attempt < 3 && rc != 0; ++attempt)
         rc = test::run_command("xvfb-run -a -s '-screen 0 640x480x24' " + test::csgray_binary() + " view " + model +
-                                   " --fidelity faceted --colorscheme Metallic" + camera + "--frames 2 --screenshot " +
+                                   " --fidelity faceted --colorscheme Metallic --keys i" + camera + "--frames 2 --screenshot " +
                                    dir.file("view.png") + " --force",
                                &out);
     ASSERT_EQ(rc, 0) << out;
@@ -54,7 +54,8 @@ TEST(ViewLook, ScreenshotMatchesOpenScadPreviewOnTheModel) {
     }
     EXPECT_GT(model_pixels, 3000u);
     EXPECT_GE(double(same), 0.85 * double(model_pixels)) << same << " of " << model_pixels << " model pixels match";
-    // Metallic's background (#aaaaff) where nothing is drawn: the top-left corner.
+    // Metallic's background (#aaaaff) where nothing is drawn: the top-left corner (the overlay
+    // that sits there is hidden by --keys i).
     EXPECT_EQ(shot.pixels[0].r, 0xaa);
     EXPECT_EQ(shot.pixels[0].b, 0xff);
 }

@@ -4,10 +4,9 @@
 // batch path (llvmpipe in CI). Same colour per pixel within kTolerance away from the outlines
 // and edges of the model and of every overlay (compare/edge_mask.h).
 //
-// The frames are lit as OpenSCAD lights its preview (GLView::initializeGL: two opposite
-// directional lights fixed to the camera along eye-space (-1,1,1) with x right, y up, z towards
-// the viewer, diffuse 1, the GL default 0.2 ambient, the colour as material: c (0.2 + |n.l|),
-// clamped), written out here, so the test judges the layers and not csgray's light.
+// The frames are csgray's own, as `csgray render` makes them (the Cornfield look, csgray's copy
+// of OpenSCAD's preview light, the layers), so the test judges what users see; the light alone
+// is judged against OpenSCAD by the colour-scheme goldens (preview_look_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,18 +38,6 @@ const char* const kCameraFlag = "--camera=0,0,0,55,0,25,140";
 // is what the two renderers must agree on. A missing layer is off by 40 or more on the test
 // models (a 50% grey over the yellow, a 50% red over the background).
 constexpr int kTolerance = 8;
-const Rgb8 kCornfield{255, 255, 229};
-
-Vec3 eye_light(const Camera& c) {
-    Vec3 f = normalize(c.target - c.eye), r = normalize(cross(f, c.up)), u = cross(r, f);
-    return normalize(u - r - f);
-}
-
-Rgb8 openscad_lit(const kernel::vec4& color, Vec3 normal, Vec3 light) {
-    double k = 0.2 + std::fabs(dot(normal, light));
-    auto ch = [&](float c) { return uint8_t(std::clamp(std::lround(255.0 * std::min(1.0, c * k)), 0l, 255l)); };
-    return {ch(color.x), ch(color.y), ch(color.z)};
-}
 
 struct Traced {
     Frame frame;
@@ -71,11 +58,12 @@ void add_edges(std::vector<uint8_t>& into, const Frame& f, const Camera& cam) {
         }
 }
 
-// The model's hits lit as OpenSCAD lights them, then the layers composited by the code under
-// test with the same light.
-void trace_like_openscad(const std::string& path, const std::string& backend_name, Traced& out) {
+// The frame csgray's renderer makes (FrameRenderer: the look, the light, the layers), as
+// `csgray render` draws it.
+void trace_like_openscad(const std::string& path, const std::string& backend_name, const Look& look, Traced& out) {
     pipeline::LoadOptions lo;
     lo.fidelity = openscad::Fidelity::Faceted;  // openscad's own polygons
+    lo.overlays = true;                         // as render asks for them
     pipeline::Model model;
     Status st = pipeline::load(path, lo, model);
     ASSERT_TRUE(st.ok) << st.to_string();
@@ -93,36 +81,29 @@ void trace_like_openscad(const std::string& path, const std::string& backend_nam
     args.camera = std::string(kCameraFlag).substr(9);
     Camera cam;
     ASSERT_TRUE(cli::openscad_camera(args, model.scene.bounds, kWidth, kHeight, cam).ok);
-    const Vec3 light = eye_light(cam);
-
+    // The frame as `csgray render` makes it: csgray's look (Cornfield) and light, the layers.
+    TraceStats stats;
+    FrameRenderer fr;
+    st = fr.render(*renderer, model.scene, cam, kWidth, kHeight, stats, look, overlays.passes);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    out.frame = fr.frame();
+    // The single hits without layers, shaded the same way: what csgray drew before layers.
+    const Vec3 light = preview_light(cam);
     std::vector<Ray> rays(size_t(kWidth) * kHeight);
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) rays[size_t(y) * kWidth + x] = cam.primary_ray(x, y, kWidth, kHeight);
     std::vector<RayHit> hits(rays.size());
-    TraceStats stats;
-    ASSERT_TRUE(renderer->trace(rays, hits, stats).ok);
-    Frame& f = out.frame;
+    st = renderer->trace(rays, hits, stats);
+    Frame& f = out.single;
     f.resize(kWidth, kHeight);
-    for (size_t i = 0; i < rays.size(); ++i) {
-        if (!hits[i].hit()) {
-            f.color[i] = kCornfield;
-            continue;
-        }
-        f.depth[i] = float(hits[i].t);
-        f.normal[i] = hits[i].normal;
-        f.id[i] = hits[i].id;
-        f.color[i] = openscad_lit(model.scene.primitives[hits[i].primitive].color, hits[i].normal, light);
-    }
-    out.single = f;
-    const LayerShading shading{[&](const FlatScene& s, const RayHit& h, const Ray&) {
-                                   return openscad_lit(s.primitives[h.primitive].color, h.normal, light);
-                               },
-                               [](size_t) { return kCornfield; }};
-    st = composite_layers(*renderer, model.scene, overlays.passes, rays, hits, shading, f, stats);
+    for (size_t i = 0; i < rays.size(); ++i)
+        f.color[i] = hits[i].hit() ? preview_shade(surface_base_color(look, model.scene.primitives[hits[i].primitive]),
+                                                   hits[i].normal, light)
+                                   : look.background;
     ASSERT_TRUE(st.ok) << st.to_string();
 
     out.edges.assign(rays.size(), 0);
-    add_edges(out.edges, f, cam);
+    add_edges(out.edges, out.frame, cam);
     for (const OverlayPass& o : overlays.passes) {
         Frame alone;
         ASSERT_TRUE(render_frame(*o.renderer, *o.scene, cam, kWidth, kHeight, stats, alone).ok);
@@ -158,13 +139,15 @@ Agreement agreement(const compare::RgbImage& theirs, const Traced& ours, bool si
 }
 
 // Writes the model, has openscad draw its preview, and compares csgray's frame with it.
-void expect_like_preview(const std::string& csg, const std::string& backend) {
+void expect_like_preview(const std::string& csg, const std::string& backend, const std::string& scheme = "Cornfield") {
     if (test::run_command("command -v openscad && command -v xvfb-run") != 0)
         GTEST_SKIP() << "needs openscad and xvfb-run (apt-get install openscad xvfb)";
     test::TempDir dir;
     std::ofstream(dir.file("m.csg")) << csg;
     std::string png = dir.file("openscad.png"), log;
-    ASSERT_EQ(test::run_command("cd " + dir.path() + " && xvfb-run -a openscad --preview " + kCameraFlag +
+    ColorScheme colors;
+    ASSERT_TRUE(find_color_scheme(scheme, colors).ok) << scheme;
+    ASSERT_EQ(test::run_command("cd " + dir.path() + " && xvfb-run -a openscad --preview --colorscheme='" + scheme + "' " + kCameraFlag +
                                     " --imgsize=" + std::to_string(kWidth) + "," + std::to_string(kHeight) + " -o " + png +
                                     " m.csg",
                                 &log),
@@ -175,7 +158,7 @@ void expect_like_preview(const std::string& csg, const std::string& backend) {
     ASSERT_EQ(theirs.width, kWidth);
     ASSERT_EQ(theirs.height, kHeight);
     Traced ours;
-    trace_like_openscad(dir.file("m.csg"), backend, ours);
+    trace_like_openscad(dir.file("m.csg"), backend, make_look(colors, LookMode::Preview), ours);
     if (::testing::Test::HasFatalFailure()) return;
     Agreement a = agreement(theirs, ours);
     // For a look at a failure: CSGRAY_GOLDEN_DUMP=DIR keeps both pictures there.
@@ -190,7 +173,7 @@ void expect_like_preview(const std::string& csg, const std::string& backend) {
     EXPECT_GT(a.compared, size_t(kWidth) * kHeight / 2);
     // The check has teeth: the single-hit frame (no layers, no overlays) fails it widely.
     EXPECT_GT(agreement(theirs, ours, true).differing, 80u);
-    EXPECT_EQ(a.differing, 0u) << a.differing << " of " << a.compared << " pixels differ by more than " << kTolerance
+    EXPECT_EQ(a.differing, 0u) << scheme << ": " << a.differing << " of " << a.compared << " pixels differ by more than " << kTolerance
                                << " (worst " << a.worst << "); first " << a.first;
 }
 
@@ -208,13 +191,39 @@ const char* const kHighlight =
     "  cube(size = [20, 20, 10], center = true);\n"
     "  #multmatrix([[1, 0, 0, 0], [0, 1, 0, 7], [0, 0, 1, -4], [0, 0, 0, 1]]) cube(size = [34, 6, 4], center = true);\n"
     "}\n";
+// A `#` cutter through the top edge: the notch's cut faces (the scheme's cut colour) seen
+// through the translucent red of the cutter, as OpenSCAD's preview draws them.
+const char* const kHighlightNotch =
+    "difference() {\n"
+    "  cube(size = [20, 20, 10], center = true);\n"
+    "  #multmatrix([[1, 0, 0, 14], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = [16, 6, 30], center = true);\n"
+    "}\n";
 // A half-transparent blue part of the model, beside an opaque one.
 const char* const kAlpha =
     "cube(size = [20, 20, 10], center = true);\n"
     "multmatrix([[1, 0, 0, 0], [0, 1, 0, -22], [0, 0, 1, 0], [0, 0, 0, 1]]) color([0, 0, 1, 0.5]) cube(size = [10, 10, 10], center = true);\n";
 
+// Every installed scheme (and the built-in Cornfield): OpenSCAD's fixed highlight and
+// background colours over each scheme's base, cut and background colours, on the cpu.
+std::vector<std::string> scheme_names() {
+    std::vector<std::string> names{"Cornfield"};
+    for (const ColorScheme& s : installed_color_schemes())
+        if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
+    return names;
+}
+class TranslucencyGoldenScheme : public ::testing::TestWithParam<std::string> {};
+TEST_P(TranslucencyGoldenScheme, ModifiersAndAlphaMatchOpenScadPreview) {
+    for (const char* model : {kBackground, kHighlightNotch, kAlpha}) {
+        expect_like_preview(model, "cpu", GetParam());
+        if (::testing::Test::HasFailure()) return;
+    }
+}
+INSTANTIATE_TEST_SUITE_P(Schemes, TranslucencyGoldenScheme, ::testing::ValuesIn(scheme_names()),
+                         [](const auto& info) { return test::parameter_name(info.param); });
+
 TEST(TranslucencyGolden, BackgroundModifierMatchesOpenScadPreviewOnCpu) { expect_like_preview(kBackground, "cpu"); }
 TEST(TranslucencyGolden, HighlightModifierMatchesOpenScadPreviewOnCpu) { expect_like_preview(kHighlight, "cpu"); }
+TEST(TranslucencyGolden, HighlightedCutterShowsTheCutFacesThroughItOnCpu) { expect_like_preview(kHighlightNotch, "cpu"); }
 TEST(TranslucencyGolden, AlphaColorMatchesOpenScadPreviewOnCpu) { expect_like_preview(kAlpha, "cpu"); }
 TEST(TranslucencyGolden, BackgroundModifierMatchesOpenScadPreviewOnGpu) {
     CSGRAY_SKIP_WITHOUT_GPU();
