@@ -114,9 +114,7 @@ Status Reader::face_colored_leaf(size_t i, const Affine& frame, const Look& look
                         std::to_string(info.faces) + " faces; showing its ShapeColor");
             return Status::success();
         }
-        if (info.open_edges)
-            warn(i, "tessellated shape is not closed (" + std::to_string(info.open_edges) +
-                        " unmatched edges); its inside may be wrong near them");
+        warn_if_open(i, info);
         mesh.triangle_colors.resize(mesh.triangles.size());
         for (size_t k = 0; k < mesh.triangles.size(); ++k) mesh.triangle_colors[k] = look.faces[info.triangle_faces[k]];
         shape = uint32_t(tree.meshes.size());
@@ -124,12 +122,7 @@ Status Reader::face_colored_leaf(size_t i, const Affine& frame, const Look& look
         face_colored_mesh_of[i] = shape;
     }
     if (shape == kNoIndex) return Status::success();
-    Primitive p;
-    p.kind = PrimitiveKind::Mesh;
-    p.shape = shape;
-    p.transform = frame;  // the stored shape already includes the object's own Placement
-    p.where = where(i);
-    node = maker.leaf(p);
+    node = stored_mesh_leaf(i, shape, frame);
     done = true;
     return Status::success();
 }

@@ -44,21 +44,28 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
             mesh_of[i] = kNoIndex;
             return Status::success();
         }
-        if (info.open_edges)
-            warn(i, "tessellated shape is not closed (" + std::to_string(info.open_edges) +
-                        " unmatched edges); its inside may be wrong near them");
+        warn_if_open(i, info);
         shape = uint32_t(tree.meshes.size());
         tree.meshes.push_back(std::move(mesh));
         mesh_of[i] = shape;
     }
-    if (shape == kNoIndex) return Status::success();
+    if (shape != kNoIndex) node = stored_mesh_leaf(i, shape, frame);
+    return Status::success();
+}
+
+void Reader::warn_if_open(size_t i, const BrepInfo& info) {
+    if (info.open_edges)
+        warn(i, "tessellated shape is not closed (" + std::to_string(info.open_edges) +
+                    " unmatched edges); its inside may be wrong near them");
+}
+
+uint32_t Reader::stored_mesh_leaf(size_t i, uint32_t shape, const Affine& frame) {
     Primitive p;
     p.kind = PrimitiveKind::Mesh;
     p.shape = shape;
     p.transform = frame;  // the stored shape already includes the object's own Placement
     p.where = where(i);
-    node = maker.leaf(p);
-    return Status::success();
+    return maker.leaf(p);
 }
 
 // Post-order over the object graph with an explicit stack: shared inputs are expanded once

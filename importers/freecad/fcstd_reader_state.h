@@ -120,6 +120,10 @@ struct Reader {
 
     Status build(size_t root, const Affine& frame, uint32_t& node);
     Status shape_leaf(size_t i, const Affine& frame, uint32_t& node);
+    // The warning for a tessellation with unmatched edges (shape_leaf and face_colored_leaf).
+    void warn_if_open(size_t i, const BrepInfo& info);
+    // The leaf that draws object i's stored mesh `shape`, placed by `frame`.
+    uint32_t stored_mesh_leaf(size_t i, uint32_t shape, const Affine& frame);
     void check_stored_shape(size_t i, double parameter_volume);
 
     // Stored BReps through the worker pool (fcstd_breps.cpp).
