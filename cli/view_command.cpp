@@ -87,12 +87,12 @@ int run_view(const ViewArgs& a, const CliContext& context) {
         load.optimize = false;
         if (Status st = pipeline::load(a.input, load, *generated); !st.ok) return cli::fail(st);
         if (a.animate && generated->satellites.orbits.empty()) return usage("--animate needs a satellites scene");
-        viewer::ModelLoader generated_loader = [generated, load](const std::string&, bool optimize, FlatScene& out) {
+        viewer::ModelLoader generated_loader = [generated, load](const std::string&, bool optimize, viewer::LoadedScene& out) {
             pipeline::LoadOptions again = load;
             again.optimize = optimize;
             pipeline::Model m;
             if (Status st = pipeline::model_from_tree(generated->tree, generated->path, again, m); !st.ok) return st;
-            out = std::move(m.scene);
+            out.scene = std::move(m.scene);
             return Status::success();
         };
         if (a.animate) {
@@ -106,13 +106,15 @@ int run_view(const ViewArgs& a, const CliContext& context) {
     }
     if (a.animate) return usage("--animate needs a satellites scene by name (satellites-a|b|c)");
     // The viewer reloads through this on every change; warnings are printed each time.
-    viewer::ModelLoader loader = [load](const std::string& path, bool optimize, FlatScene& out) {
+    viewer::ModelLoader loader = [load](const std::string& path, bool optimize, viewer::LoadedScene& out) {
         pipeline::LoadOptions options = load;
         options.optimize = optimize;
+        options.overlays = true;  // `#` and `%`, as render draws them
         pipeline::Model model;
         if (Status st = pipeline::load(path, options, model); !st.ok) return st;
         print_diagnostics(model.diagnostics);
-        out = std::move(model.scene);
+        out.scene = std::move(model.scene);
+        for (const pipeline::Overlay& o : model.overlays) out.overlays.push_back(o.model->scene);
         return Status::success();
     };
     return viewer::run_viewer(o, loader) == 0 ? kExitOk : kExitFailure;

@@ -25,13 +25,19 @@ Status CpuViewPass::init() {
     return display_.compile_graphics(gpu::kViewDisplayVert, gpu::kViewCpuFrameFrag, "viewer CPU frame shader");
 }
 
-void CpuViewPass::set_scene(const FlatScene& scene) {
+void CpuViewPass::set_scene(const FlatScene& scene, std::span<const FlatScene> overlays) {
     clear();
     scene_ = &scene;
     renderer_ = std::make_unique<EmbreeRenderer>(scene);  // all cores
+    for (const FlatScene& o : overlays) {
+        overlay_renderers_.push_back(std::make_unique<EmbreeRenderer>(o));
+        overlay_passes_.push_back({overlay_renderers_.back().get(), &o});
+    }
 }
 
 void CpuViewPass::clear() {
+    overlay_passes_.clear();
+    overlay_renderers_.clear();
     renderer_.reset();
     scene_ = nullptr;
     last_ = nullptr;
@@ -50,7 +56,7 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     const auto t0 = std::chrono::steady_clock::now();
     FrameRenderer& fr = frames_[step];
     TraceStats stats;
-    Status st = fr.render(*renderer_, *scene_, camera, w, h, stats, look_);
+    Status st = fr.render(*renderer_, *scene_, camera, w, h, stats, look_, overlay_passes_);
     const Frame& f = fr.frame();
     last_ = &f;
     view_w_ = width, view_h_ = height, frame_w_ = w, frame_h_ = h, step_ = step;

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "core/camera.h"
 #include "core/flat_scene.h"
@@ -29,7 +30,9 @@ public:
     Status init();
     // The tracer keeps a reference: `scene` must stay where it is until clear() or the next
     // set_scene (the viewer calls clear() before it replaces its scene).
-    void set_scene(const FlatScene& scene);
+    // The scenes must outlive the pass (or the next set_scene / clear); `overlays` are the
+    // model's `#` and `%` scenes, composited as render composites them.
+    void set_scene(const FlatScene& scene, std::span<const FlatScene> overlays = {});
     void clear();
     // Moving objects: FlatScene::objects' placements from now on.
     Status set_objects(std::span<const Affine> to_world);
@@ -50,6 +53,8 @@ private:
     Look look_;
     const FlatScene* scene_ = nullptr;
     std::unique_ptr<Renderer> renderer_;
+    std::vector<std::unique_ptr<Renderer>> overlay_renderers_;
+    std::vector<OverlayPass> overlay_passes_;
     std::map<int, FrameRenderer> frames_;  // by step: the coarse and the full frame keep their buffers
     const Frame* last_ = nullptr;
     int view_w_ = 0, view_h_ = 0, frame_w_ = 0, frame_h_ = 0, step_ = 1;

@@ -87,6 +87,7 @@ private:
     GridAxes grid_;
     OrbitCamera camera_;
     FlatScene scene_;
+    std::vector<FlatScene> overlays_;  // `#` and `%` (the CPU frame path draws them)
     bool optimized_ = true;
     int32_t highlight_ = -1;
     FileWatch watch_;
@@ -113,8 +114,9 @@ bool same_view(const Camera& a, const Camera& b) {
 }
 
 bool ViewerApp::load(bool optimize) {
-    FlatScene scene;
-    Status st = load_(options_.path, optimize, scene);
+    LoadedScene loaded;
+    Status st = load_(options_.path, optimize, loaded);
+    FlatScene& scene = loaded.scene;
     // The GPU pass may refuse the scene too (a tree too deep for its stack).
     if (st.ok && !use_cpu_) st = pass_.set_scene(scene);
     if (!st.ok) {
@@ -126,7 +128,8 @@ bool ViewerApp::load(bool optimize) {
     loaded_ = true;
     cpu_.clear();  // its tracer refers to the scene being replaced
     scene_ = std::move(scene);
-    if (use_cpu_) cpu_.set_scene(scene_);
+    overlays_ = std::move(loaded.overlays);
+    if (use_cpu_) cpu_.set_scene(scene_, overlays_);
     retrace_ = true;
     optimized_ = optimize;
     double reach = grid_.set_bounds(scene_.bounds);

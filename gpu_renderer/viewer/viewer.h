@@ -32,7 +32,13 @@ namespace csgray::viewer {
 
 // Reads and flattens a model (the CLI passes pipeline::load, so the viewer reads every format
 // the CLI does without depending on it); warnings are the loader's to print.
-using ModelLoader = std::function<Status(const std::string& path, bool optimize, FlatScene& out)>;
+// `overlays`: the model's `#` and `%` scenes (not part of it), which the CPU frame path draws
+// translucent as render does; the GL tracer leaves them out.
+struct LoadedScene {
+    FlatScene scene;
+    std::vector<FlatScene> overlays;
+};
+using ModelLoader = std::function<Status(const std::string& path, bool optimize, LoadedScene& out)>;
 
 struct ViewOptions {
     std::string path;

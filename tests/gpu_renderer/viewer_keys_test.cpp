@@ -113,6 +113,24 @@ TEST(ViewerCpuPath, FirstFrameEqualsRendersCpuPngAndSaysWhyItRuns) {
     EXPECT_NEAR(s.camera[5], 25, 1e-9);
 }
 
+// `#` and `%` as render draws them (translucent red and grey), on the CPU frame path.
+TEST(ViewerCpuPath, DrawsHighlightAndBackgroundAsRenderDoes) {
+    SKIP_WITHOUT_XVFB();
+    test::TempDir dir;
+    const std::string model = dir.file("mods.csg"), plain = dir.file("plain.csg");
+    test::write_file(model, "cube(size = [10, 10, 10], center = true);\n"
+                            "%multmatrix([[1, 0, 0, 12], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(size = [6, 6, 6], center = true);\n"
+                            "#multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 7], [0, 0, 0, 1]]) sphere($fn = 0, $fa = 12, $fs = 2, r = 3);\n");
+    test::write_file(plain, "cube(size = [10, 10, 10], center = true);\n"
+                            "multmatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 7], [0, 0, 0, 1]]) sphere($fn = 0, $fa = 12, $fs = 2, r = 3);\n");
+    Shot s = view(model, "--keys " + kBare, dir);
+    ASSERT_EQ(s.rc, 0) << s.out;
+    const std::vector<Rgb> expected = render(model, "", dir);
+    // The same camera for both (render fits the model alone; so does the viewer).
+    EXPECT_GT(differing(expected, render(plain, "", dir)), size_t(kW * kH / 100)) << "the modifiers must show";
+    EXPECT_LE(differing(s.px, expected), kEdgeSlack);
+}
+
 TEST(ViewerKeys, Ctrl2HidesTheAxesAndGrid) {
     SKIP_WITHOUT_XVFB();
     test::TempDir dir;
