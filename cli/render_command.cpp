@@ -92,7 +92,6 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     int w = 0, h = 0;
     if (Status st = parse_size_option("--size", a.size, w, h); !st.ok) return usage_error(st);
     if (Status st = openscad_image_size(a.openscad_camera, w, h); !st.ok) return usage_error(st);
-    if (Status st = check_image_output(a.output); !st.ok) return usage_error(st);
     Look look;
     if (Status st = resolve_look(a.look, a.input, look); !st.ok) return usage_error(st);
     if (a.output.empty() && a.depth.empty() && a.normals.empty() && a.ids.empty() && !a.stats)
@@ -122,6 +121,8 @@ int run_render(const RenderArgs& a, const CliContext& context) {
     for (const OutputTarget& t : targets)
         if (t.kind == OutputTarget::Kind::Descriptor && t.fd == 1 && a.stats)
             return usage_error(Status::error({}, "--stats prints to standard output, which " + t.path + " already takes"));
+    // After the output rule, which says first when -o names the input itself.
+    if (Status st = check_image_output(a.output); !st.ok) return usage_error(st);
 
     pipeline::Model model;
     pipeline::LoadOptions load_options = a.load;
