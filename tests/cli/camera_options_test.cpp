@@ -10,6 +10,7 @@
 
 #include "cli/camera_options.h"
 #include "compare/png_reader.h"
+#include "silhouette_support.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -145,44 +146,6 @@ TEST(CameraOptions, MalformedValuesAreRejectedWithTheFlagNamed) {
     EXPECT_TRUE(cli::openscad_camera(perspective, test_bounds(), 10, 10, c).ok);
 }
 
-// Pixels that are not OpenSCAD's "Cornfield" background (csgray uses the same color).
-std::vector<uint8_t> silhouette(const compare::RgbImage& img) {
-    std::vector<uint8_t> m(img.pixels.size());
-    for (size_t i = 0; i < m.size(); ++i) {
-        const Rgb8& p = img.pixels[i];
-        m[i] = !(p.r == 255 && p.g == 255 && p.b == 229);
-    }
-    return m;
-}
-
-bool near_boundary(const std::vector<uint8_t>& m, int w, int h, int x, int y) {
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            int nx = x + dx, ny = y + dy;
-            if (nx >= 0 && ny >= 0 && nx < w && ny < h && m[size_t(ny) * w + nx] != m[size_t(y) * w + x]) return true;
-        }
-    return false;
-}
-
-struct Overlap {
-    size_t area = 0, differing = 0, away_from_outline = 0;
-};
-
-// Pixels where the silhouettes differ, and how many of them are not next to either outline.
-Overlap overlap(const compare::RgbImage& a, const compare::RgbImage& b) {
-    Overlap o;
-    std::vector<uint8_t> ma = silhouette(a), mb = silhouette(b);
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x) {
-            size_t i = size_t(y) * a.width + x;
-            o.area += ma[i];
-            if (ma[i] == mb[i]) continue;
-            ++o.differing;
-            o.away_from_outline += !near_boundary(ma, a.width, a.height, x, y) && !near_boundary(mb, a.width, a.height, x, y);
-        }
-    return o;
-}
-
 // Slow-ish (about 1 s per view): each view runs openscad under xvfb-run and csgray, which asks
 // openscad for the .csg.
 TEST(CameraOptions, SilhouetteMatchesTheRealOpenScadsPngExport) {
@@ -212,7 +175,7 @@ TEST(CameraOptions, SilhouetteMatchesTheRealOpenScadsPngExport) {
         ASSERT_TRUE(compare::read_png_rgb(c, ic).ok);
         ASSERT_EQ(io.width, ic.width);
         ASSERT_EQ(io.height, ic.height);
-        Overlap ov = overlap(io, ic);
+        test::SilhouetteDiff ov = test::silhouette_diff(io, ic);
         EXPECT_GT(ov.area, size_t(io.width) * io.height / 20) << views[k];
         // OpenGL rasterization and ray-casting at pixel centers decide a pixel the outline
         // crosses differently; nowhere else may they differ.
@@ -228,7 +191,7 @@ TEST(CameraOptions, SilhouetteMatchesTheRealOpenScadsPngExport) {
                 << out;
             compare::RgbImage it;
             ASSERT_TRUE(compare::read_png_rgb(turned, it).ok);
-            EXPECT_GT(overlap(io, it).away_from_outline, 20u);
+            EXPECT_GT(test::silhouette_diff(io, it).away_from_outline, 20u);
         }
     }
 }

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "cli/camera_options.h"
 #include "compare/edge_mask.h"
@@ -17,6 +16,7 @@
 #include "core/render_frame.h"
 #include "pipeline/backends.h"
 #include "pipeline/model.h"
+#include "openscad_scheme_names.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -42,22 +42,6 @@ constexpr int kWidth = 200, kHeight = 150;
 // the unit); a wrong colour, cut flag or light direction is off by 20 or more.
 constexpr int kTolerance = 2;
 
-// The scheme names from OpenSCAD's own files, read without csgray's parser: Cornfield is built
-// into openscad, the rest are the installed JSON files' "name".
-std::vector<std::string> scheme_names() {
-    std::vector<std::string> names{"Cornfield"};
-    std::error_code ec;
-    const std::regex name_re("\"name\"\\s*:\\s*\"([^\"]+)\"");
-    for (fs::directory_iterator it(kOpenScadSchemeDir, ec), end; !ec && it != end; it.increment(ec)) {
-        if (it->path().extension() != ".json") continue;
-        std::string text = test::read_file(it->path().string());
-        std::smatch m;
-        if (std::regex_search(text, m, name_re)) names.push_back(m[1]);
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
 std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
 
 struct LookCase {
@@ -67,7 +51,7 @@ struct LookCase {
 
 std::vector<LookCase> look_cases() {
     std::vector<LookCase> cases;
-    for (const std::string& name : scheme_names())
+    for (const std::string& name : test::openscad_scheme_names())
         for (bool render : {false, true}) cases.push_back({name, render});
     return cases;
 }

@@ -27,6 +27,7 @@
 #include "pipeline/backends.h"
 #include "pipeline/model.h"
 #include "pipeline/overlay_passes.h"
+#include "openscad_scheme_names.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -205,12 +206,6 @@ const char* const kAlpha =
 
 // Every installed scheme (and the built-in Cornfield): OpenSCAD's fixed highlight and
 // background colours over each scheme's base, cut and background colours, on the cpu.
-std::vector<std::string> scheme_names() {
-    std::vector<std::string> names{"Cornfield"};
-    for (const ColorScheme& s : installed_color_schemes())
-        if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
-    return names;
-}
 class TranslucencyGoldenScheme : public ::testing::TestWithParam<std::string> {};
 TEST_P(TranslucencyGoldenScheme, ModifiersAndAlphaMatchOpenScadPreview) {
     for (const char* model : {kBackground, kHighlightNotch, kAlpha}) {
@@ -218,7 +213,7 @@ TEST_P(TranslucencyGoldenScheme, ModifiersAndAlphaMatchOpenScadPreview) {
         if (::testing::Test::HasFailure()) return;
     }
 }
-INSTANTIATE_TEST_SUITE_P(Schemes, TranslucencyGoldenScheme, ::testing::ValuesIn(scheme_names()),
+INSTANTIATE_TEST_SUITE_P(Schemes, TranslucencyGoldenScheme, ::testing::ValuesIn(test::openscad_scheme_names()),
                          [](const auto& info) { return test::parameter_name(info.param); });
 
 TEST(TranslucencyGolden, BackgroundModifierMatchesOpenScadPreviewOnCpu) { expect_like_preview(kBackground, "cpu"); }
