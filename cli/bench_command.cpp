@@ -14,6 +14,7 @@
 #include "cli/vector_option.h"
 #include "core/camera.h"
 #include "core/render_frame.h"
+#include "gpu_renderer/gpu_frame_tracer.h"
 #include "pipeline/backends.h"
 #include "pipeline/paper_scenes.h"
 
@@ -30,8 +31,14 @@ struct BenchArgs {
     pipeline::LoadOptions load;     // --fidelity, --openscad, -D
 };
 
+// How a frame reaches the tracer. "batch": FrameRenderer makes the rays, Renderer::trace traces
+// them (for the GPU: rays uploaded, hits read back, shaded on the CPU). "on-device": the GPU makes,
+// traces and shades the rays and one image comes back (GpuFrameTracer).
+constexpr const char* kBatchPath = "batch";
+constexpr const char* kOnDevicePath = "on-device";
+
 struct Row {
-    std::string scene, renderer;
+    std::string scene, renderer, path = kBatchPath;
     size_t primitives = 0;
     uint32_t height = 0;
     double load_s = 0, optimize_s = 0, build_s = 0, median_ms = 0, p90_ms = 0, fps = 0, mrays = 0;
@@ -53,8 +60,67 @@ Camera orbit(const Camera& base, double angle) {
     return c;
 }
 
-Status bench_one(const BenchArgs& a, const CliContext& context, const std::string& path, int w, int h, Row& row) {
+// Warm-up frames, then a.frames timed frames on the orbit (objects moved first with --animate);
+// fills the row's frame times and Mrays/s.
+template <class Move, class Draw>
+Status time_orbit(const BenchArgs& a, const pipeline::Model& model, const Camera& base, Move move, Draw draw,
+                  TraceStats& stats, Row& row) {
+    TraceStats warm;
+    for (int i = 0; i < a.warmup; ++i)
+        if (Status st = draw(base, warm); !st.ok) return st;
+    std::vector<double> ms, rebuild;
+    for (int i = 0; i < a.frames; ++i) {
+        Camera cam = orbit(base, 2 * M_PI * i / std::max(1, a.frames));
+        auto tf = std::chrono::steady_clock::now();
+        if (a.animate) {
+            // The satellites move, the top-level BVH over them is rebuilt: part of the frame.
+            auto motion = pipeline::satellite_motion(model.satellites, model.scene.objects.size(), (i + 1) * a.seconds_per_frame);
+            if (Status st = move(motion); !st.ok) return st;
+            rebuild.push_back(seconds_since(tf) * 1e3);
+        }
+        if (Status st = draw(cam, stats); !st.ok) return st;
+        ms.push_back(seconds_since(tf) * 1e3);
+        std::fprintf(stderr, "bench: %s frame %d/%d %.1f ms\n", row.path.c_str(), i + 1, a.frames, ms.back());
+    }
+    if (!rebuild.empty()) {
+        std::sort(rebuild.begin(), rebuild.end());
+        row.rebuild_ms = rebuild[rebuild.size() / 2];
+    }
+    std::sort(ms.begin(), ms.end());
+    row.median_ms = ms[ms.size() / 2];
+    row.p90_ms = ms[std::min(ms.size() - 1, size_t(std::ceil(0.9 * ms.size())) - 1)];
+    row.fps = 1e3 / row.median_ms;
+    row.mrays = stats.seconds > 0 ? stats.rays / stats.seconds / 1e6 : 0;
+    return Status::success();
+}
+
+// The GPU's on-device path on the model the batch row loaded: same camera orbit, same look.
+Status bench_on_device(const BenchArgs& a, const pipeline::Model& model, int w, int h, Row& row) {
     reset_peak_resident();
+    row.path = kOnDevicePath;
+    std::fprintf(stderr, "bench: building the gpu on-device frame tracer\n");
+    auto t1 = std::chrono::steady_clock::now();
+    RendererOptions options;
+    options.threads = a.threads;
+    std::unique_ptr<GpuFrameTracer> tracer;
+    if (Status st = GpuFrameTracer::create(model.scene, options, tracer); !st.ok) return st;
+    row.build_s = seconds_since(t1);
+    Camera base = fit_camera(model.scene.bounds, w, h);
+    DeviceImage image;
+    TraceStats stats;
+    auto move = [&](const auto& motion) { return tracer->set_object_transforms(motion); };
+    auto draw = [&](const Camera& cam, TraceStats& s) { return tracer->render(cam, w, h, Look{}, image, s); };
+    if (Status st = time_orbit(a, model, base, move, draw, stats, row); !st.ok) return st;
+    row.hit_fraction = image.hit_fraction();
+    row.peak_bytes = peak_resident_bytes();
+    return Status::success();
+}
+
+// One row, two for the GPU: its batch interface, then its on-device path.
+Status bench_one(const BenchArgs& a, const CliContext& context, const std::string& path, int w, int h,
+                 std::vector<Row>& rows) {
+    reset_peak_resident();
+    Row row;
     row.scene = path;
     row.renderer = a.renderer;
     const pipeline::Backend* backend = pipeline::find_backend(a.renderer);
@@ -93,39 +159,27 @@ Status bench_one(const BenchArgs& a, const CliContext& context, const std::strin
 
     Camera base = fit_camera(scene.bounds, w, h);
     FrameRenderer frames;
-    TraceStats warm;
-    for (int i = 0; i < a.warmup; ++i)
-        if (Status st = frames.render(*renderer, scene, base, w, h, warm); !st.ok) return st;
-    std::vector<double> ms, rebuild;
     TraceStats stats;
-    for (int i = 0; i < a.frames; ++i) {
-        Camera cam = orbit(base, 2 * M_PI * i / std::max(1, a.frames));
-        auto tf = std::chrono::steady_clock::now();
-        if (animate) {
-            // The satellites move, the top-level BVH over them is rebuilt: part of the frame.
-            auto motion = pipeline::satellite_motion(model.satellites, model.scene.objects.size(), (i + 1) * a.seconds_per_frame);
-            if (Status st = renderer->set_object_transforms(motion); !st.ok) return st;
-            rebuild.push_back(seconds_since(tf) * 1e3);
-        }
-        if (Status st = frames.render(*renderer, scene, cam, w, h, stats); !st.ok) return st;
-        ms.push_back(seconds_since(tf) * 1e3);
-        std::fprintf(stderr, "bench: frame %d/%d %.1f ms\n", i + 1, a.frames, ms.back());
-    }
-    if (!rebuild.empty()) {
-        std::sort(rebuild.begin(), rebuild.end());
-        row.rebuild_ms = rebuild[rebuild.size() / 2];
-    }
-    std::sort(ms.begin(), ms.end());
-    row.median_ms = ms[ms.size() / 2];
-    row.p90_ms = ms[std::min(ms.size() - 1, size_t(std::ceil(0.9 * ms.size())) - 1)];
-    row.fps = 1e3 / row.median_ms;
-    row.mrays = stats.seconds > 0 ? stats.rays / stats.seconds / 1e6 : 0;
+    auto move = [&](const auto& motion) { return renderer->set_object_transforms(motion); };
+    auto draw = [&](const Camera& cam, TraceStats& s) { return frames.render(*renderer, scene, cam, w, h, s); };
+    if (Status st = time_orbit(a, model, base, move, draw, stats, row); !st.ok) return st;
     row.aborted = stats.aborted;
     const Frame& last = frames.frame();
     size_t hits = 0;
     for (float d : last.depth) hits += std::isfinite(d);
     row.hit_fraction = last.depth.empty() ? 0 : double(hits) / double(last.depth.size());
     row.peak_bytes = peak_resident_bytes();
+    rows.push_back(row);
+    if (a.renderer != "gpu") return Status::success();
+    // One GPU user at a time; the batch path's buffers (~130 MB of rays and hits at 1280x720)
+    // are not the on-device row's memory.
+    renderer.reset();
+    frames = FrameRenderer{};
+    Row device_row = row;
+    device_row.aborted = 0;  // the image build of the shader keeps no per-ray statistics
+    device_row.rebuild_ms = -1;
+    if (Status st = bench_on_device(a, model, w, h, device_row); !st.ok) return st;
+    rows.push_back(device_row);
     return Status::success();
 }
 
@@ -138,14 +192,12 @@ int run_bench(const BenchArgs& a, const CliContext& context) {
         return usage_error(Status::error({}, "--animate needs a renderer that moves objects (cpu or gpu), not " + a.renderer));
     std::vector<Row> rows;
     for (const std::string& path : a.scenes) {
-        Row row;
-        if (Status st = bench_one(a, context, path, w, h, row); !st.ok) return fail(st);
-        rows.push_back(row);
+        if (Status st = bench_one(a, context, path, w, h, rows); !st.ok) return fail(st);
     }
     if (a.json) {
         nlohmann::json out = nlohmann::json::array();
         for (const Row& r : rows)
-            out.push_back({{"scene", r.scene}, {"renderer", r.renderer}, {"optimized", !a.no_optimize},
+            out.push_back({{"scene", r.scene}, {"renderer", r.renderer}, {"path", r.path}, {"optimized", !a.no_optimize},
                            {"size", a.size}, {"frames", a.frames}, {"primitives", r.primitives},
                            {"height", r.height}, {"load_s", r.load_s}, {"optimize_s", r.optimize_s},
                            {"build_s", r.build_s}, {"median_ms", r.median_ms}, {"p90_ms", r.p90_ms},
@@ -155,12 +207,12 @@ int run_bench(const BenchArgs& a, const CliContext& context) {
         std::printf("%s\n", out.dump(2).c_str());
         return kExitOk;
     }
-    std::printf("| scene | primitives | height | renderer | optimized | load s | optimize s | build s | median ms | p90 ms | FPS | Mrays/s | peak MB | top-level rebuild ms |\n");
-    std::printf("|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf("| scene | primitives | height | renderer | path | optimized | load s | optimize s | build s | median ms | p90 ms | FPS | Mrays/s | peak MB | top-level rebuild ms |\n");
+    std::printf("|---|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const Row& r : rows) {
         std::string rebuild = r.rebuild_ms >= 0 ? std::to_string(r.rebuild_ms).substr(0, 6) : "-";
-        std::printf("| %s | %zu | %u | %s | %s | %.3f | %.3f | %.3f | %.1f | %.1f | %.2f | %.2f | %.0f | %s |\n", r.scene.c_str(),
-                    r.primitives, r.height, r.renderer.c_str(), a.no_optimize ? "no" : "yes", r.load_s, r.optimize_s,
+        std::printf("| %s | %zu | %u | %s | %s | %s | %.3f | %.3f | %.3f | %.1f | %.1f | %.2f | %.2f | %.0f | %s |\n", r.scene.c_str(),
+                    r.primitives, r.height, r.renderer.c_str(), r.path.c_str(), a.no_optimize ? "no" : "yes", r.load_s, r.optimize_s,
                     r.build_s, r.median_ms, r.p90_ms, r.fps, r.mrays, r.peak_bytes / 1048576.0, rebuild.c_str());
     }
     return kExitOk;

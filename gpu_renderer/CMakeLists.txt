@@ -20,6 +20,9 @@ function(csgray_embed_shader out_header name main)
 endfunction()
 
 csgray_embed_shader(TRACE_SHADER_HEADER kTraceShader ${CMAKE_CURRENT_SOURCE_DIR}/shaders/trace_main.comp)
+# The viewer's per-pixel main: the viewer draws its pixels, GpuFrameTracer (bench's on-device
+# path) builds it with CSG_VIEW_IMAGE and reads the image back. One shader for both.
+csgray_embed_shader(VIEW_SHADER_HEADER kViewShader ${CMAKE_CURRENT_SOURCE_DIR}/viewer/shaders/view_main.comp)
 
 add_library(csgray_gpu STATIC
   egl_context.cpp
@@ -27,11 +30,14 @@ add_library(csgray_gpu STATIC
   gl_limits.cpp
   gl_program.cpp
   gpu_device.cpp
+  gpu_frame_tracer.cpp
   gpu_renderer.cpp
   kernel_source.cpp
   scene_buffers.cpp
   stack_size.cpp
+  view_trace.cpp
   ${TRACE_SHADER_HEADER}
+  ${VIEW_SHADER_HEADER}
 )
 target_include_directories(csgray_gpu PUBLIC ${CSG_GENERATED_DIR})
 target_link_libraries(csgray_gpu PUBLIC csgray_core PRIVATE PkgConfig::EPOXY)

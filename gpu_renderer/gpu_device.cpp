@@ -2,6 +2,7 @@
 
 #include "gpu_renderer/kernel_source.h"
 #include "gpu_renderer/kTraceShader.h"
+#include "gpu_renderer/kViewShader.h"
 
 namespace csgray::gpu {
 
@@ -43,6 +44,20 @@ Status GpuDevice::trace_program(uint32_t stack, const GlProgram*& out) {
         if (Status st = p.compile_compute(source, "trace shader (stack " + std::to_string(stack) + ")"); !st.ok)
             return st;
         it = programs_.emplace(stack, std::move(p)).first;
+    }
+    out = &it->second;
+    return Status::success();
+}
+
+Status GpuDevice::view_image_program(uint32_t stack, const GlProgram*& out) {
+    auto it = view_programs_.find(stack);
+    if (it == view_programs_.end()) {
+        GlProgram p;
+        std::string source =
+            shader_source(kViewShader, context_.gl_major(), context_.gl_minor(), stack, "#define CSG_VIEW_IMAGE 1\n");
+        if (Status st = p.compile_compute(source, "frame shader (stack " + std::to_string(stack) + ")"); !st.ok)
+            return st;
+        it = view_programs_.emplace(stack, std::move(p)).first;
     }
     out = &it->second;
     return Status::success();

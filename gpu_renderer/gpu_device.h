@@ -23,13 +23,16 @@ public:
     const std::string& description() const { return context_.description(); }
     // The trace shader for a stack size, compiled on first use. Call inside a GpuSession.
     Status trace_program(uint32_t stack, const GlProgram*& out);
+    // The viewer's shader (view_main.comp) built to write finished images (CSG_VIEW_IMAGE), for
+    // GpuFrameTracer; compiled on first use. Call inside a GpuSession.
+    Status view_image_program(uint32_t stack, const GlProgram*& out);
 
 private:
     friend class GpuSession;
     GpuDevice() = default;
     EglContext context_;
     GlLimits limits_;
-    std::map<uint32_t, GlProgram> programs_;
+    std::map<uint32_t, GlProgram> programs_, view_programs_;
     std::mutex mutex_;
 };
 

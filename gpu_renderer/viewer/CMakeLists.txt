@@ -2,7 +2,8 @@
 # tracer (its own main: one invocation per pixel, shaded into a storage buffer).
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 
-csgray_embed_shader(VIEW_SHADER_HEADER kViewShader ${CMAKE_CURRENT_SOURCE_DIR}/shaders/view_main.comp)
+# view_main.comp (the traced pixels) is embedded by gpu_renderer/CMakeLists.txt: the headless
+# frame tracer shares it.
 # The display, grid and overlay shaders are plain GLSL, embedded as they are.
 set(VIEW_PLAIN_HEADERS)
 foreach(pair display.vert:kViewDisplayVert display.frag:kViewDisplayFrag lines.vert:kViewLinesVert lines.frag:kViewLinesFrag
@@ -33,7 +34,6 @@ add_library(csgray_viewer STATIC
   orbit_camera.cpp
   screenshot.cpp
   viewer.cpp
-  ${VIEW_SHADER_HEADER}
   ${VIEW_PLAIN_HEADERS}
 )
 target_link_libraries(csgray_viewer PUBLIC csgray_core csgray_gpu PRIVATE csgray_cpu_reference PkgConfig::EPOXY PkgConfig::GLFW3)

@@ -2,29 +2,13 @@
 
 #include <cmath>
 
-#include "core/render_frame.h"
-#include "core/renderer.h"
 #include "gpu_renderer/kernel_source.h"
-#include "core/flush_tolerance.h"
 #include "gpu_renderer/stack_size.h"
 #include "gpu_renderer/kViewShader.h"
 #include "gpu_renderer/kViewDisplayFrag.h"
 #include "gpu_renderer/kViewDisplayVert.h"
 
 namespace csgray::viewer {
-
-namespace {
-
-// Mirror of ViewPixel in shaders/view_main.comp.
-struct ViewPixel {
-    kernel::vec4 color_t;
-    kernel::uvec4 info;
-};
-static_assert(sizeof(ViewPixel) == 32);
-
-constexpr uint32_t kTile = 8;  // local_size_x/y in view_main.comp
-
-}  // namespace
 
 CsgViewPass::~CsgViewPass() {
     if (empty_vao_) glDeleteVertexArrays(1, &empty_vao_);
@@ -49,65 +33,26 @@ Status CsgViewPass::set_scene(const FlatScene& scene) {
             return st;
         it = trace_programs_.emplace(stack, std::move(p)).first;
     }
-    gpu::SceneBuffers buffers;
-    if (Status st = buffers.upload(scene, limits_); !st.ok) return st;
-    scene_ = std::move(buffers);
+    if (Status st = tracer_.set_scene(scene, limits_); !st.ok) return st;
     trace_ = &it->second;
-    has_scene_ = !scene.empty();
-    use_objects_ = false;
-    max_iterations_ = default_iteration_bound(scene);
-    flush_tolerance_ = float(flush_tolerance(scene));
     return Status::success();
 }
 
-Status CsgViewPass::set_objects(const ObjectLevel& level) {
-    if (Status st = scene_.upload_objects(level, limits_); !st.ok) return st;
-    use_objects_ = true;
-    return Status::success();
-}
+Status CsgViewPass::set_objects(const ObjectLevel& level) { return tracer_.set_objects(level, limits_); }
 
 void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t highlight_id, float depth_row_x,
                        float depth_row_y) {
-    if (!has_scene_ || width <= 0 || height <= 0) {
+    if (!tracer_.has_scene() || width <= 0 || height <= 0) {
         width_ = height_ = 0;
         return;
     }
     if (width != width_ || height != height_) {
         // Dynamic copy: rewritten by the compute pass every frame, read by the display pass.
-        pixels_.allocate(size_t(width) * size_t(height) * sizeof(ViewPixel), nullptr, GL_DYNAMIC_COPY);
+        pixels_.allocate(size_t(width) * size_t(height) * sizeof(gpu::ViewPixel), nullptr, GL_DYNAMIC_COPY);
         width_ = width, height_ = height;
     }
-    Vec3 f = normalize(camera.target - camera.eye);
-    Vec3 r = normalize(cross(f, camera.up));
-    Vec3 u = cross(r, f);
-    double th = std::tan(camera.fov_degrees * 3.14159265358979323846 / 360.0);
-    double a = double(width) / double(height);
-    scene_.bind();
-    pixels_.bind(6);
-    glUseProgram(trace_->id());  // uniforms below go to the bound program
-    glUniform2ui(0, GLuint(width), GLuint(height));
-    glUniform3f(1, float(camera.eye.x), float(camera.eye.y), float(camera.eye.z));
-    glUniform3f(2, float(f.x), float(f.y), float(f.z));
-    glUniform3f(3, float(r.x * th * a), float(r.y * th * a), float(r.z * th * a));
-    glUniform3f(4, float(u.x * th), float(u.y * th), float(u.z * th));
-    glUniform1ui(5, max_iterations_);
-    glUniform1f(15, flush_tolerance_);  // csg_flush_tolerance (core/shared/glsl_buffers.glsl)
-    glUniform1ui(6, highlight_id < 0 ? 0xffffffffu : GLuint(highlight_id));
-    glUniform1ui(7, use_objects_ ? 1u : 0u);  // whole tree, or the moving objects' level
-    // core/camera.h's orthographic rays: 0 selects the pinhole.
+    tracer_.dispatch(*trace_, gpu::ViewOutput::Pixels, camera, width, height, look_, highlight_id, pixels_);
     const bool ortho = camera.projection == Projection::Orthographic;
-    glUniform1f(8, ortho ? float(camera.distance()) : 0.0f);
-    glUniform1f(9, ortho ? float(camera.ortho_backoff()) : 0.0f);
-    // The look (view_main.comp): base and cut colours, which of them apply, the preview light.
-    glUniform3f(10, look_.base.r / 255.f, look_.base.g / 255.f, look_.base.b / 255.f);
-    glUniform3f(11, look_.cut.r / 255.f, look_.cut.g / 255.f, look_.cut.b / 255.f);
-    glUniform1ui(12, (look_.cut_faces ? 1u : 0u) | (look_.object_colors ? 2u : 0u));
-    Vec3 light = preview_light(camera);
-    glUniform3f(13, float(light.x), float(light.y), float(light.z));
-    // One invocation per pixel in 8x8 tiles; the shader skips the overhang.
-    glDispatchCompute((GLuint(width) + kTile - 1) / kTile, (GLuint(height) + kTile - 1) / kTile, 1);
-    // The fragment shader reads what the compute shader wrote; pick() reads it back.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 
     glUseProgram(display_.id());  // the fullscreen pass: reads the pixels, writes color and depth
     glUniform2ui(0, GLuint(width), GLuint(height));
@@ -126,11 +71,11 @@ void CsgViewPass::draw(const Camera& camera, int width, int height, int32_t high
 PickResult CsgViewPass::pick(int x, int y) const {
     PickResult out;
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return out;
-    ViewPixel px;
+    gpu::ViewPixel px;
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, pixels_.id());  // the target of the read-back
     // One pixel back from the device (waits for the frame's dispatch).
-    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr((size_t(y) * width_ + x) * sizeof(ViewPixel)),
-                       sizeof(ViewPixel), &px);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr((size_t(y) * width_ + x) * sizeof(gpu::ViewPixel)),
+                       sizeof(gpu::ViewPixel), &px);
     if (px.info.x == CSG_NONE) return out;
     out.primitive = px.info.x;
     out.id = int32_t(px.info.y);

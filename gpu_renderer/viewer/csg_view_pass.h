@@ -1,7 +1,8 @@
 // The traced part of a viewer frame: the shared kernel as a compute shader writing one shaded
-// pixel (color, depth, primitive) per invocation into a storage buffer, then a fullscreen pass
-// that shows it and writes gl_FragDepth, so rasterized geometry drawn after it is occluded by the
-// CSG surface. Needs the window's context current for every call.
+// pixel (color, depth, primitive) per invocation into a storage buffer (gpu::ViewTracer, the
+// on-device path `bench --renderer gpu` times too), then a fullscreen pass that shows it and
+// writes gl_FragDepth, so rasterized geometry drawn after it is occluded by the CSG surface.
+// Needs the window's context current for every call.
 #pragma once
 #include <map>
 
@@ -13,7 +14,7 @@
 #include "gpu_renderer/gl_buffer.h"
 #include "gpu_renderer/gl_limits.h"
 #include "gpu_renderer/gl_program.h"
-#include "gpu_renderer/scene_buffers.h"
+#include "gpu_renderer/view_trace.h"
 
 namespace csgray::viewer {
 
@@ -47,11 +48,7 @@ private:
     gpu::GlProgram display_;
     std::map<uint32_t, gpu::GlProgram> trace_programs_;  // by stack size
     const gpu::GlProgram* trace_ = nullptr;
-    gpu::SceneBuffers scene_;
-    bool has_scene_ = false;
-    bool use_objects_ = false;
-    uint32_t max_iterations_ = 0;
-    float flush_tolerance_ = 0;  // core/flush_tolerance.h of the scene set
+    gpu::ViewTracer tracer_;
     Look look_;
     gpu::GlBuffer pixels_;
     int width_ = 0, height_ = 0;

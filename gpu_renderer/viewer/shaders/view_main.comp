@@ -4,12 +4,22 @@
 // surface_base_color() and preview_shade(), the picked primitive tinted.
 layout(local_size_x = 8, local_size_y = 8) in;
 
-// Must match ViewPixel in gpu_renderer/viewer/csg_view_pass.cpp.
+// Must match ViewPixel in gpu_renderer/view_trace.cpp.
 struct ViewPixel {
     vec4 color_t;  // rgb shaded color, w eye-space depth along the view axis (CSG_INF: miss)
     uvec4 info;    // x primitive index (CSG_NONE: miss), y its input id
 };
+#ifdef CSG_VIEW_IMAGE
+// Headless frames (gpu_renderer/gpu_frame_tracer.h, `bench --renderer gpu`): the finished image,
+// RGBA8 per pixel (R in the low byte; A 255 on a surface, 0 on the background, which is painted
+// as core/render_frame.cpp's background_row), so one read-back of 4 bytes a pixel is the frame.
+layout(std430, binding = 6) writeonly buffer ViewImage { uint view_image[]; };
+layout(location = 16) uniform vec3 u_background_top;     // 0..255, the first row
+layout(location = 17) uniform vec3 u_background_bottom;  // the last row
+#else
+// The viewer: what the display pass and picking read (gpu_renderer/viewer/csg_view_pass.cpp).
 layout(std430, binding = 6) writeonly buffer ViewPixels { ViewPixel view_pixels[]; };
+#endif
 
 layout(location = 0) uniform uvec2 u_size;
 layout(location = 1) uniform vec3 u_eye;
@@ -57,5 +67,19 @@ void main() {
         px.color_t = vec4(c, ortho ? h.t - u_ortho_backoff : h.t * dot(dir, u_forward));
         px.info = uvec4(h.leaf, prim.info.y, 0u, 0u);
     }
+#ifdef CSG_VIEW_IMAGE
+    // Rounded half up as lround does on the CPU side (packUnorm4x8's rounding is the driver's).
+    uvec3 c8;
+    uint alpha = 255u;
+    if (h.leaf != CSG_NONE) {
+        c8 = uvec3(clamp(px.color_t.rgb, 0.0, 1.0) * 255.0 + 0.5);
+    } else {
+        float t = u_size.y > 1u ? float(p.y) / float(u_size.y - 1u) : 0.0;
+        c8 = uvec3(floor(u_background_top + (u_background_bottom - u_background_top) * t + 0.5));
+        alpha = 0u;
+    }
+    view_image[p.y * u_size.x + p.x] = c8.r | (c8.g << 8) | (c8.b << 16) | (alpha << 24);
+#else
     view_pixels[p.y * u_size.x + p.x] = px;
+#endif
 }
