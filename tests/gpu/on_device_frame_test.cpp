@@ -5,8 +5,10 @@
 // double and the batch path rounds them to float, view_main.comp makes them in float. Such a
 // last-bit difference flips a pixel only on a silhouette, a grazing ray or coincident faces, and
 // moves a shaded channel by at most 1 (float against double shading, both rounded half up).
-// Bar: hit or miss agree on >= 99.5% of pixels, and on >= 99.5% of all pixels the colour is
-// within 1 per channel; the background (a gradient here) is the same on every pixel both miss.
+// Bar: hit or miss agree on >= 99.5% of pixels; the colour is the same byte for byte on >= 99% of
+// them (a rounding slip, e.g. truncating instead of rounding half up, leaves ~85%) and within 1
+// per channel on >= 99.5%; the background (a gradient here) is the same on every pixel both miss.
+// On llvmpipe at these sizes: all hit/miss agree, at most 2 pixels a scene off by 1.
 // No skip: CI has Mesa llvmpipe through EGL, and a machine without any GL context fails here.
 #include <gtest/gtest.h>
 
@@ -25,7 +27,7 @@ namespace csgray {
 namespace {
 
 struct Agreement {
-    size_t pixels = 0, same_hit = 0, close_color = 0, both_miss = 0, same_background = 0, hits = 0;
+    size_t pixels = 0, same_hit = 0, same_color = 0, close_color = 0, both_miss = 0, same_background = 0, hits = 0;
     int worst = 0;  // largest channel difference where both hit
 };
 
@@ -39,6 +41,7 @@ Agreement compare(const Frame& batch, const DeviceImage& device) {
         a.same_hit += bh == dh;
         a.hits += bh;
         a.close_color += diff <= 1;
+        a.same_color += diff == 0;
         if (bh && dh) a.worst = std::max(a.worst, diff);
         if (!bh && !dh) {
             ++a.both_miss;
@@ -78,12 +81,13 @@ Agreement both_paths(const FlatScene& scene, const Camera& camera, int w, int h,
 }
 
 void expect_agreement(const Agreement& a, const std::string& what) {
-    std::printf("%s: %zu pixels, %zu hit; hit/miss agree %zu, colour within 1 %zu, worst %d; background %zu/%zu\n",
-                what.c_str(), a.pixels, a.hits, a.same_hit, a.close_color, a.worst, a.same_background, a.both_miss);
+    std::printf("%s: %zu pixels, %zu hit; hit/miss agree %zu, colour equal %zu, within 1 %zu, worst %d; background %zu/%zu\n",
+                what.c_str(), a.pixels, a.hits, a.same_hit, a.same_color, a.close_color, a.worst, a.same_background, a.both_miss);
     ASSERT_GT(a.pixels, 0u) << what;
     EXPECT_GT(a.hits, a.pixels / 20) << what << ": the view should show the model";
     EXPECT_GT(a.both_miss, 0u) << what << ": the view should show some background";
     EXPECT_GE(double(a.same_hit), 0.995 * double(a.pixels)) << what;
+    EXPECT_GE(double(a.same_color), 0.99 * double(a.pixels)) << what;
     EXPECT_GE(double(a.close_color), 0.995 * double(a.pixels)) << what;
     EXPECT_EQ(a.same_background, a.both_miss) << what;
 }
