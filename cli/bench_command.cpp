@@ -222,7 +222,7 @@ int run_bench(const BenchArgs& a, const CliContext& context) {
 
 void add_bench_command(CLI::App& app, const CliContext& context) {
     auto args = std::make_shared<BenchArgs>();
-    CLI::App* cmd = app.add_subcommand("bench", "Frames per second and Mrays/s over a camera orbit, one row per scene");
+    CLI::App* cmd = app.add_subcommand("bench", "Frames per second and Mrays/s over a camera orbit, one row per scene (two for --renderer gpu: its batch interface and its on-device path)");
     cmd->add_option("scenes", args->scenes, model_argument_help(true) + "; one or more")->required();
     add_renderer_option(*cmd, args->renderer);
     cmd->add_option("--size", args->size, "Frame size WxH")->capture_default_str();
