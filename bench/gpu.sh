@@ -18,6 +18,7 @@
 # Environment: SIZE (1280x720), FRAMES (20), WARMUP (2), JOBS (build jobs, 2), BUILD (build-bench),
 # SCENES (default: the nine paper scenes, then the examples), COMPARE (cpu: the extra column),
 # TIMEOUT (seconds per scene and renderer, 900), EXTRA (more bench flags, e.g. --no-optimize),
+# ANIMATE (1: the satellites scenes move every frame, bench --animate, as in the paper's video),
 # OUT (a file the table is also written to).
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -30,6 +31,7 @@ BUILD=${BUILD:-build-bench}
 COMPARE=${COMPARE:-}
 TIMEOUT=${TIMEOUT:-900}
 EXTRA=${EXTRA:-}
+ANIMATE=${ANIMATE:-}
 OUT=${OUT:-}
 
 if [ -z "${CSGRAY:-}" ]; then
@@ -80,10 +82,11 @@ command -v nvidia-smi >/dev/null && gpu_name=$(nvidia-smi --query-gpu=name,drive
 
 # One bench run; prints its table rows (the lines after the two header lines) or "FAIL why".
 bench_rows() {
-  local scene=$1 renderer=$2 log err
+  local scene=$1 renderer=$2 log err flags=$EXTRA
+  [[ -n "$ANIMATE" && "$scene" == satellites-* ]] && flags+=" --animate"
   log=$(mktemp) err=$(mktemp)
   if timeout "$TIMEOUT" "$CSGRAY" bench "$scene" --renderer "$renderer" --size "$SIZE" --frames "$FRAMES" \
-      --warmup "$WARMUP" $EXTRA >"$log" 2>"$err"; then
+      --warmup "$WARMUP" $flags >"$log" 2>"$err"; then
     grep '^|' "$log" | tail -n +3
   else
     local rc=$? why
@@ -126,7 +129,7 @@ done
 
 {
   echo "$device${gpu_name:+; nvidia-smi: $gpu_name}"
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $SIZE, median of $FRAMES orbit frames after $WARMUP warm-up${EXTRA:+, $EXTRA}"
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $SIZE, median of $FRAMES orbit frames after $WARMUP warm-up${EXTRA:+, $EXTRA}${ANIMATE:+, satellites moving (--animate)}"
   echo
   echo "$header"
   echo "$rule"
