@@ -42,7 +42,7 @@ struct Row {
     size_t primitives = 0;
     uint32_t height = 0;
     double load_s = 0, optimize_s = 0, build_s = 0, median_ms = 0, p90_ms = 0, fps = 0, mrays = 0;
-    uint64_t peak_bytes = 0, aborted = 0;
+    uint64_t peak_bytes = 0, aborted = 0;  // aborted: unknown on-device (the image build counts nothing)
     double hit_fraction = 0;  // of the last frame's pixels: a blank frame times nothing
     double rebuild_ms = -1;  // median top-level rebuild per frame; < 0 when not animated
 };
@@ -171,12 +171,11 @@ Status bench_one(const BenchArgs& a, const CliContext& context, const std::strin
     row.peak_bytes = peak_resident_bytes();
     rows.push_back(row);
     if (a.renderer != "gpu") return Status::success();
-    // One GPU user at a time; the batch path's buffers (~130 MB of rays and hits at 1280x720)
-    // are not the on-device row's memory.
+    // The batch renderer's device buffers and FrameRenderer's (~130 MB of rays and hits at
+    // 1280x720) go first: the on-device row's memory and device are its own.
     renderer.reset();
     frames = FrameRenderer{};
     Row device_row = row;
-    device_row.aborted = 0;  // the image build of the shader keeps no per-ray statistics
     device_row.rebuild_ms = -1;
     if (Status st = bench_on_device(a, model, w, h, device_row); !st.ok) return st;
     rows.push_back(device_row);
@@ -202,7 +201,8 @@ int run_bench(const BenchArgs& a, const CliContext& context) {
                            {"height", r.height}, {"load_s", r.load_s}, {"optimize_s", r.optimize_s},
                            {"build_s", r.build_s}, {"median_ms", r.median_ms}, {"p90_ms", r.p90_ms},
                            {"fps", r.fps}, {"mrays_per_s", r.mrays}, {"peak_bytes", r.peak_bytes},
-                           {"aborted_rays", r.aborted}, {"hit_fraction", r.hit_fraction}, {"animated", r.rebuild_ms >= 0},
+                           {"aborted_rays", r.path == kOnDevicePath ? nlohmann::json() : nlohmann::json(r.aborted)},
+                           {"hit_fraction", r.hit_fraction}, {"animated", r.rebuild_ms >= 0},
                            {"rebuild_ms", r.rebuild_ms >= 0 ? nlohmann::json(r.rebuild_ms) : nlohmann::json()}});
         std::printf("%s\n", out.dump(2).c_str());
         return kExitOk;
