@@ -67,6 +67,11 @@ def timed(cmd, env, timeout=600):
     return time.perf_counter() - start, rc, out, cpu_of_children() - cpu
 
 
+def drop(path):
+    if os.path.exists(path):
+        os.remove(path)
+
+
 def first_error(text):
     for line in text.splitlines():
         if line.startswith("csgray: ") and not line.startswith("csgray: OpenCASCADE") and "warning" not in line:
@@ -106,6 +111,7 @@ def main():
         docs += [("shipped", p) for p in sorted(shipped)]
 
         rows = []
+        loads = [os.getloadavg()[0]]
         for kind, doc in docs:
             name = os.path.relpath(doc, "/usr/share/freecad/Mod") if kind == "shipped" else os.path.basename(doc)
             png = os.path.join(work, "x.png")
@@ -117,8 +123,11 @@ def main():
                 cache = os.path.join(work, "cache")
                 shutil.rmtree(cache, ignore_errors=True)
                 cenv = dict(os.environ, CSGRAY_CACHE_DIR=cache)
+                # render refuses to replace an existing output without --force: a fresh file each run.
+                drop(png)
                 t, c_rc, c_out, c = timed([args.csgray, "render", doc, "-o", png], cenv)
                 cold, cold_cpu = (t, c) if cold is None or t < cold else (cold, cold_cpu)
+                drop(png)
                 t, _, _, c = timed([args.csgray, "render", doc, "-o", png], cenv)
                 warm, warm_cpu = (t, c) if warm is None or t < warm else (warm, warm_cpu)
                 fenv = dict(os.environ, HOME=home, CSGRAY_BENCH_DOC=doc)
@@ -134,6 +143,7 @@ def main():
                 "freecad_ok": fc_ok, "freecad_shapes": fc_stats.get("shapes", "-"),
                 "freecad_triangles": fc_stats.get("triangles", "-"), "csgray_triangles": brep_triangles(c_out),
             })
+            loads.append(os.getloadavg()[0])
             print("%-60s cold %6.2f warm %6.2f freecad %6.2f %s" % (name, cold, warm, fc,
                                                                   "" if c_rc == 0 else rows[-1]["csgray_error"][:80]), flush=True)
     finally:
@@ -168,8 +178,9 @@ def main():
                  "csgray faster on %d of %d cold, %d of %d warm. In CPU time, cold: %.1fx." % (
                      len(both), g_cold, g_warm, sum(1 for r in both if r["cold"] < r["freecad"]), len(both),
                      sum(1 for r in both if r["warm"] < r["freecad"]), len(both), g_cpu))
-    machine = "%s, %d hardware threads, Python %s; %s" % (platform.platform(), cores, platform.python_version(),
-                                                           args.note or "nothing else noted")
+    machine = "%s, %d hardware threads, Python %s; 1-minute load average %.1f to %.1f during the run (%.1f median); %s" % (
+        platform.platform(), cores, platform.python_version(), min(loads), max(loads), sorted(loads)[len(loads) // 2],
+        args.note or "nothing else noted")
     table = "\n".join(lines)
     print(table)
     print(machine)

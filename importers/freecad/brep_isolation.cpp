@@ -4,6 +4,7 @@
 // dies or hangs is an error about that object, and the viewer or converter carries on. The pool
 // (brep_pool.cpp) runs several of these at once.
 #include <fcntl.h>
+#include <malloc.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,6 +115,14 @@ Status start_brep_worker(const std::string& brep, bool binary, const SourceLocat
         // or libFuzzer's, which would report OCCT's crash as this program's, or csgray's own
         // clean-up on SIGINT/SIGTERM, which is the parent's job).
         for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGINT, SIGTERM, SIGHUP, SIGPIPE}) signal(sig, SIG_DFL);
+        // BRepMesh allocates and frees in waves; glibc's defaults give the heap top back to the
+        // kernel after each (128 KiB trim threshold) and grow it again in small steps, so a
+        // worker spent about a tenth of its time in brk() and refaulting fresh pages (perf on
+        // bench/freecad_speed.py's gears). The worker lives for one shape and then exits:
+        // keeping what it took costs nothing.
+        mallopt(M_TRIM_THRESHOLD, 1 << 30);
+        mallopt(M_TOP_PAD, 64 << 20);
+        mallopt(M_MMAP_THRESHOLD, 64 << 20);
         TriangleMesh m;
         BrepInfo i;
         Status st = brep_to_mesh_in_process(brep, where, options, m, i, binary);

@@ -54,13 +54,16 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
     std::iota(order.begin(), order.end(), size_t(0));
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return jobs[a].brep.size() > jobs[b].brep.size(); });
 
-    auto job_options = [&](size_t j, size_t queued) {
+    auto job_options = [&](size_t j, size_t active) {
         BrepMeshOptions o = options;
         o.tolerance = jobs[j].tolerance;
         o.tessellate = jobs[j].tessellate;
-        // Once fewer shapes wait than there are workers, cores will fall idle as the last ones
-        // finish: OCCT may then spread the faces of each over threads of its own.
-        o.in_parallel = options.in_parallel || queued < workers;
+        // Where fewer shapes are being read and waiting than there are workers, cores are idle:
+        // OCCT may then spread the faces of each over threads of its own. Where every core
+        // already has a shape, its threads would only contend with the other workers, and each
+        // worker would pay the start of its own thread pool (as the gears and lofts of
+        // bench/freecad_speed.py did, 4 shapes on 2 cores).
+        o.in_parallel = options.in_parallel || active < workers;
         o.stats = nullptr;
         return o;
     };
@@ -80,7 +83,8 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
         expired = expired || BrepClock::now() >= deadline;
         while (next < n && (running.size() < workers || expired)) {
             const size_t j = order[next++];
-            const BrepMeshOptions o = job_options(j, n - next);
+            // This one, those still waiting and those running.
+            const BrepMeshOptions o = job_options(j, 1 + (n - next) + running.size());
             if (!options.cache_dir.empty()) {
                 keys[j] = brep_cache_key(jobs[j].brep, jobs[j].binary, o);
                 if (load_cached_brep(options.cache_dir, keys[j], jobs[j].where, results[j].mesh, results[j].info)) {

@@ -26,6 +26,19 @@ void Reader::check_stored_shape(size_t i, double parameter_volume) {
                     std::to_string(parameter_volume) + "); using the parameters, as a FreeCAD recompute would");
 }
 
+Status Reader::tessellated(size_t i, Tessellation*& out) {
+    auto found = tessellations.find(i);
+    if (found == tessellations.end()) {
+        Tessellation t;
+        Status st = stored_brep(i, true, t.mesh, t.info, t.empty_brep);
+        if (!st.ok) return st;
+        if (st = check_mesh_triangles(options.limits, t.mesh.triangles.size(), where(i)); !st.ok) return st;
+        found = tessellations.emplace(i, std::move(t)).first;
+    }
+    out = &found->second;
+    return Status::success();
+}
+
 Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
     node = kNoIndex;
     auto cached = mesh_of.find(i);
@@ -33,20 +46,23 @@ Status Reader::shape_leaf(size_t i, const Affine& frame, uint32_t& node) {
     if (cached != mesh_of.end()) {
         shape = cached->second;
     } else {
-        TriangleMesh mesh;
-        BrepInfo info;
-        bool empty = false;
-        Status st = stored_brep(i, true, mesh, info, empty);
-        if (!st.ok) return st;
-        if (st = check_mesh_triangles(options.limits, mesh.triangles.size(), where(i)); !st.ok) return st;
-        if (!info.has_solid || mesh.triangles.empty()) {
-            if (!empty && nodes[i].role != Role::Body) warn(i, "stored shape has no solid; nothing to show");
+        Tessellation* t = nullptr;
+        if (Status st = tessellated(i, t); !st.ok) return st;
+        const TriangleMesh& read = tessellated_mesh(*t);
+        if (!t->info.has_solid || read.triangles.empty()) {
+            if (!t->empty_brep && nodes[i].role != Role::Body) warn(i, "stored shape has no solid; nothing to show");
             mesh_of[i] = kNoIndex;
             return Status::success();
         }
-        warn_if_open(i, info);
-        shape = uint32_t(tree.meshes.size());
-        tree.meshes.push_back(std::move(mesh));
+        warn_if_open(i, t->info);
+        if (t->in_tree != kNoIndex) {
+            shape = t->in_tree;
+        } else {
+            shape = uint32_t(tree.meshes.size());
+            tree.meshes.push_back(std::move(t->mesh));
+            t->mesh = {};
+            t->in_tree = shape;
+        }
         mesh_of[i] = shape;
     }
     if (shape != kNoIndex) node = stored_mesh_leaf(i, shape, frame);

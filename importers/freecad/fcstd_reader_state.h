@@ -120,6 +120,21 @@ struct Reader {
 
     Status build(size_t root, const Affine& frame, uint32_t& node);
     Status shape_leaf(size_t i, const Affine& frame, uint32_t& node);
+    // Object i's stored shape tessellated, read once for every leaf drawn from it: shape_leaf
+    // and face_colored_leaf both need it, and a face-coloured object whose colours do not fit
+    // its faces falls back to the plain leaf. Checked against --max-triangles.
+    struct Tessellation {
+        TriangleMesh mesh;  // moved into tree.meshes[in_tree] by the plain leaf
+        BrepInfo info;
+        bool empty_brep = false;
+        uint32_t in_tree = kNoIndex;
+    };
+    std::map<size_t, Tessellation> tessellations;
+    Status tessellated(size_t i, Tessellation*& out);
+    // The mesh as read, wherever it now lives.
+    const TriangleMesh& tessellated_mesh(const Tessellation& t) const {
+        return t.in_tree != kNoIndex ? tree.meshes[t.in_tree] : t.mesh;
+    }
     // The warning for a tessellation with unmatched edges (shape_leaf and face_colored_leaf).
     void warn_if_open(size_t i, const BrepInfo& info);
     // The leaf that draws object i's stored mesh `shape`, placed by `frame`.
