@@ -84,8 +84,17 @@ void Reader::read_shapes_ahead() {
     // shape missed here is read when the walk reaches it, one missed in vain only costs time).
     std::vector<std::pair<size_t, bool>> wanted;
     std::set<size_t> seen;
+    // A body's Tip is drawn as the body (whose stored shape is the Tip's, placed): reading the
+    // Tip's own shape too doubled the OCCT work of every PartDesign document (Drilling_1).
+    std::set<size_t> tips;
+    for (size_t b = 0; b < doc.objects.size(); ++b) {
+        if (nodes[b].role != Role::Body) continue;
+        std::vector<std::string> tip = read_links(doc.objects[b], "Tip");
+        auto t = tip.empty() ? doc.index.end() : doc.index.find(tip[0]);
+        if (t != doc.index.end() && nodes[t->second].parent == b) tips.insert(t->second);
+    }
     for (size_t root = 0; root < doc.objects.size(); ++root) {
-        if (!nodes[root].visible) continue;
+        if (!nodes[root].visible || tips.count(root)) continue;
         if (is_solid(nodes[root].role) && !look_of(root).faces.empty() && !shape_file(doc.objects[root]).empty()) {
             // Drawn from its stored shape for its face colours (Reader::show_solid).
             if (seen.insert(root).second) wanted.emplace_back(root, true);
