@@ -69,9 +69,15 @@ gears, lofts, breps and primitives, December 2026):
   does not show in the profile.
 - After the workers: building the tree, flattening, the BVH and Embree's and TBB's start, about
   0.1 s of wall on lofts.
-- The first frame, 800x600 (480 000 primary rays, csgray's default size, kept): 90-180 ms of
-  CPU, the largest single item for the small documents (half of csgray's CPU there); the PNG
-  (zlib) 12-21 ms.
+- The first frame, 800x600 (480 000 primary rays, csgray's default size, kept): 90-280 ms of
+  CPU, the largest single item for the small documents (half of csgray's CPU there) and more
+  than the tessellation for fillets (the mesh leaves' intersection in the CSG kernel alone is
+  80 ms there); the PNG (zlib) 12-21 ms.
+- Wasted work found and removed: a PartDesign body's Tip was read and tessellated beside the
+  body, whose stored shape is the same (Drilling_1: two workers for one shape); a face-coloured
+  object whose colours do not fit its faces was tessellated twice. The only other shape read in
+  vain among all these documents is a measured primitive inside a hidden App::Part
+  (visibility.FCStd).
 """
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
