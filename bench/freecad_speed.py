@@ -75,9 +75,9 @@ gears, lofts, breps and primitives, December 2026):
   80 ms there); the PNG (zlib) 12-21 ms.
 - Wasted work found and removed: a PartDesign body's Tip was read and tessellated beside the
   body, whose stored shape is the same (Drilling_1: two workers for one shape); a face-coloured
-  object whose colours do not fit its faces was tessellated twice. The only other shape read in
-  vain among all these documents is a measured primitive inside a hidden App::Part
-  (visibility.FCStd).
+  object whose colours do not fit its faces was tessellated twice; what lies inside a hidden
+  App::Part was read (visibility.FCStd's measured primitive, the only one among these documents).
+  No other shape is read in vain in any of them.
 """
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)

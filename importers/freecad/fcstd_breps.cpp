@@ -93,8 +93,33 @@ void Reader::read_shapes_ahead() {
         auto t = tip.empty() ? doc.index.end() : doc.index.find(tip[0]);
         if (t != doc.index.end() && nodes[t->second].parent == b) tips.insert(t->second);
     }
+    // Inside a hidden App::Part or body nothing shows, whatever its own Visibility (groups hide
+    // nothing: their members show by their own). Each object's answer is its parent's, found
+    // once (containers nest a hundred thousand deep: deep_documents_test.cpp).
+    enum : uint8_t { kUnknown, kShown, kHidden };
+    std::vector<uint8_t> holder(nodes.size(), kUnknown);
+    std::vector<size_t> chain;
+    auto in_hidden_holder = [&](size_t o) {
+        chain.clear();
+        size_t p = nodes[o].parent;
+        uint8_t answer = kShown;
+        while (p != SIZE_MAX && chain.size() <= nodes.size()) {
+            if (holder[p] != kUnknown) {
+                answer = holder[p];
+                break;
+            }
+            if (!nodes[p].visible && (nodes[p].role == Role::Container || nodes[p].role == Role::Body)) {
+                answer = kHidden;
+                break;
+            }
+            chain.push_back(p);
+            p = nodes[p].parent;
+        }
+        for (size_t c : chain) holder[c] = answer;  // what lies inside each of them
+        return answer == kHidden;
+    };
     for (size_t root = 0; root < doc.objects.size(); ++root) {
-        if (!nodes[root].visible || tips.count(root)) continue;
+        if (!nodes[root].visible || tips.count(root) || in_hidden_holder(root)) continue;
         if (is_solid(nodes[root].role) && !look_of(root).faces.empty() && !shape_file(doc.objects[root]).empty()) {
             // Drawn from its stored shape for its face colours (Reader::show_solid).
             if (seen.insert(root).second) wanted.emplace_back(root, true);

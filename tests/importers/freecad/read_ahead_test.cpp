@@ -1,7 +1,8 @@
 // What the read-ahead hands the BRep workers (importers/freecad/fcstd_breps.cpp): each shape the
 // picture needs, once. A PartDesign body is drawn from its own stored shape, which is its Tip's
 // placed by the body, so the Tip's stored shape is not read as well (it was, doubling the OCCT
-// work of every PartDesign document). Counted with the pool's own stats (brep_pool.h).
+// work of every PartDesign document), nor what lies inside a hidden App::Part. Counted with the
+// pool's own stats (brep_pool.h).
 #include <gtest/gtest.h>
 
 #include "fcstd_builder.h"
@@ -67,6 +68,30 @@ TEST(FreecadReadAhead, AVisibleFeatureBesideTheTipIsStillRead) {
     ASSERT_TRUE(st.ok) << st.to_string();
     ASSERT_EQ(tree.primitives.size(), 2u);  // the body (for its Tip) and the visible Pad
     EXPECT_EQ(stats.shapes, 2u);
+}
+
+TEST(FreecadReadAhead, NothingInsideAHiddenPartIsRead) {
+    // FreeCAD shows nothing inside a hidden App::Part, whatever the members' own Visibility;
+    // nested one level down here, beside a shown Part whose member is read.
+    const std::string brep = box_brep();
+    test::TempDir dir;
+    Tree tree;
+    freecad::BrepPoolStats stats;
+    Status st = read_counting(
+        dir,
+        {{"Document.xml",
+          document({{"App::Part", "Hidden", group({"Inner"}) + visibility(false)},
+                    {"App::Part", "Inner", group({"Buried"})},
+                    {"Part::Feature", "Buried", shape("PartShape.brp")},
+                    {"App::Part", "Shown", group({"Kept"})},
+                    {"Part::Feature", "Kept", shape("PartShape1.brp")}})},
+         {"PartShape.brp", brep},
+         {"PartShape1.brp", brep}},
+        tree, stats);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_EQ(tree.primitives.size(), 1u);
+    EXPECT_EQ(tree.primitives[0].where.object, "Kept");
+    EXPECT_EQ(stats.shapes, 1u);  // before: Buried's too
 }
 
 }  // namespace
