@@ -84,8 +84,42 @@ void Reader::read_shapes_ahead() {
     // shape missed here is read when the walk reaches it, one missed in vain only costs time).
     std::vector<std::pair<size_t, bool>> wanted;
     std::set<size_t> seen;
+    // A body's Tip is drawn as the body (whose stored shape is the Tip's, placed): reading the
+    // Tip's own shape too doubled the OCCT work of every PartDesign document (Drilling_1).
+    std::set<size_t> tips;
+    for (size_t b = 0; b < doc.objects.size(); ++b) {
+        if (nodes[b].role != Role::Body) continue;
+        std::vector<std::string> tip = read_links(doc.objects[b], "Tip");
+        auto t = tip.empty() ? doc.index.end() : doc.index.find(tip[0]);
+        if (t != doc.index.end() && nodes[t->second].parent == b) tips.insert(t->second);
+    }
+    // Inside a hidden App::Part or body nothing shows, whatever its own Visibility (groups hide
+    // nothing: their members show by their own). Each object's answer is its parent's, found
+    // once (containers nest a hundred thousand deep: deep_documents_test.cpp).
+    enum : uint8_t { kUnknown, kShown, kHidden };
+    std::vector<uint8_t> holder(nodes.size(), kUnknown);
+    std::vector<size_t> chain;
+    auto in_hidden_holder = [&](size_t o) {
+        chain.clear();
+        size_t p = nodes[o].parent;
+        uint8_t answer = kShown;
+        while (p != SIZE_MAX && chain.size() <= nodes.size()) {
+            if (holder[p] != kUnknown) {
+                answer = holder[p];
+                break;
+            }
+            if (!nodes[p].visible && (nodes[p].role == Role::Container || nodes[p].role == Role::Body)) {
+                answer = kHidden;
+                break;
+            }
+            chain.push_back(p);
+            p = nodes[p].parent;
+        }
+        for (size_t c : chain) holder[c] = answer;  // what lies inside each of them
+        return answer == kHidden;
+    };
     for (size_t root = 0; root < doc.objects.size(); ++root) {
-        if (!nodes[root].visible) continue;
+        if (!nodes[root].visible || tips.count(root) || in_hidden_holder(root)) continue;
         if (is_solid(nodes[root].role) && !look_of(root).faces.empty() && !shape_file(doc.objects[root]).empty()) {
             // Drawn from its stored shape for its face colours (Reader::show_solid).
             if (seen.insert(root).second) wanted.emplace_back(root, true);
