@@ -23,6 +23,7 @@ add_library(csgray_geometry STATIC
   extrude.cpp
   font_lookup.cpp
   text_2d.cpp
+  dxf_reader.cpp
 )
 find_package(Qhull REQUIRED CONFIG)
 target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT

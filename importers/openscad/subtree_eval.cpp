@@ -9,6 +9,7 @@
 
 #include "core/limits.h"
 #include "geometry/clipper_2d.h"
+#include "geometry/dxf_reader.h"
 #include "geometry/extrude.h"
 #include "geometry/hull_3d.h"
 #include "geometry/mesh_shadow.h"
@@ -233,6 +234,7 @@ private:
     Status linear_extrude(uint32_t i, const Statement& s);
     Status rotate_extrude(uint32_t i, const Statement& s);
     Status import_file(uint32_t i, const Statement& s);
+    Status import_dxf(uint32_t i, const Statement& s, const Arguments& a, const std::string& path);
     // Both extrusions: the 2D union of the children, with the node's $fn/$fa/$fs and the limits.
     template <class Params>
     Status extrude(uint32_t i, const Statement& s, const Arguments& a, Params p,
@@ -721,11 +723,36 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
         OffReadOptions o;
         o.limits = diag_.limits;
         st = read_off_file(resolve(file), mesh, o);
+    } else if (ext == ".dxf") {
+        return import_dxf(i, s, a, resolve(file));
     } else {
         return unsupported(s, "import of " + (ext.empty() ? std::string("a file without extension") : ext));
     }
     if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
     return add_solid(i, s, std::move(mesh), false);
+}
+
+// OpenSCAD's ImportNode for a DXF: its reader's outlines, sanitized as every 2D leaf is.
+Status Evaluator::import_dxf(uint32_t i, const Statement& s, const Arguments& a, const std::string& path) {
+    geometry::DxfOptions o;
+    o.layer = text_of(a, "layer", "");
+    if (const Value* v = a.get("origin"))
+        if (auto origin = as_vec2(*v); origin && std::isfinite(origin->x) && std::isfinite(origin->y))
+            o.origin_x = origin->x, o.origin_y = origin->y;
+    o.scale = a.number("scale").value_or(1);
+    if (!(o.scale > 0)) o.scale = 1;  // as ImportNode's instantiation makes it
+    const Resolution res = read_resolution(a);
+    o.fn = res.fn, o.fs = res.fs, o.fa = res.fa;
+    o.limits = diag_.limits;
+    geometry::Polygon2d poly;
+    Diagnostics local;
+    Status st = geometry::read_dxf_file(path, o, poly, &local);
+    for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
+    local.clear();
+    if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
+    set_polygon(i, geometry::sanitize_2d(poly, &local));
+    relay(s, local);
+    return Status::success();
 }
 
 Status Evaluator::surface(uint32_t i, const Statement& s) {
