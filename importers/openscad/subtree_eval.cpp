@@ -235,14 +235,17 @@ private:
     Status rotate_extrude(uint32_t i, const Statement& s);
     Status import_file(uint32_t i, const Statement& s);
     Status import_dxf(uint32_t i, const Statement& s, const Arguments& a, const std::string& path);
+    Status dxf_profile(const Statement& s, const Arguments& a, const std::string& path, double scale, Polygon2d& out);
     // Both extrusions: the 2D union of the children, with the node's $fn/$fa/$fs and the limits.
     template <class Params>
     Status extrude(uint32_t i, const Statement& s, const Arguments& a, Params p,
-                   Status (*make)(const Polygon2d&, const Params&, TriangleMesh&)) {
+                   Status (*make)(const Polygon2d&, const Params&, TriangleMesh&), const Polygon2d* profile = nullptr) {
         const Resolution res = read_resolution(a);
         p.fn = res.fn, p.fs = res.fs, p.fa = res.fa;
         p.limits = diag_.limits;
-        Geometry g = take_union(i);
+        Geometry g;
+        if (profile) g.dim = Geometry::Dim::Two, g.polygon = *profile;  // a DXF file = instead of children
+        else g = take_union(i);
         if (g.dim != Geometry::Dim::Two) {
             results_[i] = Geometry{};
             return Status::success();
@@ -686,8 +689,7 @@ Status Evaluator::text(uint32_t i, const Statement& s) {
 }
 
 Status Evaluator::linear_extrude(uint32_t i, const Statement& s) {
-    Arguments a(s, {"height"}, {"center", "convexity", "twist", "slices", "scale", "file", "layer", "origin"}, diag_);
-    if (a.get("file")) return unsupported(s, "a DXF profile");
+    Arguments a(s, {"height"}, {"center", "convexity", "twist", "slices", "scale", "file", "layer", "origin", "timestamp"}, diag_);
     geometry::LinearExtrude p;
     p.height = a.number("height").value_or(100);
     p.center = a.flag("center");
@@ -697,14 +699,25 @@ Status Evaluator::linear_extrude(uint32_t i, const Statement& s) {
         if (v->kind == Value::Kind::Number) p.scale = {v->number, v->number};
         else if (auto v2 = as_vec2(*v)) p.scale = *v2;
     }
+    if (a.get("file")) {  // OpenSCAD reads the DXF at the top's x scale
+        Polygon2d profile;
+        if (Status st = dxf_profile(s, a, resolve(text_of(a, "file", "")), p.scale.x, profile); !st.ok) return st;
+        return extrude(i, s, a, p, geometry::linear_extrude_mesh, &profile);
+    }
     return extrude(i, s, a, p, geometry::linear_extrude_mesh);
 }
 
 Status Evaluator::rotate_extrude(uint32_t i, const Statement& s) {
-    Arguments a(s, {}, {"angle", "convexity", "file", "layer", "origin", "scale"}, diag_);
-    if (a.get("file")) return unsupported(s, "a DXF profile");
+    Arguments a(s, {}, {"angle", "convexity", "file", "layer", "origin", "scale", "timestamp"}, diag_);
     geometry::RotateExtrude p;
     p.angle = a.number("angle").value_or(360);
+    if (a.get("file")) {
+        double scale = a.number("scale").value_or(1);
+        if (!(scale > 0)) scale = 1;
+        Polygon2d profile;
+        if (Status st = dxf_profile(s, a, resolve(text_of(a, "file", "")), scale, profile); !st.ok) return st;
+        return extrude(i, s, a, p, geometry::rotate_extrude_mesh, &profile);
+    }
     return extrude(i, s, a, p, geometry::rotate_extrude_mesh);
 }
 
@@ -734,23 +747,33 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
 
 // OpenSCAD's ImportNode for a DXF: its reader's outlines, sanitized as every 2D leaf is.
 Status Evaluator::import_dxf(uint32_t i, const Statement& s, const Arguments& a, const std::string& path) {
+    double scale = a.number("scale").value_or(1);
+    if (!(scale > 0)) scale = 1;  // as ImportNode's instantiation makes it
+    Polygon2d poly;
+    if (Status st = dxf_profile(s, a, path, scale, poly); !st.ok) return st;
+    set_polygon(i, std::move(poly));
+    return Status::success();
+}
+
+// The sanitized outlines of the DXF `path` with the node's layer, origin and $fn/$fa/$fs.
+Status Evaluator::dxf_profile(const Statement& s, const Arguments& a, const std::string& path, double scale,
+                              Polygon2d& out) {
     geometry::DxfOptions o;
     o.layer = text_of(a, "layer", "");
     if (const Value* v = a.get("origin"))
         if (auto origin = as_vec2(*v); origin && std::isfinite(origin->x) && std::isfinite(origin->y))
             o.origin_x = origin->x, o.origin_y = origin->y;
-    o.scale = a.number("scale").value_or(1);
-    if (!(o.scale > 0)) o.scale = 1;  // as ImportNode's instantiation makes it
+    o.scale = scale;
     const Resolution res = read_resolution(a);
     o.fn = res.fn, o.fs = res.fs, o.fa = res.fa;
     o.limits = diag_.limits;
-    geometry::Polygon2d poly;
+    Polygon2d poly;
     Diagnostics local;
     Status st = geometry::read_dxf_file(path, o, poly, &local);
     for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
     local.clear();
-    if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
-    set_polygon(i, geometry::sanitize_2d(poly, &local));
+    if (!st.ok) return Status::error(diag_.at(s), std::string(s.name) + ": " + st.to_string());
+    out = geometry::sanitize_2d(poly, &local);
     relay(s, local);
     return Status::success();
 }

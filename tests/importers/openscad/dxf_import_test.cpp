@@ -15,6 +15,7 @@
 
 #include "core/flatten.h"
 #include "core/tree.h"
+#include "ground_truth/mesh_boolean.h"
 #include "geometry/clipper_2d.h"
 #include "geometry/dxf_reader.h"
 #include "geometry/extrude.h"
@@ -24,6 +25,7 @@
 #include "test_helpers.h"
 
 using namespace csgray;
+using namespace csgray::openscad;
 namespace scad = csgray::test::scad;
 
 namespace {
@@ -186,5 +188,217 @@ TEST_P(DxfExampleLayerTest, OutlinesHaveOpenscadsPoints) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedDxfs, DxfExampleLayerTest, testing::ValuesIn(kExampleLayers),
                          [](const testing::TestParamInfo<ExampleLayer>& info) { return std::string(info.param.name); });
+
+// A square grid of parallel rays over the bounds, looking along `dir`.
+std::vector<Ray> grid_rays(const Box& bounds, Vec3 dir, int width) {
+    dir = dir / length(dir);
+    Vec3 u = cross(dir, std::fabs(dir.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0});
+    u = u / length(u);
+    const Vec3 v = cross(u, dir);
+    const double size = bounds.diagonal();
+    const Vec3 c = bounds.center() - dir * size;
+    std::vector<Ray> rays;
+    for (int y = 0; y < width; ++y)
+        for (int x = 0; x < width; ++x) {
+            const double a = ((x + 0.5) / width - 0.5) * size, b = ((y + 0.5) / width - 0.5) * size;
+            rays.push_back({c + u * a + v * b, dir, 0});
+        }
+    return rays;
+}
+
+// The model read as the pipeline reads it, faceted, with CGAL for 3D booleans below mesh nodes:
+// no openscad process beyond the .csg export, and every facet-interior pixel (it and its 8
+// neighbours hit one primitive with one normal; at facet edges a float corner of openscad's STL
+// may move the hit) at the depth of openscad's own mesh of the whole model, within 2e-6 of its size.
+void expect_in_process_and_openscads_depths(const std::string& path) {
+    SCOPED_TRACE(path);
+    ScadOptions options;
+    options.fidelity = Fidelity::Faceted;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    options.mesh_boolean = ground_truth::mesh_boolean;
+    Tree ours;
+    const Status st = read_scad_file(path, ours, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_GT(stats.in_process + stats.reused, 0u);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
+    test::TempDir dir;
+    TriangleMesh theirs = scad::openscad_file_mesh(dir, path, "whole");
+    ASSERT_FALSE(theirs.triangles.empty());
+    Tree whole;
+    whole.meshes.push_back(std::move(theirs));
+    Primitive leaf;
+    leaf.kind = PrimitiveKind::Mesh;
+    leaf.shape = 0;
+    whole.root = whole.add_leaf(leaf);
+    const FlatScene a = flatten(ours), b = flatten(whole);
+    const double size = b.bounds.diagonal(), tol = 2e-6 * size;
+    const int width = 96;
+    for (Vec3 d : {Vec3{-1, -0.7, -0.5}, Vec3{0.3, 1, -0.8}}) {
+        const std::vector<Ray> rays = grid_rays(b.bounds, d, width);
+        std::vector<RayHit> ha(rays.size());
+        for (size_t k = 0; k < rays.size(); ++k) ha[k] = oracle_trace(a, rays[k]);
+        int compared = 0, mismatched = 0;
+        for (int y = 1; y + 1 < width; ++y)
+            for (int x = 1; x + 1 < width; ++x) {
+                const RayHit& h = ha[size_t(y) * width + x];
+                if (!h.hit()) continue;
+                bool interior = true;
+                for (int dy = -1; dy <= 1 && interior; ++dy)
+                    for (int dx = -1; dx <= 1 && interior; ++dx) {
+                        const RayHit& n = ha[size_t(y + dy) * width + x + dx];
+                        interior = n.hit() && n.primitive == h.primitive && length(n.normal - h.normal) < 1e-5;
+                    }
+                if (!interior) continue;
+                ++compared;
+                const RayHit hb = oracle_trace(b, rays[size_t(y) * width + x]);
+                if (!hb.hit() || std::fabs(hb.t - h.t) > tol) ++mismatched;
+            }
+        EXPECT_GT(compared, 100);
+        EXPECT_EQ(mismatched, 0) << "of " << compared;
+    }
+}
+
+// OpenSCAD's examples that import DXFs, one test each (openscad's CGAL export of the whole
+// model is most of the time). example009's takes about 3 s here, so it runs with
+// CSGRAY_SLOW_TESTS=1; its layers are checked one by one above. example015 is 2D: its shape is
+// extruded below.
+class DxfExampleTest : public testing::TestWithParam<const char*> {};
+
+TEST_P(DxfExampleTest, LoadsInProcessAndTracesToOpenscadsMesh) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    const std::string name = GetParam();
+    if (name == "example009.scad" && !std::getenv("CSGRAY_SLOW_TESTS"))
+        GTEST_SKIP() << "openscad's export of example009 takes about 3 s; set CSGRAY_SLOW_TESTS=1";
+    const std::string path = std::string(kExamples) + name;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing";
+    expect_in_process_and_openscads_depths(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedExamples, DxfExampleTest,
+                         testing::Values("example007.scad", "example008.scad", "example009.scad", "example013.scad"),
+                         [](const testing::TestParamInfo<const char*>& info) { return test::parameter_name(info.param); });
+
+// example015's shape (a DXF layer scaled by 2 among 2D booleans), and the deprecated file = of
+// both extrusions (linear_extrude reads the DXF at its top's x scale).
+TEST(DxfImport, Example015ShapeAndExtrusionFilesTraceToOpenscadsMesh) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    const std::string e9 = std::string(kExamples) + "example009.dxf", e7 = std::string(kExamples) + "example007.dxf";
+    if (!std::filesystem::exists(e9) || !std::filesystem::exists(e7)) GTEST_SKIP() << "the examples' DXFs are missing";
+    test::TempDir dir;
+    const std::string path = dir.file("files.scad");
+    test::write_file(path, "use <" + std::string(kExamples) + "example015.scad>\nlinear_extrude(5) shape();\n"
+                           "translate([0, 0, 10]) linear_extrude(file = \"" + e7 + "\", layer = \"cutout1\", height = 10, scale = 0.5);\n"
+                           "translate([0, 0, 30]) rotate_extrude(file = \"" + e7 + "\", layer = \"dorn\", origin = [0, 0], $fn = 20);\n");
+    expect_in_process_and_openscads_depths(path);
+}
+
+// openscad's points of `scad` (3D) and its log.
+std::vector<Vec3> openscad_points_and_log(const test::TempDir& dir, const std::string& scad, const std::string& name,
+                                          std::string& log) {
+    const std::string in = dir.file(name + ".scad"), stl = dir.file(name + ".stl");
+    test::write_file(in, scad + "\n");
+    const int rc = test::run_command("openscad --export-format binstl -o " + stl + " " + in + " 2>&1", &log);
+    EXPECT_EQ(rc, 0) << log;
+    TriangleMesh m;
+    const Status st = read_stl_file(stl, m);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    return m.vertices;
+}
+
+bool any_warning_has(const Diagnostics& d, const std::string& text, int line) {
+    for (const Diagnostic& w : d)
+        if (w.message.find(text) != std::string::npos && w.where.line == line) return true;
+    return false;
+}
+
+// What OpenSCAD only warns about: the warning (with the file's line), and OpenSCAD's geometry,
+// including how an entity lacking values runs on into the next one and how an unreadable group
+// code ends the reading.
+TEST(DxfReader, MalformedFilesWarnAsOpenscadAndKeepItsGeometry) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    struct Malformed {
+        const char* name;
+        std::string text;
+        const char* ours;    // in our warning
+        int line;            // of the file, where our warning points
+        const char* theirs;  // in openscad's log
+    };
+    const std::string tri = line(0, 0, 10, 0) + line(10, 0, 0, 10) + line(0, 10, 0, 0);  // 3 x 12 lines
+    const std::string unsupported = group(0, "SPLINE") + group(8, "0") + group(10, "1") + group(20, "1") +
+                                    group(0, "POLYLINE") + group(8, "0") + group(0, "VERTEX") + group(10, "1") +
+                                    group(20, "2") + group(0, "SEQEND");
+    const std::string broken_line = group(0, "LINE") + group(8, "0") + group(10, "abc") + group(20, "20") +
+                                    group(11, "30") + group(21, "20");
+    const std::vector<Malformed> cases = {
+        // SECTION, ENTITIES: 4 lines; the triangle: 36; SPLINE's name on line 42.
+        {"unsupported", dxf(entities(tri + unsupported)), "unsupported DXF entity 'SPLINE'", 42, "Unsupported DXF Entity 'SPLINE'"},
+        // The value "abc" on line 46; the LINE it breaks (line 42) lacks a point and runs on into
+        // the next, which then draws from its own second value.
+        {"illegal_value", dxf(entities(tri + broken_line + line(20, 0, 30, 0) + line(30, 0, 25, 8) + line(25, 8, 20, 0))),
+         "illegal value 'abc'", 46, "Illegal value"},
+        {"run_on", dxf(entities(tri + broken_line + line(20, 0, 30, 0) + line(30, 0, 25, 8) + line(25, 8, 20, 0))),
+         "not enough values for LINE", 42, "Not enough input values"},
+        // The group code on line 43 (after ENDSEC) is no number: the rest is not read.
+        {"illegal_id", entities(tri) + "abc\nLINE\n" + line(20, 0, 30, 0) + group(0, "EOF"), "illegal group code 'abc'", 43,
+         "Illegal ID"},
+    };
+    for (const Malformed& c : cases) {
+        SCOPED_TRACE(c.name);
+        test::TempDir dir;
+        const std::string path = dir.file(std::string(c.name) + ".dxf");
+        test::write_file(path, c.text);
+        Diagnostics warnings;
+        const std::vector<Vec3> ours = our_points(path, opts(), &warnings);
+        EXPECT_TRUE(any_warning_has(warnings, c.ours, c.line)) << (warnings.empty() ? "none" : warnings[0].to_string());
+        for (const Diagnostic& w : warnings) EXPECT_EQ(w.where.file, path);
+        std::string log;
+        const std::vector<Vec3> theirs =
+            openscad_points_and_log(dir, "linear_extrude(height = 1) import(\"" + path + "\");", c.name, log);
+        EXPECT_NE(log.find(c.theirs), std::string::npos) << log;
+        EXPECT_TRUE(scad::same_point_set(ours, theirs));
+    }
+}
+
+// What OpenSCAD would loop on or read as garbage is an error naming the file and line; a file
+// that cannot be read names the file. Nothing is left half made.
+TEST(DxfReader, BadInputIsAnErrorNamingFileAndLine) {
+    geometry::Polygon2d p;
+    Status st = geometry::parse_dxf(dxf(entities(line(0, 0, 1e300, 0))), "far.dxf", opts(), p);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "far.dxf");
+    EXPECT_EQ(st.where.line, 6);  // the LINE's name
+    EXPECT_TRUE(p.empty());
+    st = geometry::parse_dxf(dxf(entities(arc(0, 0, 1, 1e300, 0))), "spin.dxf", opts(), p);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.line, 6);
+    geometry::DxfOptions many = opts("", 0, 0, 1, 1e8);
+    many.limits.mesh_triangles = 1000;
+    st = geometry::parse_dxf(dxf(entities(circle(0, 0, 1))), "fine.dxf", many, p);
+    EXPECT_FALSE(st.ok);
+    EXPECT_NE(st.message.find("limit"), std::string::npos) << st.message;
+    st = geometry::read_dxf_file("/nonexistent/none.dxf", opts(), p);
+    EXPECT_FALSE(st.ok);
+    EXPECT_NE(st.to_string().find("none.dxf"), std::string::npos) << st.to_string();
+    // Empty and truncated text: nothing, no error.
+    EXPECT_TRUE(geometry::parse_dxf("", "e.dxf", opts(), p).ok);
+    EXPECT_TRUE(p.empty());
+    EXPECT_TRUE(geometry::parse_dxf("0\nSECTION\n2\nENTITIES\n0\nLINE\n10\n", "t.dxf", opts(), p).ok);
+}
+
+// The load runs one openscad process, the .csg export: the CLI's note counts none beyond it.
+TEST(DxfImport, CliLoadRunsNoOpenscadBeyondTheExport) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    const std::string path = std::string(kExamples) + "example007.scad";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing";
+    test::TempDir dir;
+    std::string out;
+    const int rc = test::run_command(test::csgray_binary() + " render " + path + " --size 64x48 --no-cache -o " +
+                                         dir.file("e7.png") + " 2>&1",
+                                     &out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("5 evaluated by csgray, 0 by openscad (0 process(es) run)"), std::string::npos) << out;
+}
 
 }  // namespace
