@@ -133,6 +133,8 @@ std::vector<Vec3> openscad_points(const test::TempDir& dir, const std::string& d
     return scad::openscad_mesh(dir, scad, name).vertices;
 }
 
+void PrintTo(const DxfCase& c, std::ostream* os) { *os << c.name; }
+
 class DxfEntityTest : public testing::TestWithParam<DxfCase> {};
 
 TEST_P(DxfEntityTest, OutlinesHaveOpenscadsPoints) {
@@ -169,6 +171,8 @@ const ExampleLayer kExampleLayers[] = {
     {"e013_all_layers_blocks", "example013.dxf", "", 0, 0, 1},
     {"e015_body_scaled", "example009.dxf", "body", 0, 0, 2},
 };
+
+void PrintTo(const ExampleLayer& e, std::ostream* os) { *os << e.name; }
 
 class DxfExampleLayerTest : public testing::TestWithParam<ExampleLayer> {};
 
