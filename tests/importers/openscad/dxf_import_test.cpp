@@ -405,4 +405,23 @@ TEST(DxfImport, CliLoadRunsNoOpenscadBeyondTheExport) {
     EXPECT_NE(out.find("5 evaluated by csgray, 0 by openscad (0 process(es) run)"), std::string::npos) << out;
 }
 
+// Public drawings by other programs (tests/corpus/dxf/SOURCES.md): the same points as openscad's.
+class DxfPublicTest : public testing::TestWithParam<const char*> {};
+
+TEST_P(DxfPublicTest, OutlinesHaveOpenscadsPoints) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    const std::string path = test::source_path(std::string("tests/corpus/dxf/") + GetParam() + ".dxf");
+    test::TempDir dir;
+    const std::vector<Vec3> ours = our_points(path, opts());
+    const std::vector<Vec3> theirs = openscad_points(dir, path, "", GetParam());
+    ASSERT_FALSE(theirs.empty());
+    EXPECT_TRUE(scad::same_point_set(ours, theirs));
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, DxfPublicTest,
+                         testing::Values("arrayed-holes", "blocks1", "blocks2", "circlesellipsesarcs", "dimensions",
+                                         "ellipticalarcs", "ellipticalarcs2", "issue42", "lwpolylines", "openscad_export",
+                                         "supported_entities"),
+                         [](const testing::TestParamInfo<const char*>& info) { return test::parameter_name(info.param); });
+
 }  // namespace
