@@ -8,6 +8,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 pkg_check_modules(CSGRAY_TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 add_library(csgray_geometry STATIC
   hull_3d.cpp
   mesh_shadow.cpp
@@ -24,7 +25,8 @@ add_library(csgray_geometry STATIC
   font_lookup.cpp
   text_2d.cpp
   dxf_reader.cpp
+  svg_reader.cpp
 )
 find_package(Qhull REQUIRED CONFIG)
-target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT
+target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT PkgConfig::LIBXML2
   Qhull::qhull_r)

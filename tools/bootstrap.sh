@@ -24,6 +24,7 @@ packages=(
   libpolyclipping-dev        # geometry: OpenSCAD's 2D operations (Clipper 6.4)
   libglu1-mesa-dev           # geometry: GLU's tessellator fills the extrusions' caps
   libqhull-dev               # geometry: hull() and minkowski() convex hulls (qhull's reentrant libqhull_r)
+  libxml2-dev                # geometry: SVG import read with the XML reader OpenSCAD's libsvg uses
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  # ground_truth: exact CGAL booleans
   libvtk9-dev                # ground_truth: .vtp mesh export through VTK's IOXML
   clang libclang-rt-14-dev   # fuzz/: libFuzzer targets

@@ -10,6 +10,7 @@
 #include "core/limits.h"
 #include "geometry/clipper_2d.h"
 #include "geometry/dxf_reader.h"
+#include "geometry/svg_reader.h"
 #include "geometry/extrude.h"
 #include "geometry/hull_3d.h"
 #include "geometry/mesh_shadow.h"
@@ -738,6 +739,21 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
         st = read_off_file(resolve(file), mesh, o);
     } else if (ext == ".dxf") {
         return import_dxf(i, s, a, resolve(file));
+    } else if (ext == ".svg") {
+        geometry::SvgOptions o;
+        o.dpi = a.number("dpi").value_or(72);
+        if (!(o.dpi >= 0.001)) o.dpi = 72;  // as ImportNode's instantiation makes it
+        o.center = a.flag("center");
+        o.limits = diag_.limits;
+        Polygon2d poly;
+        std::string why;
+        Diagnostics local;
+        st = geometry::read_svg_file(resolve(file), o, poly, why, &local);
+        for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
+        if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
+        if (!why.empty()) return unsupported(s, "import of .svg: " + why);
+        set_polygon(i, std::move(poly));
+        return Status::success();
     } else {
         return unsupported(s, "import of " + (ext.empty() ? std::string("a file without extension") : ext));
     }

@@ -1,0 +1,157 @@
+// import() of an SVG evaluated inside csgray (geometry/svg_reader.h), judged against the real
+// openscad 2021.01: hand-written SVGs of each element, path command, transform and page unit it
+// reads have the points of openscad's linear_extrude of the same import (its binary STL); what the
+// reader leaves to openscad (strokes) is reported as such, and a model importing a supported SVG
+// loads with no openscad run beyond the .csg export.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "geometry/clipper_2d.h"
+#include "geometry/extrude.h"
+#include "geometry/svg_reader.h"
+#include "importers/openscad/scad_runner.h"
+#include "openscad_oracle.h"
+#include "test_helpers.h"
+
+using namespace csgray;
+using namespace csgray::openscad;
+namespace scad = csgray::test::scad;
+
+namespace {
+
+struct SvgCase {
+    const char* name;
+    std::string svg;
+    std::string args;  // import()'s other arguments
+    double dpi = 72;
+    bool center = false;
+};
+
+void PrintTo(const SvgCase& c, std::ostream* os) { *os << c.name; }
+
+std::string page(const std::string& attrs, const std::string& body) {
+    return "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" " + attrs + ">\n" + body + "\n</svg>\n";
+}
+
+std::vector<SvgCase> svg_cases() {
+    const std::string shapes =
+        "<rect x=\"10\" y=\"10\" width=\"30\" height=\"20\"/>\n"
+        "<circle cx=\"70\" cy=\"20\" r=\"12\"/>\n"
+        "<ellipse cx=\"20\" cy=\"60\" rx=\"15\" ry=\"7\"/>\n"
+        "<polygon points=\"50,50 90,55 70,90\"/>\n"
+        "<title>ignored text</title><defs><rect x=\"0\" y=\"0\" width=\"500\" height=\"500\"/></defs>";
+    return {
+        {"shapes_viewbox_mm", page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\"", shapes), ""},
+        {"shapes_px_no_viewbox", page("width=\"400px\" height=\"300px\"", shapes), ""},
+        {"unitless_dpi_and_center", page("width=\"300\" height=\"200\" viewBox=\"-10 -20 150 100\"", shapes),
+         "dpi = 96, center = true", 96, true},
+        {"aspect_xmaxymin_slice",
+         page("width=\"80mm\" height=\"40mm\" viewBox=\"0 0 100 100\" preserveAspectRatio=\"xMaxYMin slice\"", shapes), ""},
+        {"aspect_none", page("width=\"80mm\" height=\"40mm\" viewBox=\"0 0 100 100\" preserveAspectRatio=\"none\"", shapes),
+         ""},
+        {"path_lines",
+         page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\"",
+              "<path d=\"M10,10 L40,10 40,40 H10 Z m50,0 l20,0 v20 h-20 z M 10 60 l 10-5 10 5.5.5 1e1 0 z\"/>"),
+         ""},
+        {"path_curves",
+         page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\"",
+              "<path d=\"M10,50 C10,10 50,10 50,50 S90,90 90,50 Q70,80 50,90 T10,50 Z\"/>"
+              "<path d=\"M60,10 A15,10 30 1,1 90,20 a5,5 0 0,0 -10,5 z\"/>"),
+         ""},
+        {"rounded_rect",
+         page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\"",
+              "<rect x=\"10\" y=\"10\" width=\"60\" height=\"30\" rx=\"8\"/><rect x=\"10\" y=\"50\" width=\"30\" height=\"30\" "
+              "ry=\"40\"/>"),
+         ""},
+        {"transforms",
+         page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\" transform=\"translate(500, 0)\"",
+              "<g transform=\"translate(10,5) rotate(30)\"><rect width=\"20\" height=\"10\"/>"
+              "<g transform=\"scale(2 1.5)\"><circle cx=\"10\" cy=\"10\" r=\"3\" transform=\"rotate(45, 10, 10)\"/></g></g>"
+              "<polygon points=\"0,0 10,0 0,10\" transform=\"matrix(1 0.5 -0.5 1 60 60)\"/><g/>"),
+         ""},
+    };
+}
+
+std::vector<Vec3> extrude_points(const geometry::Polygon2d& p) {
+    geometry::LinearExtrude e;
+    e.height = 1;
+    TriangleMesh m;
+    EXPECT_TRUE(geometry::linear_extrude_mesh(p, e, m).ok);
+    return m.vertices;
+}
+
+class SvgShapeTest : public testing::TestWithParam<SvgCase> {};
+
+TEST_P(SvgShapeTest, OutlinesHaveOpenscadsPoints) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    const SvgCase& c = GetParam();
+    test::TempDir dir;
+    const std::string path = dir.file(std::string(c.name) + ".svg");
+    test::write_file(path, c.svg);
+    geometry::SvgOptions o;
+    o.dpi = c.dpi;
+    o.center = c.center;
+    geometry::Polygon2d p;
+    std::string unsupported;
+    const Status st = geometry::read_svg_file(path, o, p, unsupported);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_TRUE(unsupported.empty()) << unsupported;
+    const std::vector<Vec3> ours = extrude_points(p);
+    const std::string scad = "linear_extrude(height = 1) import(file = \"" + path + "\"" + (c.args.empty() ? "" : ", " + c.args) + ");";
+    const std::vector<Vec3> theirs = scad::openscad_mesh(dir, scad, c.name).vertices;
+    ASSERT_FALSE(theirs.empty());
+    EXPECT_TRUE(scad::same_point_set(ours, theirs));
+}
+
+INSTANTIATE_TEST_SUITE_P(Elements, SvgShapeTest, testing::ValuesIn(svg_cases()),
+                         [](const testing::TestParamInfo<SvgCase>& info) { return std::string(info.param.name); });
+
+// Strokes (libsvg's Clipper offsets) are left to openscad; malformed XML names its line.
+TEST(SvgReader, StrokesAreLeftToOpenscadAndBadXmlIsAnError) {
+    geometry::Polygon2d p;
+    std::string why;
+    for (const char* body : {"<polyline points=\"0,0 10,10 20,0\"/>", "<line x1=\"0\" y1=\"0\" x2=\"5\" y2=\"5\"/>",
+                             "<path d=\"M0,0 L10,0 L10,10\"/>", "<path d=\"M0,0 L10,0 M20,20 L30,30 z\"/>"}) {
+        SCOPED_TRACE(body);
+        const Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", body), "s.svg", {}, p, why);
+        EXPECT_TRUE(st.ok) << st.to_string();
+        EXPECT_FALSE(why.empty());
+        EXPECT_TRUE(p.empty());
+    }
+    const Status st = geometry::parse_svg("<svg>\n<rect width=\"1\" height=\"1\">\n</svg>\n", "bad.svg", {}, p, why);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "bad.svg");
+    EXPECT_EQ(st.where.line, 3);
+    EXPECT_FALSE(geometry::read_svg_file("/nonexistent/x.svg", {}, p, why).ok);
+}
+
+// The whole path: an import of a supported SVG is evaluated in-process, one that strokes goes
+// to openscad (counted), and the model loads either way.
+TEST(SvgImport, SupportedSvgLoadsWithoutOpenscadSubprocesses) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    test::write_file(dir.file("a.svg"), svg_cases()[0].svg);
+    test::write_file(dir.file("b.svg"), page("width=\"10mm\" height=\"10mm\"", "<polyline points=\"0,0 10,10 20,0\"/>"));
+    const std::string path = dir.file("m.scad");
+    test::write_file(path, "linear_extrude(2) import(\"a.svg\");\n");
+    ScadOptions options;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    Tree t;
+    Status st = read_scad_file(path, t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
+    test::write_file(path, "linear_extrude(2) import(\"b.svg\");\n");
+    SubtreeEvaluationStats stats2;
+    options.subtree_stats = &stats2;
+    Tree t2;
+    st = read_scad_file(path, t2, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats2.by_openscad, 1u);
+    EXPECT_NE(stats2.first_fallback.find("svg"), std::string::npos) << stats2.first_fallback;
+}
+
+}  // namespace
