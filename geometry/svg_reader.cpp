@@ -1,11 +1,13 @@
 #include "geometry/svg_reader.h"
 
 #include <libxml/xmlreader.h>
+#include <polyclipping/clipper.hpp>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -294,8 +296,10 @@ bool is_open(const Path& p) {
     return std::pow(std::pow(dx, 2) + std::pow(dy, 2) + std::pow(dz, 2), 0.5) > 0.1;
 }
 
-// libsvg's path::set_attrs. `ok` false: a subpath is open (libsvg strokes it).
-std::vector<Path> parse_path(const std::string& d, bool& ok) {
+using Stroke = std::function<void(std::vector<Path>&, const Path&)>;
+
+// libsvg's path::set_attrs: an open subpath (ends more than 0.1 apart) is replaced by its stroke.
+std::vector<Path> parse_path(const std::string& d, const Stroke& stroke) {
     const std::string commands = "-zmlcqahvstZMLCQAHVST";
     std::vector<std::string> toks;
     for (const std::string& t : tokens(d, " ,", commands))
@@ -415,7 +419,11 @@ std::vector<Path> parse_path(const std::string& d, bool& ok) {
                 yy = rel ? y + p : p;
                 cmd = rel ? 'l' : 'L';
                 if (!list.back().empty()) {
-                    if (is_open(list.back())) ok = false;
+                    const Path path = list.back();
+                    if (is_open(path)) {
+                        list.pop_back();
+                        stroke(list, path);
+                    }
                     list.push_back({});
                 }
                 list.back().push_back({xx, yy, 0});
@@ -454,7 +462,11 @@ std::vector<Path> parse_path(const std::string& d, bool& ok) {
         point++;
     }
     while (!list.empty() && list.back().empty()) list.pop_back();
-    if (!closed && !list.empty() && is_open(list.back())) ok = false;
+    if (!closed && !list.empty() && is_open(list.back())) {
+        const Path path = list.back();
+        list.pop_back();
+        stroke(list, path);
+    }
     return list;
 }
 
@@ -462,6 +474,52 @@ std::string format_g(double v) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
+}
+
+// shape::get_style: `name:value` pairs split at ';' and ':', compared untrimmed, as libsvg does.
+std::string style_value(const std::string& style, const std::string& name) {
+    size_t start = 0;
+    while (start <= style.size()) {
+        const size_t end = std::min(style.find(';', start), style.size());
+        const std::string item = style.substr(start, end - start);
+        if (std::count(item.begin(), item.end(), ':') == 1) {
+            const size_t colon = item.find(':');
+            if (item.substr(0, colon) == name) return item.substr(colon + 1);
+        }
+        start = end + 1;
+    }
+    return {};
+}
+
+// shape::offset_path: the polyline on a 10^4 grid offset by half the stroke width with Clipper's
+// open end and join types, each result closed by repeating its first point.
+void offset_stroke(std::vector<Path>& list, const Path& path, std::map<std::string, std::string>& a) {
+    auto attr = [&](const char* k) { return a[k].empty() ? style_value(a["style"], k) : a[k]; };
+    double width = parse_double(attr("stroke-width"));
+    if (width < 0.01) width = 1;
+    const std::string cap = attr("stroke-linecap"), join = attr("stroke-linejoin");
+    const ClipperLib::EndType end = cap == "butt" ? ClipperLib::etOpenButt : cap == "round" ? ClipperLib::etOpenRound
+                                                                                             : ClipperLib::etOpenSquare;
+    const ClipperLib::JoinType jt = join == "bevel" ? ClipperLib::jtSquare : join == "round" ? ClipperLib::jtRound
+                                                                                            : ClipperLib::jtMiter;
+    ClipperLib::Path line;
+    for (const P3& v : path) line.push_back(ClipperLib::IntPoint(ClipperLib::cInt(v.x * 10000), ClipperLib::cInt(v.y * 10000)));
+    ClipperLib::ClipperOffset co;
+    co.AddPath(line, jt, end);
+    ClipperLib::Paths result;
+    co.Execute(result, width * 5000.0);
+    for (const ClipperLib::Path& p : result) {
+        if (p.empty()) continue;
+        Path out;
+        for (const ClipperLib::IntPoint& q : p) out.push_back({q.X / 10000.0, q.Y / 10000.0, 0});
+        out.push_back({p[0].X / 10000.0, p[0].Y / 10000.0, 0});
+        list.push_back(std::move(out));
+    }
+}
+
+// A coordinate Clipper's 10^4 stroke grid can hold (its IntPoint conversion is undefined beyond).
+bool strokable(const Path& p) {
+    return std::all_of(p.begin(), p.end(), [](const P3& v) { return std::fabs(v.x) < 1e14 && std::fabs(v.y) < 1e14; });
 }
 
 struct Shape {
@@ -557,11 +615,14 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                                   std::end(known);
             if (!in_defs && is_shape) {
                 std::map<std::string, std::string> a = attributes(reader);
-                if (name == "line" || name == "polyline") unsupported = "<" + name + "> (a stroke)";
-                else if (name == "text" || name == "tspan") unsupported = "<" + name + ">";
-                else if (name == "svg" && !shapes.empty()) unsupported = "a nested <svg>";
+                if (name == "svg" && !shapes.empty()) unsupported = "a nested <svg>";
                 if (!unsupported.empty()) break;
                 Shape sh;
+                bool bad_stroke = false;
+                const Stroke stroke = [&](std::vector<Path>& list, const Path& p) {
+                    if (!strokable(p)) bad_stroke = true;
+                    else offset_stroke(list, p, a);
+                };
                 auto num = [&](const char* k) { return parse_double(a[k]); };
                 if (name == "svg") {
                     sh.page = true;
@@ -575,7 +636,9 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 } else if (name == "ellipse") {
                     sh.paths.emplace_back();
                     draw_ellipse(sh.paths.back(), num("cx"), num("cy"), num("rx"), num("ry"));
-                } else if (name == "polygon") {
+                } else if (name == "line") {
+                    stroke(sh.paths, {{num("x1"), num("y1"), 0}, {num("x2"), num("y2"), 0}});
+                } else if (name == "polygon" || name == "polyline") {
                     Path path;
                     double px = 0;
                     bool first = true;
@@ -585,8 +648,12 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                         else path.push_back({px, v, 0});
                         first = !first;
                     }
-                    if (!path.empty()) path.push_back(path[0]);
-                    sh.paths.push_back(std::move(path));
+                    if (name == "polyline") {
+                        stroke(sh.paths, path);
+                    } else {
+                        if (!path.empty()) path.push_back(path[0]);
+                        sh.paths.push_back(std::move(path));
+                    }
                 } else if (name == "rect") {
                     const double x = num("x"), y = num("y"), w = num("width"), h = num("height");
                     double rx = num("rx"), ry = num("ry");
@@ -603,15 +670,18 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                                               " H " + g(x + rx) + " A " + g(rx) + "," + g(ry) + " 0 0,1 " + g(x) + "," +
                                               g(y + h - ry) + " V " + g(y + ry) + " A " + g(rx) + "," + g(ry) +
                                               " 0 0,1 " + g(x + rx) + "," + g(y) + " z";
-                        bool ok = true;
-                        sh.paths = parse_path(d, ok);
+                        sh.paths = parse_path(d, stroke);
                     } else {
                         sh.paths.push_back({{x, y, 0}, {x + w, y, 0}, {x + w, y + h, 0}, {x, y + h, 0}, {x, y, 0}});
                     }
                 } else if (name == "path") {
-                    bool ok = true;
-                    sh.paths = parse_path(a["d"], ok);
-                    if (!ok) unsupported = "an open <path> subpath (a stroke)";
+                    sh.paths = parse_path(a["d"], stroke);
+                }
+                if (bad_stroke) {
+                    const int line = xmlTextReaderGetParserLineNumber(reader);
+                    xmlFreeTextReader(reader);
+                    return Status::error({display_name, line, 0, {}},
+                                         "a stroked <" + name + "> has a coordinate beyond Clipper's range");
                 }
                 // The element's own transform and its containers', innermost first, the outermost
                 // container's left out (libsvg's apply_transform stops at the shape without parent).
@@ -637,14 +707,14 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                     return lim;
                 }
                 shapes.push_back(std::move(sh));
-                if (name == "svg" || name == "g") stack.push_back({name, a["transform"]});
+                if (name == "svg" || name == "g" || name == "text" || name == "tspan") stack.push_back({name, a["transform"]});
             }
             end = empty;
         }
         if (end) {
             if (name == "defs") in_defs = false;
             if (in_defs) continue;
-            if (name == "g" && !stack.empty()) stack.pop_back();
+            if ((name == "g" || name == "text" || name == "tspan") && !stack.empty()) stack.pop_back();
         }
     }
     xmlFreeTextReader(reader);

@@ -5,13 +5,14 @@
 // skipped, <svg> width/height in its units (none: 1/dpi inch, px: 1/96 inch, pt, pc, in, cm, mm),
 // viewBox and preserveAspectRatio; <g>, <rect> (rounded corners as its arc path), <circle> and
 // <ellipse> (40 points), <polygon>, <path> (M L H V C S Q T A Z, its tokenizer's number splitting,
-// 20 points per curve, its arc steps); transform= matrix, translate, scale, rotate, skewX/Y, from
-// the element up to (not including) the root. Each shape is one polygon; they are unioned
-// (non-zero) after each is sanitized, as ClipperUtils::apply does.
+// 20 points per curve, its arc steps); strokes as libsvg makes them (<line>, <polyline> and open
+// subpaths: Clipper offsets by half the stroke-width on a 10^4 grid, linecap and linejoin from the
+// attribute or the style); <text>/<tspan> make nothing; transform= matrix, translate, scale,
+// rotate, from the element up to (not including) the root. Each shape is one polygon; they are
+// unioned (non-zero) after each is sanitized, as ClipperUtils::apply does.
 //
 // What this does not read it reports as `unsupported` (the caller hands the import to openscad):
-// strokes (<line>, <polyline>, open subpaths of a <path>, which libsvg turns into Clipper offsets
-// of stroke-width), <text>/<tspan>, a nested <svg>.
+// skewX/skewY (OpenSCAD's tan_degrees), a nested <svg>.
 #pragma once
 #include <string>
 #include <string_view>

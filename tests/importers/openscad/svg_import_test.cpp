@@ -1,8 +1,8 @@
 // import() of an SVG evaluated inside csgray (geometry/svg_reader.h), judged against the real
 // openscad 2021.01: hand-written SVGs of each element, path command, transform and page unit it
-// reads have the points of openscad's linear_extrude of the same import (its binary STL); what the
-// reader leaves to openscad (strokes) is reported as such, and a model importing a supported SVG
-// loads with no openscad run beyond the .csg export.
+// reads, strokes included, have the points of openscad's linear_extrude of the same import (its
+// binary STL); what the reader leaves to openscad (a nested <svg>) is reported as such, and a model
+// importing a supported SVG loads with no openscad run beyond the .csg export.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -71,6 +71,17 @@ std::vector<SvgCase> svg_cases() {
               "<g transform=\"scale(2 1.5)\"><circle cx=\"10\" cy=\"10\" r=\"3\" transform=\"rotate(45, 10, 10)\"/></g></g>"
               "<polygon points=\"0,0 10,0 0,10\" transform=\"matrix(1 0.5 -0.5 1 60 60)\"/><g/>"),
          ""},
+        // Strokes: Clipper offsets of half the stroke width, each cap and join kind, from the
+        // attribute or the style; <text> makes nothing.
+        {"strokes",
+         page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\"",
+              "<line x1=\"10\" y1=\"10\" x2=\"40\" y2=\"20\" stroke-width=\"3\" stroke-linecap=\"round\"/>"
+              "<polyline points=\"10,40 30,60 50,40\" style=\"fill:none;stroke-width:4;stroke-linejoin:round\"/>"
+              "<polyline points=\"60,40 80,60 90,40\" stroke-width=\"2\" stroke-linejoin=\"bevel\" stroke-linecap=\"butt\"/>"
+              "<path d=\"M10,80 Q30,60 50,80 T90,80\" stroke-width=\"2.5\" stroke-linecap=\"square\"/>"
+              "<path d=\"M60,10 L90,10 M60,20 L90,25 L60,30 Z\"/>"
+              "<text x=\"5\" y=\"95\">label<tspan dx=\"2\">more</tspan></text>"),
+         ""},
     };
 }
 
@@ -108,32 +119,33 @@ TEST_P(SvgShapeTest, OutlinesHaveOpenscadsPoints) {
 INSTANTIATE_TEST_SUITE_P(Elements, SvgShapeTest, testing::ValuesIn(svg_cases()),
                          [](const testing::TestParamInfo<SvgCase>& info) { return std::string(info.param.name); });
 
-// Strokes (libsvg's Clipper offsets) are left to openscad; malformed XML names its line.
-TEST(SvgReader, StrokesAreLeftToOpenscadAndBadXmlIsAnError) {
+// A nested <svg> (its own viewport) is left to openscad; malformed XML names its line.
+TEST(SvgReader, NestedSvgIsLeftToOpenscadAndBadXmlIsAnError) {
     geometry::Polygon2d p;
     std::string why;
-    for (const char* body : {"<polyline points=\"0,0 10,10 20,0\"/>", "<line x1=\"0\" y1=\"0\" x2=\"5\" y2=\"5\"/>",
-                             "<path d=\"M0,0 L10,0 L10,10\"/>", "<path d=\"M0,0 L10,0 M20,20 L30,30 z\"/>"}) {
-        SCOPED_TRACE(body);
-        const Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", body), "s.svg", {}, p, why);
-        EXPECT_TRUE(st.ok) << st.to_string();
-        EXPECT_FALSE(why.empty());
-        EXPECT_TRUE(p.empty());
-    }
-    const Status st = geometry::parse_svg("<svg>\n<rect width=\"1\" height=\"1\">\n</svg>\n", "bad.svg", {}, p, why);
+    Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "<svg><rect width=\"1\" height=\"1\"/></svg>"),
+                                    "s.svg", {}, p, why);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    EXPECT_NE(why.find("nested"), std::string::npos) << why;
+    EXPECT_TRUE(p.empty());
+    st = geometry::parse_svg("<svg>\n<rect width=\"1\" height=\"1\">\n</svg>\n", "bad.svg", {}, p, why);
     EXPECT_FALSE(st.ok);
     EXPECT_EQ(st.where.file, "bad.svg");
     EXPECT_EQ(st.where.line, 3);
     EXPECT_FALSE(geometry::read_svg_file("/nonexistent/x.svg", {}, p, why).ok);
+    // A stroke beyond Clipper's integer range is refused, not converted with undefined behaviour.
+    st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "<line x1=\"0\" y1=\"0\" x2=\"1e300\" y2=\"0\"/>"),
+                             "far.svg", {}, p, why);
+    EXPECT_FALSE(st.ok);
 }
 
-// The whole path: an import of a supported SVG is evaluated in-process, one that strokes goes
-// to openscad (counted), and the model loads either way.
+// The whole path: an import of a supported SVG is evaluated in-process, one with a nested <svg>
+// goes to openscad (counted), and the model loads either way.
 TEST(SvgImport, SupportedSvgLoadsWithoutOpenscadSubprocesses) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
     test::write_file(dir.file("a.svg"), svg_cases()[0].svg);
-    test::write_file(dir.file("b.svg"), page("width=\"10mm\" height=\"10mm\"", "<polyline points=\"0,0 10,10 20,0\"/>"));
+    test::write_file(dir.file("b.svg"), page("width=\"10mm\" height=\"10mm\"", "<svg><rect width=\"1\" height=\"1\"/></svg>"));
     const std::string path = dir.file("m.scad");
     test::write_file(path, "linear_extrude(2) import(\"a.svg\");\n");
     ScadOptions options;
