@@ -159,9 +159,34 @@ Alignment parse_alignment(std::string_view v) {
     return parsed;
 }
 
+// OpenSCAD's degree_trig: atan2 snapped to a whole degree within 3e-14; tan exact at 0, 30, 45,
+// 60 and 90 (periodic by 180), NaN beyond 2^52 * 360.
+double atan2_degrees(double y, double x) {
+    const double degs = std::atan2(y, x) * 57.2957795130823208767;
+    const double whole = std::round(degs);
+    return std::fabs(degs - whole) < 3.0E-14 ? whole : degs;
+}
+double tan_degrees(double x) {
+    constexpr double kHuge = double(1L << 26) * 360.0 * double(1L << 26);
+    const double cycles_d = std::floor(x / 180.0);
+    if (!(x < 180.0 && x >= 0.0)) {
+        if (!(x < kHuge && x > -kHuge)) return std::numeric_limits<double>::quiet_NaN();
+        x -= 180.0 * cycles_d;  // OpenSCAD's int here overflows beyond 2^31 cycles
+    }
+    const int cycles = std::isfinite(cycles_d) && std::fabs(cycles_d) < 2e9 ? int(cycles_d) : 0;
+    const bool oppose = x > 90.0;
+    if (oppose) x = 180.0 - x;
+    if (x == 0.0) x = cycles % 2 == 0 ? 0.0 : -0.0;
+    else if (x == 30.0) x = 0.57735026918962573106;
+    else if (x == 45.0) x = 1.0;
+    else if (x == 60.0) x = 1.73205080756887719318;
+    else if (x == 90.0) x = cycles % 2 == 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    else x = std::tan(x * 0.017453292519943295769);
+    return oppose ? -x : x;
+}
 // One element's transform= as libsvg's collect_transform_matrices reads it: the matrices in the
-// order they apply to a point (the last listed first). `unsupported` set for skews.
-std::vector<M3> transform_matrices(std::string t, bool& ok) {
+// order they apply to a point (the last listed first).
+std::vector<M3> transform_matrices(std::string t) {
     auto replace_all = [&](const std::string& from, const std::string& to) {
         for (size_t at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size())) t.replace(at, from.size(), to);
     };
@@ -202,7 +227,13 @@ std::vector<M3> transform_matrices(std::string t, bool& ok) {
                 if (a.size() == 3) listed.push_back(make(1, 0, -a[1], 0, 1, -a[2]));
             }
             break;
-        default: ok = false; break;  // skewX/Y: tan_degrees, not reproduced here
+        case 'x':
+            if (a.size() == 1) listed.push_back(make(1, tan_degrees(a[0]), 0, 0, 1, 0));
+            break;
+        case 'y':
+            if (a.size() == 1) listed.push_back(make(1, 0, 0, tan_degrees(a[0]), 1, 0));
+            break;
+        default: break;
         }
     }
     std::reverse(listed.begin(), listed.end());
@@ -219,7 +250,6 @@ void draw_ellipse(Path& path, double x, double y, double rx, double ry) {
 
 double pow_t(double t, int e) { return std::pow(1.0 - t, e); }
 
-double atan2_degrees(double y, double x) { return std::atan2(y, x) * (180.0 / M_PI); }
 double vector_angle(double ux, double uy, double vx, double vy) {
     double angle = atan2_degrees(vy, vx) - atan2_degrees(uy, ux);
     if (angle < 0) angle += 360;
@@ -686,13 +716,11 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 // The element's own transform and its containers', innermost first, the outermost
                 // container's left out (libsvg's apply_transform stops at the shape without parent).
                 std::vector<M3> matrices;
-                bool ok = true;
                 if (!stack.empty()) {
-                    for (const M3& m : transform_matrices(a["transform"], ok)) matrices.push_back(m);
+                    for (const M3& m : transform_matrices(a["transform"])) matrices.push_back(m);
                     for (size_t k = stack.size(); k-- > 1;)
-                        for (const M3& m : transform_matrices(stack[k].transform, ok)) matrices.push_back(m);
+                        for (const M3& m : transform_matrices(stack[k].transform)) matrices.push_back(m);
                 }
-                if (!ok) unsupported = "a skewX/skewY transform";
                 if (!unsupported.empty()) break;
                 for (Path& p : sh.paths) {
                     points += p.size();

@@ -8,11 +8,12 @@
 // 20 points per curve, its arc steps); strokes as libsvg makes them (<line>, <polyline> and open
 // subpaths: Clipper offsets by half the stroke-width on a 10^4 grid, linecap and linejoin from the
 // attribute or the style); <text>/<tspan> make nothing; transform= matrix, translate, scale,
-// rotate, from the element up to (not including) the root. Each shape is one polygon; they are
+// rotate, skewX, skewY (OpenSCAD's degree trigonometry), from the element up to (not including)
+// the root. Each shape is one polygon; they are
 // unioned (non-zero) after each is sanitized, as ClipperUtils::apply does.
 //
-// What this does not read it reports as `unsupported` (the caller hands the import to openscad):
-// skewX/skewY (OpenSCAD's tan_degrees), a nested <svg>.
+// What this does not read it reports as `unsupported` (the caller hands the import to openscad): a
+// nested <svg> (its own viewport).
 #pragma once
 #include <string>
 #include <string_view>

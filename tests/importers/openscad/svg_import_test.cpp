@@ -69,7 +69,9 @@ std::vector<SvgCase> svg_cases() {
          page("width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\" transform=\"translate(500, 0)\"",
               "<g transform=\"translate(10,5) rotate(30)\"><rect width=\"20\" height=\"10\"/>"
               "<g transform=\"scale(2 1.5)\"><circle cx=\"10\" cy=\"10\" r=\"3\" transform=\"rotate(45, 10, 10)\"/></g></g>"
-              "<polygon points=\"0,0 10,0 0,10\" transform=\"matrix(1 0.5 -0.5 1 60 60)\"/><g/>"),
+              "<polygon points=\"0,0 10,0 0,10\" transform=\"matrix(1 0.5 -0.5 1 60 60)\"/><g/>"
+              "<rect x=\"60\" y=\"10\" width=\"10\" height=\"10\" transform=\"skewX(30) skewY(-20)\"/>"
+              "<rect x=\"30\" y=\"70\" width=\"10\" height=\"10\" transform=\"skewX(45)\"/>"),
          ""},
         // Strokes: Clipper offsets of half the stroke width, each cap and join kind, from the
         // attribute or the style; <text> makes nothing.
