@@ -26,6 +26,7 @@ add_library(csgray_geometry STATIC
   text_2d.cpp
   dxf_reader.cpp
   svg_reader.cpp
+  amf_reader.cpp
 )
 find_package(Qhull REQUIRED CONFIG)
 target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT PkgConfig::LIBXML2

@@ -9,6 +9,7 @@
 
 #include "core/limits.h"
 #include "geometry/clipper_2d.h"
+#include "geometry/amf_reader.h"
 #include "geometry/dxf_reader.h"
 #include "geometry/svg_reader.h"
 #include "geometry/extrude.h"
@@ -739,6 +740,21 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
         st = read_off_file(resolve(file), mesh, o);
     } else if (ext == ".dxf") {
         return import_dxf(i, s, a, resolve(file));
+    } else if (ext == ".amf") {
+        std::vector<TriangleMesh> objects;
+        bool zipped = false;
+        Diagnostics local;
+        st = geometry::read_amf_file(resolve(file), diag_.limits, objects, zipped, &local);
+        for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
+        if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
+        if (zipped) return unsupported(s, "import of a zipped .amf");
+        results_[i] = Geometry{};
+        for (TriangleMesh& m : objects) {  // several objects: their union, as parts
+            if (Status lim = count_triangles(s, m.triangles.size()); !lim.ok) return lim;
+            results_[i].dim = Geometry::Dim::Three;
+            results_[i].parts.push_back(Part{std::move(m), false});
+        }
+        return Status::success();
     } else if (ext == ".svg") {
         geometry::SvgOptions o;
         o.dpi = a.number("dpi").value_or(72);

@@ -1,0 +1,164 @@
+#include "geometry/amf_reader.h"
+
+#include <libxml/xmlreader.h>
+
+#include <charconv>
+#include <limits>
+#include <mutex>
+#include <unordered_map>
+
+#include "core/read_file.h"
+
+namespace csgray::geometry {
+
+namespace {
+
+// boost::lexical_cast's whole-text rule (no surrounding spaces), an optional '+' allowed.
+template <class T>
+bool lexical(std::string_view s, T& out) {
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    if (s.empty() || s.front() == '+') return false;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+struct XmlError {
+    int line = 0;
+    std::string message;
+};
+void on_xml_error(void* ctx, xmlErrorPtr e) {
+    auto* err = static_cast<XmlError*>(ctx);
+    if (!err->message.empty() || !e) return;
+    err->line = e->line;
+    err->message = e->message ? e->message : "malformed XML";
+    while (!err->message.empty() && (err->message.back() == '\n' || err->message.back() == ' ')) err->message.pop_back();
+}
+
+// One object being read: its vertices, and its triangles' corners remapped to the used ones.
+struct Object {
+    std::vector<Vec3> vertices;
+    TriangleMesh mesh;
+    std::unordered_map<uint32_t, uint32_t> used;
+};
+
+}  // namespace
+
+Status parse_amf(std::string_view text, const std::string& display_name, const Limits& limits,
+                 std::vector<TriangleMesh>& out, bool& zipped, Diagnostics* warnings) {
+    out.clear();
+    zipped = text.size() >= 4 && text.substr(0, 4) == std::string_view("PK\3\4", 4);
+    if (zipped) return Status::success();
+    static std::once_flag init;
+    std::call_once(init, [] { xmlInitParser(); });
+    if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "AMF file too large");
+    xmlTextReaderPtr reader =
+        xmlReaderForMemory(text.data(), int(text.size()), display_name.c_str(), nullptr, XML_PARSE_NOENT | XML_PARSE_NONET);
+    if (!reader) return Status::error({display_name}, "cannot read the AMF");
+    XmlError err;
+    xmlTextReaderSetStructuredErrorHandler(reader, on_xml_error, &err);
+    const std::string object = "/amf/object", coordinates = "/amf/object/mesh/vertices/vertex/coordinates",
+                      triangle = "/amf/object/mesh/volume/triangle";
+    std::string xpath;
+    double x = 0, y = 0, z = 0;
+    int v[3] = {0, 0, 0};
+    Object* current = nullptr;
+    Object obj;
+    uint64_t triangles = 0;
+    Status result = Status::success();
+    int ret = 0;
+    auto fail = [&](std::string message) {
+        result = Status::error({display_name, xmlTextReaderGetParserLineNumber(reader), 0, {}}, std::move(message));
+    };
+    while (result.ok && (ret = xmlTextReaderRead(reader)) == 1) {
+        const int type = xmlTextReaderNodeType(reader);
+        const xmlChar* raw = xmlTextReaderConstName(reader);
+        const std::string name = raw ? reinterpret_cast<const char*>(raw) : "--";
+        if (type == XML_READER_TYPE_ELEMENT) {
+            xpath += '/';
+            xpath += name;
+            if (xpath == object) {
+                obj = Object{};
+                current = &obj;
+            }
+            // An empty element has no end: OpenSCAD's path keeps it (its reader sees no end
+            // element), so nothing after it matches; the same here.
+        } else if (type == XML_READER_TYPE_END_ELEMENT) {
+            if (xpath == coordinates) {
+                obj.vertices.push_back({x, y, z});
+            } else if (xpath == triangle) {
+                if (!current) {
+                    fail("a triangle outside an <object>");
+                    break;
+                }
+                std::array<uint32_t, 3> t{};
+                for (int k = 0; k < 3; ++k) {
+                    if (v[k] < 0 || size_t(v[k]) >= obj.vertices.size()) {
+                        fail("triangle vertex index " + std::to_string(v[k]) + " is out of range (" +
+                             std::to_string(obj.vertices.size()) + " vertices)");
+                        break;
+                    }
+                    auto [it, added] = obj.used.emplace(uint32_t(v[k]), uint32_t(obj.mesh.vertices.size()));
+                    if (added) obj.mesh.vertices.push_back(obj.vertices[size_t(v[k])]);
+                    t[size_t(k)] = it->second;
+                }
+                if (!result.ok) break;
+                if (Status lim = check_mesh_triangles(limits, ++triangles, {display_name}); !lim.ok) {
+                    result = lim;
+                    break;
+                }
+                obj.mesh.triangles.push_back(t);
+            } else if (xpath == object && current) {
+                out.push_back(std::move(obj.mesh));
+                obj = Object{};
+                current = nullptr;
+            }
+            const size_t slash = xpath.find_last_of('/');
+            if (slash != std::string::npos) xpath.erase(slash);
+        } else if (type == XML_READER_TYPE_TEXT) {
+            const xmlChar* rv = xmlTextReaderConstValue(reader);
+            const std::string_view value = rv ? reinterpret_cast<const char*>(rv) : "";
+            bool ok = true;
+            if (xpath == coordinates + "/x") ok = lexical(value, x);
+            else if (xpath == coordinates + "/y") ok = lexical(value, y);
+            else if (xpath == coordinates + "/z") ok = lexical(value, z);
+            else if (xpath == triangle + "/v1") ok = lexical(value, v[0]);
+            else if (xpath == triangle + "/v2") ok = lexical(value, v[1]);
+            else if (xpath == triangle + "/v3") ok = lexical(value, v[2]);
+            if (!ok) {
+                if (warnings)
+                    warnings->push_back(Diagnostic::warning(
+                        {display_name, xmlTextReaderGetParserLineNumber(reader), 0, {}},
+                        "'" + std::string(value) + "' is not a number; the rest of the AMF is not read, as in OpenSCAD 2021.01"));
+                ret = 0;
+                break;
+            }
+        }
+    }
+    xmlFreeTextReader(reader);
+    if (!result.ok) {
+        out.clear();
+        return result;
+    }
+    // OpenSCAD warns ("Failed to parse file") and keeps what libxml2 had handed over before the
+    // error, which depends on how much of the file its reader parsed ahead (a small truncated file
+    // gives nothing); an error is the one answer that does not depend on that.
+    if (ret != 0 || !err.message.empty()) {
+        out.clear();
+        return Status::error({display_name, err.line, 0, {}},
+                             "malformed AMF: " + (err.message.empty() ? std::string("XML error") : err.message));
+    }
+    // OpenSCAD's PolySets are what the objects hold; an object without triangles adds nothing.
+    std::erase_if(out, [](const TriangleMesh& m) { return m.triangles.empty(); });
+    return Status::success();
+}
+
+Status read_amf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out, bool& zipped,
+                     Diagnostics* warnings) {
+    out.clear();
+    zipped = false;
+    std::string data;
+    if (Status st = read_file_within(limits, path, data, "AMF file"); !st.ok) return st;
+    return parse_amf(data, path, limits, out, zipped, warnings);
+}
+
+}  // namespace csgray::geometry

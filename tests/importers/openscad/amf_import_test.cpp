@@ -1,0 +1,142 @@
+// import() of an AMF evaluated inside csgray (geometry/amf_reader.h), judged against the real
+// openscad 2021.01: openscad's own AMF export of a model, and hand-written AMFs of several objects
+// and of the quirks its reader has, give the vertices of openscad's STL of the same import; a
+// model importing one loads with no openscad run beyond the .csg export.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "geometry/amf_reader.h"
+#include "importers/openscad/scad_runner.h"
+#include "openscad_oracle.h"
+#include "test_helpers.h"
+
+using namespace csgray;
+using namespace csgray::openscad;
+namespace scad = csgray::test::scad;
+
+namespace {
+
+std::string vertex(double x, double y, double z) {
+    return "<vertex><coordinates><x>" + std::to_string(x) + "</x><y>" + std::to_string(y) + "</y><z>" + std::to_string(z) +
+           "</z></coordinates></vertex>";
+}
+// A box from `lo` to `hi` as one AMF object (12 triangles, outward).
+std::string box_object(int id, double x0, double y0, double z0, double x1, double y1, double z1) {
+    std::string s = "<object id=\"" + std::to_string(id) + "\"><mesh><vertices>";
+    for (int c = 0; c < 8; ++c) s += vertex(c & 1 ? x1 : x0, c & 2 ? y1 : y0, c & 4 ? z1 : z0);
+    s += "</vertices><volume>";
+    const int tri[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                            {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& t : tri)
+        s += "<triangle><v1>" + std::to_string(t[0]) + "</v1><v2>" + std::to_string(t[1]) + "</v2><v3>" +
+             std::to_string(t[2]) + "</v3></triangle>";
+    return s + "</volume></mesh></object>";
+}
+std::string amf(const std::string& body) { return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n"; }
+
+std::vector<Vec3> all_vertices(const std::vector<TriangleMesh>& meshes) {
+    std::vector<Vec3> out;
+    for (const TriangleMesh& m : meshes) out.insert(out.end(), m.vertices.begin(), m.vertices.end());
+    return out;
+}
+
+// Ours and openscad's vertices of import("path"), and our warnings.
+void expect_openscads_vertices(const test::TempDir& dir, const std::string& path, const std::string& name,
+                               size_t objects, bool warns = false) {
+    SCOPED_TRACE(name);
+    std::vector<TriangleMesh> ours;
+    bool zipped = true;
+    Diagnostics warnings;
+    const Status st = geometry::read_amf_file(path, {}, ours, zipped, &warnings);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_FALSE(zipped);
+    EXPECT_EQ(ours.size(), objects);
+    EXPECT_EQ(!warnings.empty(), warns) << (warnings.empty() ? "" : warnings[0].to_string());
+    const TriangleMesh theirs = scad::openscad_mesh(dir, "import(\"" + path + "\");", name);
+    ASSERT_FALSE(theirs.vertices.empty());
+    EXPECT_TRUE(scad::same_point_set(all_vertices(ours), theirs.vertices));
+}
+
+TEST(AmfImport, OpenscadsOwnExportReadsBack) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    test::write_file(dir.file("part.scad"),
+                     "difference() { cube([10, 8, 6]); translate([5, 4, -1]) cylinder(r = 2.5, h = 8, $fn = 11); }\n");
+    ASSERT_TRUE(scad::openscad_export(dir.file("part.scad"), dir.file("part.amf")));
+    expect_openscads_vertices(dir, dir.file("part.amf"), "own_export", 1);
+}
+
+TEST(AmfImport, ObjectsAndQuirksAsOpenscad) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // Two objects apart: OpenSCAD's CGAL union changes no vertex; csgray keeps both as parts.
+    test::write_file(dir.file("two.amf"), amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 5, 0, 0, 6, 1, 1)));
+    expect_openscads_vertices(dir, dir.file("two.amf"), "two_objects", 2);
+    // A number with a space ends the reading (boost::lexical_cast): the first object stays.
+    std::string broken = box_object(1, 5, 0, 0, 6, 1, 1);
+    broken.replace(broken.find("<x>"), 3, "<x> ");
+    test::write_file(dir.file("stop.amf"), amf(box_object(0, 0, 0, 0, 2, 3, 4) + broken));
+    expect_openscads_vertices(dir, dir.file("stop.amf"), "stops_at_bad_number", 1, true);
+    // An empty element spoils the paths after it in openscad too: it imports nothing.
+    test::write_file(dir.file("meta.amf"), amf("<metadata type=\"name\"/>" + box_object(0, 0, 0, 0, 1, 1, 1)));
+    test::write_file(dir.file("meta.scad"), "import(\"" + dir.file("meta.amf") + "\");\n");
+    std::string log;
+    EXPECT_NE(test::run_command("openscad -o " + dir.file("meta.stl") + " " + dir.file("meta.scad") + " 2>&1", &log), 0);
+    EXPECT_NE(log.find("empty"), std::string::npos) << log;
+    std::vector<TriangleMesh> ours;
+    bool zipped = false;
+    EXPECT_TRUE(geometry::read_amf_file(dir.file("meta.amf"), {}, ours, zipped).ok);
+    EXPECT_TRUE(ours.empty());
+}
+
+// Truncated XML: openscad warns and (for a small file) imports nothing; csgray names the line.
+TEST(AmfReader, TruncatedXmlIsAnErrorNamingTheLine) {
+    std::vector<TriangleMesh> out;
+    bool zipped = false;
+    const std::string whole = amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 5, 0, 0, 6, 1, 1));
+    const Status st = geometry::parse_amf(whole.substr(0, whole.find("<object id=\"1\"") + 60), "cut.amf", {}, out, zipped);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "cut.amf");
+    EXPECT_GT(st.where.line, 0);
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(AmfReader, BadIndexIsAnErrorAndZipIsLeftToOpenscad) {
+    std::vector<TriangleMesh> out;
+    bool zipped = false;
+    std::string bad = box_object(0, 0, 0, 0, 1, 1, 1);
+    bad.replace(bad.find("<v1>0</v1>"), 10, "<v1>8</v1>");
+    Status st = geometry::parse_amf(amf(bad), "bad.amf", {}, out, zipped);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "bad.amf");
+    EXPECT_GT(st.where.line, 0);
+    EXPECT_TRUE(out.empty());
+    st = geometry::parse_amf(std::string("PK\3\4rest", 8), "z.amf", {}, out, zipped);
+    EXPECT_TRUE(st.ok);
+    EXPECT_TRUE(zipped);
+    // An empty element has no end tag: as in OpenSCAD, the paths after it match nothing.
+    st = geometry::parse_amf(amf("<metadata type=\"name\"/>" + box_object(0, 0, 0, 0, 1, 1, 1)), "m.amf", {}, out, zipped);
+    EXPECT_TRUE(st.ok);
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(AmfImport, ModelLoadsWithoutOpenscadSubprocesses) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    test::write_file(dir.file("two.amf"), amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 1, 1, 1, 6, 2, 2)));
+    const std::string path = dir.file("m.scad");
+    test::write_file(path, "hull() import(\"two.amf\");\ntranslate([10, 0, 0]) import(\"two.amf\");\n");
+    ScadOptions options;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    Tree t;
+    const Status st = read_scad_file(path, t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.in_process, 2u);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
+}
+
+}  // namespace
