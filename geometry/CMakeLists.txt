@@ -9,6 +9,7 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 pkg_check_modules(CSGRAY_TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(GEOMETRY_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 add_library(csgray_geometry STATIC
   hull_3d.cpp
   mesh_shadow.cpp
@@ -27,7 +28,8 @@ add_library(csgray_geometry STATIC
   dxf_reader.cpp
   svg_reader.cpp
   amf_reader.cpp
+  threemf_reader.cpp
 )
 find_package(Qhull REQUIRED CONFIG)
-target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT PkgConfig::LIBXML2
+target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT PkgConfig::LIBXML2 PkgConfig::GEOMETRY_LIBZIP
   Qhull::qhull_r)

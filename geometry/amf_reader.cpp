@@ -13,6 +13,9 @@ namespace csgray::geometry {
 
 namespace {
 
+// libxml2's generic (unstructured) error callback, silenced.
+void ignore_generic_error(void*, const char*, ...) {}
+
 // boost::lexical_cast's whole-text rule (no surrounding spaces), an optional '+' allowed.
 template <class T>
 bool lexical(std::string_view s, T& out) {
@@ -50,6 +53,9 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
     if (zipped) return Status::success();
     static std::once_flag init;
     std::call_once(init, [] { xmlInitParser(); });
+    // libxml2's encoding errors bypass the reader's handler and print to stderr; this thread's
+    // generic handler is silenced (the structured handler below still reports the error).
+    xmlSetGenericErrorFunc(nullptr, ignore_generic_error);
     if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "AMF file too large");
     xmlTextReaderPtr reader =
         xmlReaderForMemory(text.data(), int(text.size()), display_name.c_str(), nullptr, XML_PARSE_NOENT | XML_PARSE_NONET);

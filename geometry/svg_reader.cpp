@@ -21,6 +21,9 @@ namespace csgray::geometry {
 
 namespace {
 
+// libxml2's generic (unstructured) error callback, silenced.
+void ignore_generic_error(void*, const char*, ...) {}
+
 struct M3 {
     double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 };
@@ -614,6 +617,9 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     unsupported.clear();
     static std::once_flag init;
     std::call_once(init, [] { xmlInitParser(); });
+    // libxml2's encoding errors bypass the reader's handler and print to stderr; this thread's
+    // generic handler is silenced (the structured handler below still reports the error).
+    xmlSetGenericErrorFunc(nullptr, ignore_generic_error);
     if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "SVG file too large");
     xmlTextReaderPtr reader = xmlReaderForMemory(text.data(), int(text.size()), display_name.c_str(), nullptr,
                                                  XML_PARSE_NOENT | XML_PARSE_NONET);

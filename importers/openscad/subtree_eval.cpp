@@ -12,6 +12,7 @@
 #include "geometry/amf_reader.h"
 #include "geometry/dxf_reader.h"
 #include "geometry/svg_reader.h"
+#include "geometry/threemf_reader.h"
 #include "geometry/extrude.h"
 #include "geometry/hull_3d.h"
 #include "geometry/mesh_shadow.h"
@@ -740,11 +741,12 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
         st = read_off_file(resolve(file), mesh, o);
     } else if (ext == ".dxf") {
         return import_dxf(i, s, a, resolve(file));
-    } else if (ext == ".amf") {
+    } else if (ext == ".amf" || ext == ".3mf") {
         std::vector<TriangleMesh> objects;
         bool zipped = false;
         Diagnostics local;
-        st = geometry::read_amf_file(resolve(file), diag_.limits, objects, zipped, &local);
+        st = ext == ".3mf" ? geometry::read_3mf_file(resolve(file), diag_.limits, objects)
+                           : geometry::read_amf_file(resolve(file), diag_.limits, objects, zipped, &local);
         for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
         if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
         if (zipped) return unsupported(s, "import of a zipped .amf");

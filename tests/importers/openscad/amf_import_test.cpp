@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/amf_reader.h"
+#include "geometry/threemf_reader.h"
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
@@ -137,6 +138,68 @@ TEST(AmfImport, ModelLoadsWithoutOpenscadSubprocesses) {
     EXPECT_EQ(stats.in_process, 2u);
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     EXPECT_EQ(stats.openscad_runs, 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// 3MF: openscad's own export reads back with openscad's vertices (lib3mf's floats), and the model
+// part's objects, quirks and errors as lib3mf and import_3mf.cc have them.
+TEST(ThreeMfImport, OpenscadsOwnExportReadsBack) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    test::write_file(dir.file("part.scad"), "difference() { cube([10, 8, 6]); translate([5, 4, -1]) cylinder(r = 2.5, h = 8, "
+                                            "$fn = 11); }\ntranslate([20, 0, 0]) sphere(3.3, $fn = 9);\n");
+    ASSERT_TRUE(scad::openscad_export(dir.file("part.scad"), dir.file("part.3mf")));
+    std::vector<TriangleMesh> ours;
+    const Status st = geometry::read_3mf_file(dir.file("part.3mf"), {}, ours);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_EQ(ours.size(), 1u);  // openscad writes one object
+    const TriangleMesh theirs = scad::openscad_mesh(dir, "import(\"" + dir.file("part.3mf") + "\");", "back");
+    ASSERT_FALSE(theirs.vertices.empty());
+    EXPECT_TRUE(scad::same_point_set(ours[0].vertices, theirs.vertices));
+    // And a model importing it loads with no openscad run beyond the export.
+    test::write_file(dir.file("m.scad"), "import(\"part.3mf\");\n");
+    ScadOptions options;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    Tree t;
+    ASSERT_TRUE(read_scad_file(dir.file("m.scad"), t, nullptr, options).ok);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
+}
+
+TEST(ThreeMfReader, ObjectsIndicesAndFloats) {
+    const std::string head = "<?xml version=\"1.0\"?><model xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\" "
+                             "unit=\"millimeter\"><resources>";
+    auto tet = [](int id, double dx) {
+        std::string s = "<object id=\"" + std::to_string(id) + "\" type=\"model\"><mesh><vertices>";
+        const double p[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        for (const auto& v : p)
+            s += "<vertex x=\"" + std::to_string(v[0] + dx) + "\" y=\"" + std::to_string(v[1]) + "\" z=\"" + std::to_string(v[2]) + "\"/>";
+        s += "<vertex x=\"9\" y=\"9\" z=\"9\"/></vertices><triangles><triangle v1=\"0\" v2=\"2\" v3=\"1\"/>"
+             "<triangle v1=\"0\" v2=\"1\" v3=\"3\"/><triangle v1=\"1\" v2=\"2\" v3=\"3\"/><triangle v1=\"0\" v2=\"3\" v3=\"2\"/>"
+             "</triangles></mesh></object>";
+        return s;
+    };
+    std::vector<TriangleMesh> out;
+    // Two mesh objects and a components object (not a mesh, as lib3mf's mesh iterator skips it).
+    Status st = geometry::parse_3mf_model(head + tet(1, 0) + tet(2, 0.1) +
+                                              "<object id=\"3\"><components><component objectid=\"1\"/></components></object>"
+                                              "</resources><build><item objectid=\"3\"/></build></model>",
+                                          "m.model", {}, out);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_EQ(out[0].vertices.size(), 4u);  // the unused fifth vertex is left out
+    EXPECT_EQ(out[1].vertices[0].x, double(float(0.1)));
+    std::string bad = head + tet(1, 0) + "</resources></model>";
+    bad.replace(bad.find("v3=\"3\""), 6, "v3=\"7\"");
+    st = geometry::parse_3mf_model(bad, "bad.model", {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "bad.model");
+    EXPECT_TRUE(out.empty());
+    EXPECT_FALSE(geometry::read_3mf_file("/nonexistent/x.3mf", {}, out).ok);
 }
 
 }  // namespace

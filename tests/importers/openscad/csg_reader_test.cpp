@@ -842,10 +842,10 @@ TEST(CsgReader, FileErrorsNameThePath) {
     std::filesystem::create_directories(dir);
     std::string path = (dir / "m.csg").string();
     {
-        std::ofstream(path) << "multmatrix([[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, 2, 0], [0, 0, 0, 1]]) {\n  import(file = \"part.3mf\");\n}\n";
+        std::ofstream(path) << "multmatrix([[2, 0, 0, 0], [0, 2, 0, 0], [0, 0, 2, 0], [0, 0, 0, 1]]) {\n  import(file = \"part.nef3\");\n}\n";
     }
     EXPECT_EQ(read_csg_file(path, t).to_string(),
-              path + ":2:3: csgray cannot evaluate 'import' at 2:3 (import of .3mf) itself, and no openscad is set to "
+              path + ":2:3: csgray cannot evaluate 'import' at 2:3 (import of .nef3) itself, and no openscad is set to "
                      "evaluate it");
     {
         std::ofstream(path) << "sphere(r = 2);\n";

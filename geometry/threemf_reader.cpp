@@ -1,0 +1,182 @@
+#include "geometry/threemf_reader.h"
+
+#include <libxml/xmlreader.h>
+#include <zip.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+
+namespace csgray::geometry {
+
+namespace {
+
+// libxml2's generic (unstructured) error callback, silenced.
+void ignore_generic_error(void*, const char*, ...) {}
+
+struct XmlError {
+    int line = 0;
+    std::string message;
+};
+void on_xml_error(void* ctx, xmlErrorPtr e) {
+    auto* err = static_cast<XmlError*>(ctx);
+    if (!err->message.empty() || !e) return;
+    err->line = e->line;
+    err->message = e->message ? e->message : "malformed XML";
+    while (!err->message.empty() && (err->message.back() == '\n' || err->message.back() == ' ')) err->message.pop_back();
+}
+
+std::string attribute(xmlTextReaderPtr r, const char* name) {
+    xmlChar* v = xmlTextReaderGetAttribute(r, reinterpret_cast<const xmlChar*>(name));
+    std::string out = v ? reinterpret_cast<const char*>(v) : "";
+    xmlFree(v);
+    return out;
+}
+
+bool to_number(const std::string& s, double& out) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+xmlTextReaderPtr open_reader(std::string_view xml, const std::string& name) {
+    static std::once_flag init;
+    std::call_once(init, [] { xmlInitParser(); });
+    xmlSetGenericErrorFunc(nullptr, ignore_generic_error);
+    if (xml.size() > size_t(std::numeric_limits<int>::max())) return nullptr;
+    return xmlReaderForMemory(xml.data(), int(xml.size()), name.c_str(), nullptr, XML_PARSE_NONET);
+}
+
+// One entry of the zip, bounded by the limits (a lying size or a bomb is refused).
+Status read_entry(zip_t* z, const std::string& name, const std::string& path, const Limits& limits, std::string& out,
+                  bool& found) {
+    found = false;
+    zip_stat_t st;
+    zip_stat_init(&st);
+    if (zip_stat(z, name.c_str(), ZIP_FL_NOCASE, &st) != 0) return Status::success();
+    found = true;
+    if (!(st.valid & ZIP_STAT_SIZE)) return Status::error({path}, "3MF entry " + name + " has no size");
+    if (Status lim = check_zip_entry_bytes(limits, st.size, {path}); !lim.ok) return lim;
+    zip_file_t* f = zip_fopen_index(z, st.index, 0);
+    if (!f) return Status::error({path}, "cannot read 3MF entry " + name);
+    out.assign(size_t(st.size) + 1, '\0');
+    zip_int64_t got = 0;
+    while (uint64_t(got) < st.size + 1) {
+        const zip_int64_t r = zip_fread(f, out.data() + got, st.size + 1 - uint64_t(got));
+        if (r <= 0) break;
+        got += r;
+    }
+    zip_fclose(f);
+    if (uint64_t(got) != st.size) return Status::error({path}, "3MF entry " + name + " is not the size it declares");
+    out.resize(size_t(got));
+    return Status::success();
+}
+
+}  // namespace
+
+Status parse_3mf_model(std::string_view xml, const std::string& display_name, const Limits& limits,
+                       std::vector<TriangleMesh>& out) {
+    out.clear();
+    xmlTextReaderPtr r = open_reader(xml, display_name);
+    if (!r) return Status::error({display_name}, "cannot read the 3MF model");
+    XmlError err;
+    xmlTextReaderSetStructuredErrorHandler(r, on_xml_error, &err);
+    std::vector<Vec3> vertices;
+    TriangleMesh mesh;
+    std::unordered_map<uint32_t, uint32_t> used;
+    bool in_mesh = false;
+    uint64_t triangles = 0;
+    Status result = Status::success();
+    int ret = 0;
+    auto fail = [&](std::string m) { result = Status::error({display_name, xmlTextReaderGetParserLineNumber(r), 0, {}}, std::move(m)); };
+    while (result.ok && (ret = xmlTextReaderRead(r)) == 1) {
+        const int type = xmlTextReaderNodeType(r);
+        const xmlChar* ln = xmlTextReaderConstLocalName(r);
+        const std::string name = ln ? reinterpret_cast<const char*>(ln) : "";
+        if (type == XML_READER_TYPE_ELEMENT) {
+            if (name == "mesh") {
+                in_mesh = true;
+                vertices.clear();
+                mesh = TriangleMesh{};
+                used.clear();
+            } else if (in_mesh && name == "vertex") {
+                double c[3];
+                const char* axes[3] = {"x", "y", "z"};
+                for (int k = 0; k < 3 && result.ok; ++k)
+                    if (!to_number(attribute(r, axes[k]), c[k])) fail(std::string("vertex ") + axes[k] + " is not a number");
+                // lib3mf keeps positions as floats.
+                vertices.push_back({double(float(c[0])), double(float(c[1])), double(float(c[2]))});
+            } else if (in_mesh && name == "triangle") {
+                std::array<uint32_t, 3> t{};
+                const char* keys[3] = {"v1", "v2", "v3"};
+                for (int k = 0; k < 3 && result.ok; ++k) {
+                    double v = -1;
+                    if (!to_number(attribute(r, keys[k]), v) || v < 0 || v != std::floor(v) || v >= double(vertices.size())) {
+                        fail(std::string("triangle ") + keys[k] + " is not a vertex index below " + std::to_string(vertices.size()));
+                        break;
+                    }
+                    auto [it, added] = used.emplace(uint32_t(v), uint32_t(mesh.vertices.size()));
+                    if (added) mesh.vertices.push_back(vertices[size_t(v)]);
+                    t[size_t(k)] = it->second;
+                }
+                if (!result.ok) break;
+                if (Status lim = check_mesh_triangles(limits, ++triangles, {display_name}); !lim.ok) {
+                    result = lim;
+                    break;
+                }
+                mesh.triangles.push_back(t);
+            }
+        } else if (type == XML_READER_TYPE_END_ELEMENT && name == "mesh" && in_mesh) {
+            in_mesh = false;
+            if (!mesh.triangles.empty()) out.push_back(std::move(mesh));
+        }
+    }
+    xmlFreeTextReader(r);
+    if (!result.ok) {
+        out.clear();
+        return result;
+    }
+    if (ret != 0 || !err.message.empty()) {
+        out.clear();
+        return Status::error({display_name, err.line, 0, {}},
+                             "malformed 3MF model: " + (err.message.empty() ? std::string("XML error") : err.message));
+    }
+    return Status::success();
+}
+
+Status read_3mf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out) {
+    out.clear();
+    int error = 0;
+    std::unique_ptr<zip_t, int (*)(zip_t*)> z(zip_open(path.c_str(), ZIP_RDONLY, &error), zip_close);
+    if (!z) return Status::error({path}, "cannot open 3MF package (not a zip archive, or unreadable)");
+    std::string model_name = "3D/3dmodel.model", rels;
+    bool found = false;
+    if (Status st = read_entry(z.get(), "_rels/.rels", path, limits, rels, found); !st.ok) return st;
+    if (found) {
+        xmlTextReaderPtr r = open_reader(rels, path + ":_rels/.rels");
+        while (r && xmlTextReaderRead(r) == 1) {
+            const xmlChar* ln = xmlTextReaderConstLocalName(r);
+            if (xmlTextReaderNodeType(r) != XML_READER_TYPE_ELEMENT || !ln ||
+                std::string(reinterpret_cast<const char*>(ln)) != "Relationship")
+                continue;
+            if (attribute(r, "Type") == "http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel") {
+                std::string target = attribute(r, "Target");
+                while (!target.empty() && target.front() == '/') target.erase(0, 1);
+                if (!target.empty()) model_name = target;
+                break;
+            }
+        }
+        if (r) xmlFreeTextReader(r);
+    }
+    std::string xml;
+    if (Status st = read_entry(z.get(), model_name, path, limits, xml, found); !st.ok) return st;
+    if (!found) return Status::error({path}, "the 3MF package has no model part " + model_name);
+    return parse_3mf_model(xml, path + ":" + model_name, limits, out);
+}
+
+}  // namespace csgray::geometry

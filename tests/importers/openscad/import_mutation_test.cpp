@@ -1,0 +1,94 @@
+// The DXF, SVG and AMF readers on damaged input: files mutated at random (fixed seeds) by byte
+// flips, deleted and duplicated lines and cut tails read to a result or an error naming the file,
+// never a crash or a hang. The expected behaviour is "a Status", so nothing is compared with openscad.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "geometry/amf_reader.h"
+#include "geometry/dxf_reader.h"
+#include "geometry/svg_reader.h"
+#include "test_helpers.h"
+
+using namespace csgray;
+
+namespace {
+
+std::string mutate(std::string s, std::mt19937& rng) {
+    const int edits = 1 + int(rng() % 6);
+    for (int e = 0; e < edits && !s.empty(); ++e) {
+        const size_t at = rng() % s.size();
+        switch (rng() % 5) {
+        case 0: s[at] = char(rng() % 256); break;
+        case 1: s.insert(at, std::string(1, "-0.e9\n<>/\"x"[rng() % 11])); break;
+        case 2: {
+            const size_t end = s.find('\n', at);
+            s.erase(at, end == std::string::npos ? std::string::npos : end - at + 1);
+            break;
+        }
+        case 3: {
+            const size_t end = std::min(s.size(), at + 1 + rng() % 200);
+            s.insert(at, s.substr(at, end - at));
+            break;
+        }
+        default: s.resize(at); break;
+        }
+    }
+    return s;
+}
+
+// A few hundred mutations of `base`; `parse` must come back each time with a Status naming `name`
+// when it is an error.
+template <class Parse>
+void survive(const std::string& base, const std::string& name, uint32_t seed, Parse parse) {
+    std::mt19937 rng(seed);
+    Limits limits;
+    limits.mesh_triangles = 200000;  // small, so a mutated $fn-like count is refused fast
+    for (int i = 0; i < 300; ++i) {
+        const std::string text = mutate(base, rng);
+        const Status st = parse(text, limits);
+        if (!st.ok) EXPECT_EQ(st.where.file, name) << st.to_string();
+    }
+}
+
+TEST(ImportReaders, MutatedDxfSvgAmfNeverCrash) {
+    const std::string dxf_path = "/usr/share/openscad/examples/Old/example009.dxf";
+    std::string dxf = std::filesystem::exists(dxf_path) ? test::read_file(dxf_path)
+                                                        : "0\nSECTION\n2\nENTITIES\n0\nCIRCLE\n8\n0\n10\n1\n20\n2\n40\n3\n0\nENDSEC\n0\nEOF\n";
+    survive(dxf, "m.dxf", 1, [](const std::string& t, const Limits& l) {
+        geometry::DxfOptions o;
+        o.limits = l;
+        geometry::Polygon2d p;
+        return geometry::parse_dxf(t, "m.dxf", o, p);
+    });
+    const std::string svg =
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100mm\" height=\"80mm\" viewBox=\"0 0 100 80\">"
+        "<g transform=\"translate(5,5) rotate(10)\"><rect x=\"1\" y=\"2\" width=\"30\" height=\"20\" rx=\"4\"/>"
+        "<path d=\"M10,10 C20,0 30,20 40,10 S60,0 70,10 Q80,20 90,10 T95,30 A10,5 20 1,0 60,60 Z M5,70 L20,75\" "
+        "stroke-width=\"2\"/></g><polyline points=\"1,1 5,9 9,1\"/><circle cx=\"50\" cy=\"50\" r=\"9\"/></svg>";
+    survive(svg, "m.svg", 2, [](const std::string& t, const Limits& l) {
+        geometry::SvgOptions o;
+        o.limits = l;
+        geometry::Polygon2d p;
+        std::string why;
+        return geometry::parse_svg(t, "m.svg", o, p, why);
+    });
+    std::string amf = "<?xml version=\"1.0\"?><amf><object id=\"0\"><mesh><vertices>";
+    for (int c = 0; c < 8; ++c)
+        amf += "<vertex><coordinates><x>" + std::to_string(c & 1) + "</x><y>" + std::to_string((c >> 1) & 1) + "</y><z>" +
+               std::to_string((c >> 2) & 1) + "</z></coordinates></vertex>";
+    amf += "</vertices><volume>";
+    for (int k = 0; k < 12; ++k)
+        amf += "<triangle><v1>" + std::to_string(k % 8) + "</v1><v2>" + std::to_string((k + 1) % 8) + "</v2><v3>" +
+               std::to_string((k + 3) % 8) + "</v3></triangle>";
+    amf += "</volume></mesh></object></amf>";
+    survive(amf, "m.amf", 3, [](const std::string& t, const Limits& l) {
+        std::vector<TriangleMesh> out;
+        bool zipped = false;
+        return geometry::parse_amf(t, "m.amf", l, out, zipped);
+    });
+}
+
+}  // namespace
