@@ -1,4 +1,4 @@
-// The DXF, SVG and AMF readers on damaged input: files mutated at random (fixed seeds) by byte
+// The DXF, SVG, AMF and 3MF (model part) readers on damaged input: files mutated at random (fixed seeds) by byte
 // flips, deleted and duplicated lines and cut tails read to a result or an error naming the file,
 // never a crash or a hang. The expected behaviour is "a Status", so nothing is compared with openscad.
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include "geometry/amf_reader.h"
 #include "geometry/dxf_reader.h"
 #include "geometry/svg_reader.h"
+#include "geometry/threemf_reader.h"
 #include "test_helpers.h"
 
 using namespace csgray;
@@ -53,7 +54,7 @@ void survive(const std::string& base, const std::string& name, uint32_t seed, Pa
     }
 }
 
-TEST(ImportReaders, MutatedDxfSvgAmfNeverCrash) {
+TEST(ImportReaders, MutatedDxfSvgAmf3mfNeverCrash) {
     const std::string dxf_path = "/usr/share/openscad/examples/Old/example009.dxf";
     std::string dxf = std::filesystem::exists(dxf_path) ? test::read_file(dxf_path)
                                                         : "0\nSECTION\n2\nENTITIES\n0\nCIRCLE\n8\n0\n10\n1\n20\n2\n40\n3\n0\nENDSEC\n0\nEOF\n";
@@ -88,6 +89,20 @@ TEST(ImportReaders, MutatedDxfSvgAmfNeverCrash) {
         std::vector<TriangleMesh> out;
         bool zipped = false;
         return geometry::parse_amf(t, "m.amf", l, out, zipped);
+    });
+    std::string model = "<?xml version=\"1.0\"?><model xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">"
+                        "<resources><object id=\"1\" type=\"model\"><mesh><vertices>";
+    for (int c = 0; c < 8; ++c)
+        model += "<vertex x=\"" + std::to_string(c & 1) + "\" y=\"" + std::to_string((c >> 1) & 1) + "\" z=\"" +
+                 std::to_string((c >> 2) & 1) + "\"/>";
+    model += "</vertices><triangles>";
+    for (int k = 0; k < 12; ++k)
+        model += "<triangle v1=\"" + std::to_string(k % 8) + "\" v2=\"" + std::to_string((k + 1) % 8) + "\" v3=\"" +
+                 std::to_string((k + 3) % 8) + "\"/>";
+    model += "</triangles></mesh></object></resources><build><item objectid=\"1\"/></build></model>";
+    survive(model, "m.model", 4, [](const std::string& t, const Limits& l) {
+        std::vector<TriangleMesh> out;
+        return geometry::parse_3mf_model(t, "m.model", l, out);
     });
 }
 
