@@ -17,7 +17,7 @@ packages=(
   libglfw3-dev libglx-mesa0  # csgray view: the GLFW window and Mesa's GLX behind it
   xvfb xauth                 # tests: the viewer runs under xvfb-run
   openscad                   # .scad input runs the real openscad; its tests and examples need it
-  libzip-dev libpugixml-dev  # importers/freecad: the .FCStd zip and its Document.xml
+  libzip-dev libpugixml-dev  # importers/freecad: the .FCStd zip and its Document.xml; geometry: 3MF packages
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev
                              # importers/freecad: PartShapeN.brp BReps read and tessellated by OpenCASCADE
   freecad-python3            # tests: freecadcmd builds the .FCStd fixtures and opens converted files
