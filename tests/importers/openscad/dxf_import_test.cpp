@@ -265,16 +265,13 @@ void expect_in_process_and_openscads_depths(const std::string& path) {
 }
 
 // OpenSCAD's examples that import DXFs, one test each (openscad's CGAL export of the whole
-// model is most of the time). example009's takes about 3 s here, so it runs with
-// CSGRAY_SLOW_TESTS=1; its layers are checked one by one above. example015 is 2D: its shape is
-// extruded below.
+// model is most of the time; example009's about 3.5 s, CI can afford it). example015 is 2D: its
+// shape is extruded below.
 class DxfExampleTest : public testing::TestWithParam<const char*> {};
 
 TEST_P(DxfExampleTest, LoadsInProcessAndTracesToOpenscadsMesh) {
     CSGRAY_REQUIRE_OPENSCAD();
     const std::string name = GetParam();
-    if (name == "example009.scad" && !std::getenv("CSGRAY_SLOW_TESTS"))
-        GTEST_SKIP() << "openscad's export of example009 takes about 3 s; set CSGRAY_SLOW_TESTS=1";
     const std::string path = std::string(kExamples) + name;
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is missing";
     expect_in_process_and_openscads_depths(path);
