@@ -14,6 +14,7 @@ add_library(csgray_geometry STATIC
   minkowski_3d.cpp
   openscad_facets.cpp
   polyhedron.cpp
+  face_triangulation.cpp
   smooth_tessellation.cpp
   surface_heightmap.cpp
   unit_shapes.cpp

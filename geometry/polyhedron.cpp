@@ -4,6 +4,8 @@
 #include <cmath>
 #include <tuple>
 
+#include "geometry/face_triangulation.h"
+
 namespace csgray::geometry {
 
 namespace {
@@ -14,6 +16,25 @@ namespace {
 constexpr double kPlaneTolerance = 4e-6;
 // Every vertex is tested against every plane; past this many tests the mesh path is cheaper.
 constexpr double kConvexTestBudget = 5e7;
+
+// Whether a face lies in one plane (within `tol`) and turns one way round its Newell normal.
+bool planar_convex(const std::vector<Vec3>& verts, const uint32_t* c, size_t n, double tol) {
+    Vec3 normal;
+    for (size_t k = 0; k < n; ++k) {
+        const Vec3 &a = verts[c[k]], &b = verts[c[(k + 1) % n]];
+        normal = normal + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+    }
+    const double len = length(normal);
+    if (!(len > 0)) return true;  // no area: nothing to choose
+    normal = normal / len;
+    const double d = dot(normal, verts[c[0]]);
+    for (size_t k = 0; k < n; ++k) {
+        if (std::fabs(dot(normal, verts[c[k]]) - d) > tol) return false;
+        const Vec3 &a = verts[c[k]], &b = verts[c[(k + 1) % n]], &e = verts[c[(k + 2) % n]];
+        if (dot(cross(b - a, e - b), normal) < -tol * length(b - a)) return false;
+    }
+    return true;
+}
 
 struct Edge {
     uint32_t lo, hi;
@@ -90,11 +111,20 @@ PolyhedronShape make_polyhedron(const std::vector<Vec3>& points, const Polyhedro
     const double diag = box.diagonal();
     const double tol = kPlaneTolerance * (diag + max_abs);
 
-    // Fan triangulation, as the brief specifies; exact for the convex faces exports contain.
+    // A planar convex face is fanned (any triangulation covers it; the facets of OpenSCAD's own
+    // primitives keep the triangles the ground truth pins). Any other face gets OpenSCAD's
+    // triangles: on a face that is not planar they are the surface itself.
     std::vector<std::array<uint32_t, 3>> tris;
-    for (size_t f = 0; f + 1 < starts.size(); ++f)
+    for (size_t f = 0; f + 1 < starts.size(); ++f) {
+        const uint32_t* face_corners = corners.data() + starts[f];
+        const size_t n = starts[f + 1] - starts[f];
+        if (n > 3 && !planar_convex(verts, face_corners, n, tol)) {
+            triangulate_face_openscad(verts, face_corners, n, tris);
+            continue;
+        }
         for (uint32_t k = starts[f] + 1; k + 1 < starts[f + 1]; ++k)
             tris.push_back({corners[starts[f]], corners[k], corners[k + 1]});
+    }
 
     // OpenSCAD wants faces clockwise seen from outside, but files in the other convention abound;
     // the sign of the enclosed volume says which one this file uses.
