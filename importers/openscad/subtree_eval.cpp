@@ -33,6 +33,7 @@ using geometry::Vec2;
 constexpr size_t kMaxBooleanParts = 64;
 
 struct Part;
+bool name_in(std::string_view n, std::initializer_list<std::string_view> names);
 
 // A 3D difference or intersection not meshed yet. projection(cut = true) takes its section from
 // the operands' sections by 2D booleans (a section of A - B is A's section minus B's), with no
@@ -71,7 +72,10 @@ struct Unsupported {
 class Evaluator {
 public:
     Evaluator(const Subtree& tree, const InProcessContext& context)
-        : tree_(tree), ctx_(context), diag_(context.diag), results_(tree.nodes.size()) {}
+        : tree_(tree), ctx_(context), diag_(context.diag), results_(tree.nodes.size()), parent_(tree.nodes.size(), 0) {
+        for (uint32_t i = 0; i < tree.nodes.size(); ++i)
+            for (uint32_t c : tree.nodes[i].children) parent_[c] = i;
+    }
 
     Status run(EvaluatedSubtree& out, bool& handled, std::string& unsupported) {
         // Children have larger indices than their parents: downwards is a post-order.
@@ -109,6 +113,19 @@ private:
     std::vector<Geometry> results_;
     Unsupported unsupported_;
     uint64_t triangles_ = 0;  // made so far, against limits.mesh_triangles
+    std::vector<uint32_t> parent_;  // of each node; the root's is itself
+
+    // The 3D difference or intersection that node i's parts reach unchanged (through groups,
+    // colours and transforms), if any: it counts them against kMaxBooleanParts.
+    const Statement* boolean_receiving(uint32_t i) const {
+        while (i != 0) {
+            i = parent_[i];
+            const std::string_view n = statement(i).name;
+            if (n == "difference" || n == "intersection") return &statement(i);
+            if (!name_in(n, {"group", "union", "render", "color", "multmatrix"})) return nullptr;
+        }
+        return nullptr;
+    }
 
     const Statement& statement(uint32_t i) const { return tree_.nodes[i].statement; }
 
@@ -532,6 +549,20 @@ Status Evaluator::minkowski(uint32_t i, const Statement& s) {
     }
     results_[i] = Geometry{};
     if (children.empty()) return Status::success();
+    // A sum whose parts a 3D boolean above would refuse (more than kMaxBooleanParts) is openscad's
+    // before its hulls are made: NopSCADlib's offset_3D spent minutes of qhull here, then handed
+    // the subtree over anyway.
+    const Statement* receiver = children.size() == 2 ? boolean_receiving(i) : nullptr;
+    if (receiver) {
+        // Each pair gives one hull if both are convex, else one per triangle of the other plus it.
+        uint64_t parts = 0;
+        for (const Part& a : children[0])
+            for (const Part& b : children[1])
+                parts += a.convex && b.convex ? 1 : 1 + (a.convex ? b.mesh.triangles.size() : a.mesh.triangles.size());
+        if (parts > kMaxBooleanParts)
+            return unsupported(s, "a sum of " + std::to_string(parts) + " parts, for the 3D " + std::string(receiver->name) +
+                                      " at " + std::to_string(receiver->line) + ":" + std::to_string(receiver->col));
+    }
     std::vector<Part> current = std::move(children[0]);
     for (size_t c = 1; c < children.size(); ++c) {
         std::vector<Part> next;
