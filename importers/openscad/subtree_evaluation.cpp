@@ -259,8 +259,12 @@ Status SubtreeEvaluation::Impl::with_openscad(const std::string& text, const Sou
         if (!f) return Status::error(where, "cannot write a temporary file " + sub_csg);
     }
     RunResult r;
+    // A subtree's run is a CGAL render like the openscad backend's (NopSCADlib's round_3D: 90-300 s
+    // of openscad's minkowski), so it gets as long unless --openscad-timeout says otherwise.
+    const int timeout = options.openscad.timeout_chosen ? options.openscad.timeout_seconds
+                                                        : std::max(options.openscad.timeout_seconds, kRenderTimeoutSeconds);
     Status st = run_program({options.openscad.program(), "--export-format", "binstl", "-o", path_argument(sub_stl), path_argument(sub_csg)}, scratch, n,
-                            options.openscad.timeout_seconds, options.scad_path.empty() ? display_file : options.scad_path, r);
+                            timeout, options.scad_path.empty() ? display_file : options.scad_path, r);
     if (!st.ok) return Status::error(where, st.message);
     out.by_openscad = true;
     if (r.std_err.find("not a 3D object") != std::string::npos) {
