@@ -1,5 +1,7 @@
 #include "geometry/face_triangulation.h"
 
+#include "geometry/tessellate_2d.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -8,6 +10,9 @@
 namespace csgray::geometry {
 
 namespace {
+
+// Up to this many corners a face gets libtess2's own steps; beyond, GLU's sweep covers it.
+constexpr size_t kMaxExactCorners = 64;
 
 // libtess2's TESSreal is float; its angle test goes through double sqrt and acos as C promotes.
 struct St {
@@ -221,6 +226,22 @@ void triangulate_contour(const std::vector<Vec3>& vertices, const uint32_t* corn
         for (St& q : p) q.t = -q.t;
 
     std::vector<std::array<uint32_t, 3>> tris;
+    if (count > kMaxExactCorners) {
+        // Ear clipping and the flips are quadratic and worse; a long outline (a text or a rounded
+        // cap, planar in practice) only needs to be covered: GLU's sweep, in the same projection.
+        Polygon2d outline;
+        outline.outlines.emplace_back();
+        for (const St& q : p) outline.outlines[0].points.push_back({double(q.s), double(q.t)});
+        Triangles2d t2;
+        bool ok = tessellate_2d(outline, t2).ok && t2.points.size() == count;  // no crossing added points
+        for (const auto& t : t2.triangles) ok = ok && cross_st(p[t[0]], p[t[1]], p[t[2]]) >= 0;
+        if (ok) {
+            for (const auto& t : t2.triangles) out.push_back({corners[t[0]], corners[t[1]], corners[t[2]]});
+        } else {
+            for (size_t k = 1; k + 1 < count; ++k) out.push_back({corners[0], corners[k], corners[k + 1]});
+        }
+        return;
+    }
     bool convex = true;
     for (size_t k = 0; k < count && convex; ++k) convex = cross_st(p[k], p[(k + 1) % count], p[(k + 2) % count]) > 0;
     if (convex) {

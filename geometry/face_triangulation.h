@@ -20,7 +20,9 @@ namespace csgray::geometry {
 // nor last in (s, t) order; any other face: ear clipping); then libtess2's Delaunay edge flips,
 // which flip an inner edge when the two angles facing it sum to pi + 0.01 or more. Every
 // triangle keeps the face's winding. A face whose projection cannot be ear-clipped (it crosses
-// itself) is fanned from its first corner.
+// itself) is fanned from its first corner. A face of more than 64 corners (a long cap outline,
+// planar in practice, where any covering is right) is filled by GLU's sweep in the same
+// projection instead, in O(n log n): ear clipping and the flips would be cubic in it.
 void triangulate_face_openscad(const std::vector<Vec3>& vertices, const uint32_t* corners, size_t count,
                                std::vector<std::array<uint32_t, 3>>& out);
 

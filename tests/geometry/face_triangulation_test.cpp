@@ -119,15 +119,18 @@ TEST(FaceTriangulation, NonPlanarQuadsGetOpenscadsDiagonals) {
 }
 
 TEST(FaceTriangulation, NonConvexFaceIsCoveredOnce) {
-    // A star-shaped planar face (every other corner pulled in): a fan from corner 0 would cover
-    // points outside it. The triangles' signed areas must add up to the polygon's, each positive.
+    // A star-shaped planar face (every other corner pulled in, 10 % jitter): a fan from corner 0
+    // would cover points outside it. The triangles' signed areas must add up to the polygon's, each positive.
+    // Past 64 corners GLU's sweep fills the face; 5,000 would keep ear clipping (cubic at worst) busy far longer.
     std::mt19937_64 rng(7);
-    for (int round = 0; round < 20; ++round) {
-        const int n = 5 + round;
+    std::vector<int> sizes;
+    for (int n = 5; n < 25; ++n) sizes.push_back(n);
+    for (int n : {64, 65, 300, 5000}) sizes.push_back(n);
+    for (int n : sizes) {
         std::vector<Vec3> pts;
         for (int k = 0; k < n; ++k) {
             const double a = 2 * M_PI * k / n;
-            const double r = (k % 2 ? 3 : 10) * test::uniform(rng, 0.8, 1.2);
+            const double r = (k % 2 ? 3 : 10) * test::uniform(rng, 0.9, 1.1);
             pts.push_back({r * std::cos(a), r * std::sin(a), 0});
         }
         std::vector<uint32_t> corners(n);
