@@ -1,6 +1,9 @@
 # core: the internal tree, the flat layout, the shared single-hit kernel and frame output.
-# Depends on nothing else of ours; third-party: libpng, TBB and nlohmann json.
+# Depends on nothing else of ours; third-party: libpng, libdeflate, TBB and nlohmann json.
 find_package(PNG REQUIRED)
+# libdeflate: frame_io's PNG encoder (Debian 12's 1.14 ships no CMake package, so by hand).
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
 # TBB: frames are generated and shaded in parallel rows.
 find_package(TBB REQUIRED)
 
@@ -33,7 +36,8 @@ add_library(csgray_core STATIC
 )
 # nlohmann: OpenSCAD's colour scheme files are JSON (header-only).
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb PRIVATE nlohmann_json::nlohmann_json ${LIBDEFLATE_LIBRARY})
+target_include_directories(csgray_core PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
 # The kernel's C++ includes, generated from its one file list (core/shared/kernel_files.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/shared/kernel_files.cmake)
 csgray_write_kernel_includes(${CMAKE_BINARY_DIR}/generated/core/kernel_files.h)

@@ -1,8 +1,11 @@
 #include "core/frame_io.h"
 
-#include <png.h>
+#include <libdeflate.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <memory>
 #include <fstream>
 #include <sstream>
 
@@ -11,11 +14,6 @@
 namespace csgray {
 
 namespace {
-
-void append_png_bytes(png_structp png, png_bytep data, png_size_t length) {
-    auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-    out->append(reinterpret_cast<const char*>(data), length);
-}
 
 // PFM rows run bottom-to-top; `values(x, y, c)` reads with y = 0 at the top.
 template <typename Get>
@@ -42,26 +40,50 @@ std::string encode_pfm(int w, int h, int channels, Get values) {
 
 Status encode_png(const Frame& frame, std::string& bytes) {
     bytes.clear();
-    // libpng writes through our callback into memory, so the file itself is written atomically.
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info) {
-        png_destroy_write_struct(&png, &info);
-        return Status::error({}, "libpng: out of memory");
-    }
-    // libpng reports errors by longjmp; nothing with a destructor is alive between here and the end.
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return Status::error({}, "libpng failed to encode the image");
-    }
-    png_set_write_fn(png, &bytes, append_png_bytes, nullptr);
-    png_set_IHDR(png, info, png_uint_32(frame.width), png_uint_32(frame.height), 8, PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (int y = 0; y < frame.height; ++y)
-        png_write_row(png, reinterpret_cast<png_const_bytep>(&frame.color[size_t(y) * frame.width]));
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
+    const uint64_t w = uint64_t(std::max(frame.width, 0)), h = uint64_t(std::max(frame.height, 0));
+    // PNG's own limits (a dimension is 1 to 2^31 - 1), and a colour buffer that is the frame's.
+    if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu)
+        return Status::error({}, "PNG: cannot encode a " + std::to_string(frame.width) + "x" +
+                                     std::to_string(frame.height) + " image");
+    if (frame.color.size() != w * h) return Status::error({}, "PNG: the frame's colour buffer does not match its size");
+    // Filter type 0 (None) on every row: on rendered frames (flat background, smooth shading)
+    // deflate's matches against the row above do what the Up/Paeth filters would, and skipping
+    // libpng's adaptive filter search and zlib's level 6 for libdeflate's level 1 makes encoding
+    // 8-12x faster at sizes from -35% to +27% (bench/README, "Issue 22 point 2: levers").
+    const uint64_t stride = 3 * w + 1;
+    if (stride * h > uint64_t(SIZE_MAX / 2)) return Status::error({}, "PNG: the image is too large");
+    std::string raw(size_t(stride * h), '\0');
+    for (uint64_t y = 0; y < h; ++y)
+        std::memcpy(&raw[size_t(y * stride + 1)], &frame.color[size_t(y * w)], size_t(3 * w));
+    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
+        libdeflate_alloc_compressor(1), libdeflate_free_compressor);
+    if (!compressor) return Status::error({}, "PNG: out of memory");
+    std::string z(libdeflate_zlib_compress_bound(compressor.get(), raw.size()), '\0');
+    size_t z_size = libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), z.data(), z.size());
+    if (z_size == 0) return Status::error({}, "PNG: compression failed");
+    raw = {};
+
+    auto put32 = [&](uint64_t v) {
+        for (int s = 24; s >= 0; s -= 8) bytes.push_back(char((v >> s) & 0xff));
+    };
+    auto chunk = [&](const char* type, const char* data, size_t n) {
+        put32(n);
+        size_t start = bytes.size();
+        bytes.append(type, 4);
+        bytes.append(data, n);
+        put32(libdeflate_crc32(0, bytes.data() + start, n + 4));  // over the type and the data
+    };
+    bytes.reserve(z_size + 64 + z_size / 0x40000000u * 12);
+    bytes.append("\x89PNG\r\n\x1a\n", 8);
+    // IHDR: width, height, bit depth 8, colour type 2 (RGB), deflate, adaptive filtering, no interlace.
+    const char ihdr[13] = {char(w >> 24),        char((w >> 16) & 0xff), char((w >> 8) & 0xff), char(w & 0xff),
+                           char(h >> 24),        char((h >> 16) & 0xff), char((h >> 8) & 0xff), char(h & 0xff),
+                           8, 2, 0, 0, 0};
+    chunk("IHDR", ihdr, sizeof ihdr);
+    // A chunk holds at most 2^31 - 1 bytes; the zlib stream may span several IDATs.
+    constexpr size_t kMaxIdat = 0x40000000u;
+    for (size_t at = 0; at < z_size; at += kMaxIdat) chunk("IDAT", z.data() + at, std::min(kMaxIdat, z_size - at));
+    chunk("IEND", "", 0);
     return Status::success();
 }
 

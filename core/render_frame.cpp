@@ -30,10 +30,24 @@ uint32_t default_iteration_bound(const FlatScene& scene) {
     return uint32_t(std::min<uint64_t>(bound, 0x7fffffffu));
 }
 
+namespace {
+
+// clamp(lround(v), 0, 255) without the libm call: v - trunc(v) is exact below 2^52, so the
+// half-away-from-zero decision is lround's. NaN, negatives and values past long's range (+inf
+// included: glibc's lround gives LONG_MIN there on x86-64) clamp to 0 as they did.
+uint8_t round_channel(double v) {
+    if (!(v > 0) || v >= 0x1p63) return 0;
+    if (v >= 255) return 255;
+    int i = int(v);
+    return uint8_t(i + (v - i >= 0.5));
+}
+
+}  // namespace
+
 Rgb8 preview_shade(const kernel::vec4& color, Vec3 normal, Vec3 light) {
     double len = std::sqrt(dot(normal, normal));
     double k = 0.2 + (len > 0 ? std::fabs(dot(normal, light)) / len : 0.0);
-    auto channel = [&](float c) { return uint8_t(std::clamp(std::lround(255.0 * c * k), 0l, 255l)); };
+    auto channel = [&](float c) { return round_channel(255.0 * c * k); };
     return {channel(color.x), channel(color.y), channel(color.z)};
 }
 
@@ -57,42 +71,81 @@ Rgb8 background_row(const Look& look, int y, int h) {
             mix(look.background.b, look.background_bottom.b)};
 }
 
+PrimaryRays::PrimaryRays(const Camera& camera, int width, int height)
+    : ortho_(camera.projection == Projection::Orthographic), eye_(camera.eye) {
+    // Camera::primary_ray's expressions, split where they stop depending on the pixel.
+    f_ = normalize(camera.target - camera.eye);
+    Vec3 r = normalize(cross(f_, camera.up));
+    Vec3 u = cross(r, f_);
+    double th = std::tan(camera.fov_degrees * kPi / 360.0);
+    double a = double(width) / double(height);
+    distance_ = camera.distance();
+    backoff_f_ = camera.ortho_backoff() * f_;
+    xr_.resize(size_t(std::max(width, 0)));
+    fxr_.resize(xr_.size());
+    yu_.resize(size_t(std::max(height, 0)));
+    for (int px = 0; px < width; ++px) {
+        double x = (2.0 * (px + 0.5) / width - 1.0) * th * a;
+        xr_[px] = x * r;
+        fxr_[px] = f_ + xr_[px];
+    }
+    for (int py = 0; py < height; ++py) {
+        double y = (1.0 - 2.0 * (py + 0.5) / height) * th;
+        yu_[py] = y * u;
+    }
+}
+
 Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
                     TraceStats& stats, Frame& out, const Look& look, std::span<const OverlayPass> overlays) {
     FrameRenderer fr;
     Status st = fr.render(renderer, scene, camera, width, height, stats, look, overlays);
-    out = fr.frame();
+    out = fr.take_frame();
     return st;
 }
 
 Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
                              TraceStats& stats, const Look& look, std::span<const OverlayPass> overlays) {
     Frame& frame = frame_;
-    frame.resize(width, height);
+    const size_t n = size_t(width) * height;
+    // The shading pass below writes every pixel of every AOV, so only the sizes are set here
+    // (Frame::resize's fill of 32 MB would be written over).
+    frame.width = width, frame.height = height;
+    frame.color.resize(n), frame.depth.resize(n), frame.normal.resize(n), frame.id.resize(n);
     std::vector<Ray>& rays = rays_;
-    rays.resize(size_t(width) * height);
+    rays.resize(n);
+    const PrimaryRays primary(camera, width, height);
     // Rows in parallel: at 1280x720 generating and shading 0.9M rays on one core costs as much
-    // as tracing a simple model on all of them.
+    // as tracing a simple model on all of them. Row order, not tiles: 16x16 and 4x4 tiles were
+    // no faster (bench/README, "Issue 22 point 2: levers").
     auto rows = tbb::blocked_range<int>(0, height, 8);
     tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
         for (int y = r.begin(); y != r.end(); ++y)
-            for (int x = 0; x < width; ++x) rays[size_t(y) * width + x] = camera.primary_ray(x, y, width, height);
+            for (int x = 0; x < width; ++x) rays[size_t(y) * width + x] = primary(x, y);
     });
     std::vector<RayHit>& hits = hits_;
     hits.resize(rays.size());
-    if (Status st = renderer.trace(rays, hits, stats); !st.ok) return st;
+    if (Status st = renderer.trace(rays, hits, stats); !st.ok) {
+        frame.resize(width, height);  // misses only
+        return st;
+    }
     const Vec3 light = preview_light(camera);
     tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
-        for (size_t i = size_t(r.begin()) * width; i < size_t(r.end()) * width; ++i) {
-            const RayHit& h = hits[i];
-            if (!h.hit()) {
-                frame.color[i] = background_row(look, int(i / width), height);
-                continue;
+        for (int y = r.begin(); y != r.end(); ++y) {
+            const Rgb8 background = background_row(look, y, height);
+            for (size_t i = size_t(y) * width, end = i + width; i < end; ++i) {
+                const RayHit& h = hits[i];
+                if (!h.hit()) {
+                    frame.color[i] = background;
+                    frame.depth[i] = INFINITY;
+                    frame.normal[i] = {};
+                    frame.id[i] = -1;
+                    continue;
+                }
+                frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
+                frame.normal[i] = h.normal;
+                frame.id[i] = h.id;
+                frame.color[i] = preview_shade(surface_color(look, scene, h), h.normal, light);
             }
-            frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
-            frame.normal[i] = h.normal;
-            frame.id[i] = h.id;
-            frame.color[i] = preview_shade(surface_color(look, scene, h), h.normal, light);
         }
     });
     // The same light and background for the layers behind a translucent surface.

@@ -1,5 +1,7 @@
 // Frames on top of Renderer::trace: primary rays, one batch, OpenSCAD's preview lighting.
 #pragma once
+#include <vector>
+
 #include "core/camera.h"
 #include "core/color_scheme.h"
 #include "core/flat_scene.h"
@@ -18,11 +20,32 @@ public:
     Status render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
                   TraceStats& stats, const Look& look = {}, std::span<const OverlayPass> overlays = {});
     const Frame& frame() const { return frame_; }
+    // Hands the frame over (render_frame's one-shot callers): a 1280x720 frame is 32 MB to copy.
+    Frame take_frame() { return std::move(frame_); }
 
 private:
     std::vector<Ray> rays_;
     std::vector<RayHit> hits_;
     Frame frame_;
+};
+
+// Camera::primary_ray for every pixel of one frame, with what does not depend on the pixel (the
+// basis, tan(fov/2), f + x r per column, y u per row) computed once: the same operations in the
+// same order on the same values, so the same bits (PrimaryRays tests check every pixel against
+// primary_ray), at a fraction of its cost (it was a quarter of City (a)'s frame: bench/README).
+class PrimaryRays {
+public:
+    PrimaryRays(const Camera& camera, int width, int height);
+    Ray operator()(int px, int py) const {
+        if (ortho_) return Ray{eye_ + distance_ * (xr_[px] + yu_[py]) - backoff_f_, f_, 0.0};
+        return Ray{eye_, normalize(fxr_[px] + yu_[py]), 0.0};
+    }
+
+private:
+    bool ortho_ = false;
+    Vec3 eye_, f_, backoff_f_;
+    double distance_ = 0;
+    std::vector<Vec3> xr_, fxr_, yu_;  // x r and f + x r per column, y u per row
 };
 
 // One frame, for callers that render once.

@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 #include "core/kernel.h"
@@ -25,16 +27,24 @@ struct GeometryData {
     const std::vector<EmbreeRenderer::Placement>* placements = nullptr;  // null: all identity
 };
 
+// One ray of a query: the double-precision ray the kernel traces and its best hit so far.
+// Embree may regroup and reorder a packet's or stream's rays before it calls back, so the
+// callback finds a ray's lane by the ray's id (the lane's index), never by its slot in the call.
+struct Lane {
+    kernel::vec3 origin, dir;
+    double tmin = 0;
+    kernel::CsgHit best;
+    uint32_t aborted = 0;  // once per ray, however many of its candidates stopped early
+};
+
 // Embree hands our context pointer back to the callbacks unchanged, so a context that starts
-// with RTCIntersectContext can carry the double-precision ray, the traversal stack and the result.
+// with RTCIntersectContext can carry the lanes, the traversal stack and the counters.
 struct CallContext {
     RTCIntersectContext base;
     const kernel::CsgSceneView* view = nullptr;
     uint32_t max_iterations = 0;
-    kernel::vec3 origin, dir;
-    double tmin = 0;
-    kernel::CsgHit best;
-    uint32_t max_depth = 0, max_steps = 0, aborted = 0;
+    Lane* lanes = nullptr;
+    uint32_t max_depth = 0, max_steps = 0;
 };
 
 void csg_bounds(const RTCBoundsFunctionArguments* args) {
@@ -54,38 +64,42 @@ kernel::vec3 to_kernel(Vec3 v) { return {v.x, v.y, v.z}; }
 Vec3 from_kernel(kernel::vec3 v) { return {v.x, v.y, v.z}; }
 
 void csg_intersect(const RTCIntersectFunctionNArguments* args) {
-    // rtcIntersect1 is the only entry we use, so Embree calls back with single rays.
-    if (args->N != 1 || !args->valid[0]) return;
     const auto* data = static_cast<const GeometryData*>(args->geometryUserPtr);
     auto* ctx = reinterpret_cast<CallContext*>(args->context);
-    auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    kernel::CsgStats stats{};
-    kernel::vec3 origin = ctx->origin, dir = ctx->dir;
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
     const EmbreeRenderer::Placement* place =
         data->placements && !(*data->placements)[args->primID].identity ? &(*data->placements)[args->primID] : nullptr;
-    if (place) {
-        // Into the object's frame without renormalising: t stays the world t.
-        origin = to_kernel(place->to_object.point(from_kernel(ctx->origin)));
-        dir = to_kernel(place->to_object.vector(from_kernel(ctx->dir)));
+    const uint32_t root = (*data->roots)[args->primID];
+    // The kernel is scalar: one ray of the packet after the other.
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i]) continue;
+        Lane& lane = ctx->lanes[RTCRayN_id(rays, args->N, i)];
+        kernel::CsgStats stats{};
+        kernel::vec3 origin = lane.origin, dir = lane.dir;
+        if (place) {
+            // Into the object's frame without renormalising: t stays the world t.
+            origin = to_kernel(place->to_object.point(from_kernel(lane.origin)));
+            dir = to_kernel(place->to_object.vector(from_kernel(lane.dir)));
+        }
+        kernel::CsgHit h = kernel::trace(*ctx->view, origin, dir, lane.tmin, root, ctx->max_iterations, stats);
+        if (place && h.leaf != CSG_NONE) {
+            // Normals leave by the transposed inverse: columns of to_object's 3x3 part.
+            const auto& m = place->to_object.m;
+            kernel::vec3 n = h.n;
+            h.n = {m[0][0] * n.x + m[1][0] * n.y + m[2][0] * n.z, m[0][1] * n.x + m[1][1] * n.y + m[2][1] * n.z,
+                   m[0][2] * n.x + m[1][2] * n.y + m[2][2] * n.z};
+        }
+        ctx->max_depth = std::max(ctx->max_depth, stats.max_depth);
+        ctx->max_steps = std::max(ctx->max_steps, stats.iterations);
+        lane.aborted |= stats.aborted;
+        if (h.leaf == CSG_NONE || h.t >= lane.best.t) continue;
+        lane.best = h;
+        // Embree's float tfar only prunes its BVH; rounding up keeps every closer candidate alive.
+        RTCRayN_tfar(rays, args->N, i) = round_up(h.t);
+        RTCHitN_geomID(hits, args->N, i) = args->geomID;
+        RTCHitN_primID(hits, args->N, i) = args->primID;
     }
-    kernel::CsgHit h = kernel::trace(*ctx->view, origin, dir, ctx->tmin, (*data->roots)[args->primID],
-                                     ctx->max_iterations, stats);
-    if (place && h.leaf != CSG_NONE) {
-        // Normals leave by the transposed inverse: columns of to_object's 3x3 part.
-        const auto& m = place->to_object.m;
-        kernel::vec3 n = h.n;
-        h.n = {m[0][0] * n.x + m[1][0] * n.y + m[2][0] * n.z, m[0][1] * n.x + m[1][1] * n.y + m[2][1] * n.z,
-               m[0][2] * n.x + m[1][2] * n.y + m[2][2] * n.z};
-    }
-    ctx->max_depth = std::max(ctx->max_depth, stats.max_depth);
-    ctx->max_steps = std::max(ctx->max_steps, stats.iterations);
-    ctx->aborted |= stats.aborted;
-    if (h.leaf == CSG_NONE || h.t >= ctx->best.t) return;
-    ctx->best = h;
-    // Embree's float tfar only prunes its BVH; rounding up keeps every closer candidate alive.
-    rayhit->ray.tfar = round_up(h.t);
-    rayhit->hit.geomID = args->geomID;
-    rayhit->hit.primID = args->primID;
 }
 
 RTCScene build_scene(RTCDevice device, GeometryData* data, bool moving) {
@@ -112,6 +126,20 @@ bool inside_box(const kernel::CsgNode& n, Vec3 p) {
            p.y <= n.box_max.y && p.z <= n.box_max.z;
 }
 
+// How trace() hands rays to Embree. Single: rtcIntersect1 per ray (the default: see
+// bench/README, "Issue 22 point 2: levers", for what the others measured). Stream:
+// rtcIntersect1M over a run of rays flagged coherent, which Embree cuts into SIMD packets.
+// Packet: rtcIntersect8 on eight consecutive rays (neighbouring pixels of one row).
+// CSGRAY_EMBREE_QUERY=single|stream|packet picks one, for measuring and for the tests.
+enum class Query { Single, Stream, Packet };
+
+Query query_from_environment() {
+    const char* v = std::getenv("CSGRAY_EMBREE_QUERY");
+    if (v && std::strcmp(v, "stream") == 0) return Query::Stream;
+    if (v && std::strcmp(v, "packet") == 0) return Query::Packet;
+    return Query::Single;
+}
+
 }  // namespace
 
 struct EmbreeRenderer::Impl {
@@ -119,6 +147,7 @@ struct EmbreeRenderer::Impl {
     GeometryData whole_data, outside_data;
     RTCScene whole = nullptr, outside = nullptr;
     tbb::enumerable_thread_specific<std::unique_ptr<kernel::TraceContext>> contexts;
+    Query query = query_from_environment();  // read per renderer, so a test can set it
 };
 
 EmbreeRenderer::EmbreeRenderer(const FlatScene& scene, RendererOptions options)
@@ -190,6 +219,23 @@ EmbreeRenderer::~EmbreeRenderer() {
     if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
+namespace {
+
+constexpr size_t kRun = 64;  // rays per Embree call in stream mode, per lane array otherwise
+
+void set_float_ray(RTCRay& out, const Ray& r, unsigned id) {
+    out.org_x = float(r.origin.x), out.org_y = float(r.origin.y), out.org_z = float(r.origin.z);
+    out.dir_x = float(r.direction.x), out.dir_y = float(r.direction.y), out.dir_z = float(r.direction.z);
+    out.tnear = std::max(0.0f, round_down(r.tmin));
+    out.tfar = INFINITY;
+    out.time = 0;
+    out.mask = 0xffffffffu;
+    out.id = id;
+    out.flags = 0;
+}
+
+}  // namespace
+
 Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, TraceStats& stats) {
     auto start = std::chrono::steady_clock::now();
     struct Local {
@@ -197,6 +243,7 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
         uint64_t aborted = 0;
     };
     tbb::enumerable_thread_specific<Local> locals;
+    const Query query = impl_->query;
     auto body = [&](const tbb::blocked_range<size_t>& range) {
         if (scene_.empty()) {
             for (size_t i = range.begin(); i != range.end(); ++i) hits[i] = RayHit{};
@@ -205,33 +252,63 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
         auto& context = impl_->contexts.local();
         if (!context) context = std::make_unique<kernel::TraceContext>(scene_);
         Local& local = locals.local();
-        for (size_t i = range.begin(); i != range.end(); ++i) {
-            const Ray& r = rays[i];
+        Lane lanes[kRun];
+        alignas(64) RTCRayHit singles[kRun];
+        RTCScene scene_of[kRun];
+        for (size_t first = range.begin(); first < range.end(); first += kRun) {
+            const size_t n = std::min(kRun, range.end() - first);
             CallContext ctx;
             rtcInitIntersectContext(&ctx.base);
             ctx.view = &context->view();
             ctx.max_iterations = options_.max_iterations;
-            ctx.origin = {r.origin.x, r.origin.y, r.origin.z};
-            ctx.dir = {r.direction.x, r.direction.y, r.direction.z};
-            ctx.tmin = r.tmin;
-            ctx.best.t = CSG_INF;
-            ctx.best.leaf = CSG_NONE;
-            RTCRayHit rh{};
-            rh.ray.org_x = float(r.origin.x), rh.ray.org_y = float(r.origin.y), rh.ray.org_z = float(r.origin.z);
-            rh.ray.dir_x = float(r.direction.x), rh.ray.dir_y = float(r.direction.y), rh.ray.dir_z = float(r.direction.z);
-            rh.ray.tnear = std::max(0.0f, round_down(r.tmin));
-            rh.ray.tfar = INFINITY;
-            rh.ray.mask = 0xffffffffu;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            Vec3 start_point = r.origin + r.direction * r.tmin;
-            // Once objects have moved, nodes[0] (the scene as loaded) is stale: the objects are the
-            // scene. That stays exact for rays starting inside an object unless objects overlap there.
-            RTCScene s = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
-            rtcIntersect1(s, &ctx.base, &rh);
+            ctx.lanes = lanes;
+            bool one_scene = true;
+            for (size_t k = 0; k < n; ++k) {
+                const Ray& r = rays[first + k];
+                lanes[k].origin = to_kernel(r.origin);
+                lanes[k].dir = to_kernel(r.direction);
+                lanes[k].tmin = r.tmin;
+                lanes[k].best.t = CSG_INF;
+                lanes[k].best.leaf = CSG_NONE;
+                lanes[k].aborted = 0;
+                // Once objects have moved, nodes[0] (the scene as loaded) is stale: the objects are the
+                // scene. That stays exact for rays starting inside an object unless objects overlap there.
+                Vec3 start_point = r.origin + r.direction * r.tmin;
+                scene_of[k] = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
+                one_scene &= scene_of[k] == scene_of[0];
+                set_float_ray(singles[k].ray, r, unsigned(k));
+                singles[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            }
+            if (query == Query::Stream && one_scene) {
+                ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                rtcIntersect1M(scene_of[0], &ctx.base, singles, unsigned(n), sizeof(RTCRayHit));
+            } else if (query == Query::Packet && one_scene) {
+                ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                for (size_t k0 = 0; k0 < n; k0 += 8) {
+                    alignas(32) RTCRayHit8 packet;
+                    alignas(32) int valid[8];
+                    for (size_t j = 0; j < 8; ++j) {
+                        const size_t k = std::min(k0 + j, n - 1);  // a short tail repeats a lane, masked off
+                        valid[j] = k0 + j < n ? -1 : 0;
+                        const RTCRay& r = singles[k].ray;
+                        packet.ray.org_x[j] = r.org_x, packet.ray.org_y[j] = r.org_y, packet.ray.org_z[j] = r.org_z;
+                        packet.ray.dir_x[j] = r.dir_x, packet.ray.dir_y[j] = r.dir_y, packet.ray.dir_z[j] = r.dir_z;
+                        packet.ray.tnear[j] = r.tnear, packet.ray.tfar[j] = r.tfar, packet.ray.time[j] = 0;
+                        packet.ray.mask[j] = r.mask, packet.ray.id[j] = r.id, packet.ray.flags[j] = 0;
+                        packet.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+                    }
+                    rtcIntersect8(valid, scene_of[0], &ctx.base, &packet);
+                }
+            } else {
+                for (size_t k = 0; k < n; ++k) rtcIntersect1(scene_of[k], &ctx.base, &singles[k]);
+            }
             local.max_depth = std::max(local.max_depth, ctx.max_depth);
             local.max_steps = std::max(local.max_steps, ctx.max_steps);
-            local.aborted += ctx.aborted;
-            hits[i] = to_ray_hit(scene_, ctx.best);
+            // The lanes hold the nearest hit in double precision; Embree's own record is only its pruning.
+            for (size_t k = 0; k < n; ++k) {
+                local.aborted += lanes[k].aborted != 0;
+                hits[first + k] = to_ray_hit(scene_, lanes[k].best);
+            }
         }
     };
     // A task arena caps the threads for --threads without touching TBB's global state.

@@ -9,6 +9,7 @@ packages=(
   libembree-dev libtbb-dev   # cpu_reference: Embree 3 user geometry, TBB tiles
   libcli11-dev               # cli: argument parsing
   libpng-dev                 # core: PNG output
+  libdeflate-dev             # core: the PNG encoder's deflate (frame_io.cpp)
   nlohmann-json3-dev         # cli: bench --json; native JSON scenes
   libgtest-dev               # tests
   glslang-tools              # tests: the shared kernel must compile as GLSL
