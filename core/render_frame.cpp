@@ -97,7 +97,10 @@ PrimaryRays::PrimaryRays(const Camera& camera, int width, int height)
 
 Status render_frame(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
                     TraceStats& stats, Frame& out, const Look& look, std::span<const OverlayPass> overlays) {
-    FrameRenderer fr;
+    // One frame: buffers for the whole frame's rays and hits (96 MB at 1280x720) would be faulted
+    // in for a single use, about 0.1 s of system time a process; bands of 2^17 rays (13 MB) are
+    // reused instead (bench/README, "Issue 22 point 2: levers").
+    FrameRenderer fr(size_t(1) << 17);
     Status st = fr.render(renderer, scene, camera, width, height, stats, look, overlays);
     out = fr.take_frame();
     return st;
@@ -111,51 +114,59 @@ Status FrameRenderer::render(Renderer& renderer, const FlatScene& scene, const C
     // (Frame::resize's fill of 32 MB would be written over).
     frame.width = width, frame.height = height;
     frame.color.resize(n), frame.depth.resize(n), frame.normal.resize(n), frame.id.resize(n);
+    // OpenSCAD's render draws neither `#` nor `%`.
+    if (!look.modifiers) overlays = {};
+    const bool layers = needs_layers(scene, overlays);
+    int band = height;
+    if (!layers && band_rays_ > 0) band = int(std::clamp<size_t>(band_rays_ / size_t(std::max(width, 1)), 1, size_t(std::max(height, 1))));
     std::vector<Ray>& rays = rays_;
-    rays.resize(n);
-    const PrimaryRays primary(camera, width, height);
-    // Rows in parallel: at 1280x720 generating and shading 0.9M rays on one core costs as much
-    // as tracing a simple model on all of them. Row order, not tiles: 16x16 and 4x4 tiles were
-    // no faster (bench/README, "Issue 22 point 2: levers").
-    auto rows = tbb::blocked_range<int>(0, height, 8);
-    tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
-        for (int y = r.begin(); y != r.end(); ++y)
-            for (int x = 0; x < width; ++x) rays[size_t(y) * width + x] = primary(x, y);
-    });
     std::vector<RayHit>& hits = hits_;
-    hits.resize(rays.size());
-    if (Status st = renderer.trace(rays, hits, stats); !st.ok) {
-        frame.resize(width, height);  // misses only
-        return st;
-    }
+    if (n == 0) rays.clear(), hits.clear();  // no band runs; compositing must not see the last frame's
+    const PrimaryRays primary(camera, width, height);
     const Vec3 light = preview_light(camera);
-    tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
-        for (int y = r.begin(); y != r.end(); ++y) {
-            const Rgb8 background = background_row(look, y, height);
-            for (size_t i = size_t(y) * width, end = i + width; i < end; ++i) {
-                const RayHit& h = hits[i];
-                if (!h.hit()) {
-                    frame.color[i] = background;
-                    frame.depth[i] = INFINITY;
-                    frame.normal[i] = {};
-                    frame.id[i] = -1;
-                    continue;
-                }
-                frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
-                frame.normal[i] = h.normal;
-                frame.id[i] = h.id;
-                frame.color[i] = preview_shade(surface_color(look, scene, h), h.normal, light);
-            }
+    for (int y0 = 0; y0 < height; y0 += band) {
+        const int y1 = std::min(height, y0 + band);
+        const size_t first = size_t(y0) * width, count = size_t(y1 - y0) * width;
+        rays.resize(count);
+        hits.resize(count);
+        // Rows in parallel: at 1280x720 generating and shading 0.9M rays on one core costs as much
+        // as tracing a simple model on all of them. Row order, not tiles: 16x16 and 4x4 tiles were
+        // no faster (bench/README, "Issue 22 point 2: levers").
+        auto rows = tbb::blocked_range<int>(y0, y1, 8);
+        tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
+            for (int y = r.begin(); y != r.end(); ++y)
+                for (int x = 0; x < width; ++x) rays[size_t(y) * width + x - first] = primary(x, y);
+        });
+        if (Status st = renderer.trace(rays, hits, stats); !st.ok) {
+            frame.resize(width, height);  // misses only
+            return st;
         }
-    });
+        tbb::parallel_for(rows, [&](const tbb::blocked_range<int>& r) {
+            for (int y = r.begin(); y != r.end(); ++y) {
+                const Rgb8 background = background_row(look, y, height);
+                for (size_t i = size_t(y) * width, end = i + width; i < end; ++i) {
+                    const RayHit& h = hits[i - first];
+                    if (!h.hit()) {
+                        frame.color[i] = background;
+                        frame.depth[i] = INFINITY;
+                        frame.normal[i] = {};
+                        frame.id[i] = -1;
+                        continue;
+                    }
+                    frame.depth[i] = float(h.t);  // primary directions are unit, so t is the distance
+                    frame.normal[i] = h.normal;
+                    frame.id[i] = h.id;
+                    frame.color[i] = preview_shade(surface_color(look, scene, h), h.normal, light);
+                }
+            }
+        });
+    }
     // The same light and background for the layers behind a translucent surface.
     const LayerShading shading{[&](const FlatScene& s, const RayHit& h, const Ray&) {
                                    return preview_shade(surface_color(look, s, h), h.normal, light);
                                },
                                [&](size_t pixel) { return background_row(look, int(pixel / width), height); }};
-    // OpenSCAD's render draws neither `#` nor `%`.
-    if (!look.modifiers) overlays = {};
-    if (needs_layers(scene, overlays))
+    if (layers)
         if (Status st = composite_layers(renderer, scene, overlays, rays, hits, shading, frame, stats); !st.ok) {
             frame.resize(width, height);  // misses only, as for a failed first batch
             return st;

@@ -15,6 +15,11 @@ namespace csgray {
 // and faulting fresh pages in every frame costs more than tracing a simple model.
 class FrameRenderer {
 public:
+    // `band_rays` > 0: trace at most about that many rays per Renderer::trace call, a band of whole
+    // rows at a time, so the ray and hit buffers stay that small (frames with translucent layers
+    // or overlays still go in one batch: compositing needs all of them). 0: one batch a frame.
+    explicit FrameRenderer(size_t band_rays = 0) : band_rays_(band_rays) {}
+
     // On failure the frame holds misses only; frame() stays valid until the next render().
     // Translucent primitives and `overlays` are composited over the single hit (translucent_layers.h).
     Status render(Renderer& renderer, const FlatScene& scene, const Camera& camera, int width, int height,
@@ -24,6 +29,7 @@ public:
     Frame take_frame() { return std::move(frame_); }
 
 private:
+    size_t band_rays_ = 0;
     std::vector<Ray> rays_;
     std::vector<RayHit> hits_;
     Frame frame_;

@@ -123,10 +123,12 @@ TEST(FrameLevers, FramesMatchThePerPixelPathOnTheOracle) {
         Look look;
         look.background = {10, 20, 30};
         look.background_bottom = {200, 100, 50};  // a gradient, so every row's colour differs
+        // One batch, bands of one row (7 rays round up to a row) and of two rows with a short last band.
+        for (size_t band_rays : {size_t(0), size_t(7), size_t(100)})
         for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
             Camera cam = fit_camera(s.bounds, 48, 27);
             cam.projection = p;
-            FrameRenderer fr;
+            FrameRenderer fr(band_rays);
             TraceStats st;
             // Twice through one FrameRenderer: the second frame reuses the first's buffers.
             for (int round = 0; round < 2; ++round) {
@@ -135,8 +137,31 @@ TEST(FrameLevers, FramesMatchThePerPixelPathOnTheOracle) {
                 ASSERT_TRUE(fr.render(oracle, s, c, 48, 27, st, look).ok);
                 expect_same_frame(fr.frame(), reference_frame(oracle, s, c, 48, 27, look));
             }
+            EXPECT_EQ(st.rays, 2u * 48 * 27);  // every pixel traced once a frame, bands or not
         }
+        // render_frame, the one-shot path (bands of 2^17 rays: here one).
+        Camera cam = fit_camera(s.bounds, 48, 27);
+        Frame f;
+        TraceStats st;
+        ASSERT_TRUE(render_frame(oracle, s, cam, 48, 27, st, f, look).ok);
+        expect_same_frame(f, reference_frame(oracle, s, cam, 48, 27, look));
     }
+}
+
+TEST(FrameLevers, BandsOfTheOneShotPathMatchTheWholeFrame) {
+    // 640x480 through render_frame (bands of 204 rows, the last one short) against one batch.
+    FlatScene s = flatten(test::random_tree(2206));
+    EmbreeRenderer cpu(s);
+    Camera cam = fit_camera(s.bounds, 640, 480);
+    Frame banded;
+    TraceStats st;
+    ASSERT_TRUE(render_frame(cpu, s, cam, 640, 480, st, banded).ok);
+    FrameRenderer whole;
+    ASSERT_TRUE(whole.render(cpu, s, cam, 640, 480, st).ok);
+    expect_same_frame(banded, whole.frame());
+    size_t hits = 0;
+    for (int32_t id : banded.id) hits += id >= 0;
+    EXPECT_GT(hits, banded.id.size() / 20);
 }
 
 }  // namespace
