@@ -277,7 +277,8 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
                 scene_of[k] = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
                 one_scene &= scene_of[k] == scene_of[0];
                 set_float_ray(singles[k].ray, r, unsigned(k));
-                singles[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                singles[k].hit = RTCHit{};  // no field left for Embree to read uninitialised
+                singles[k].hit.geomID = singles[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
             }
             if (query == Query::Stream && one_scene) {
                 ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -285,7 +286,7 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
             } else if (query == Query::Packet && one_scene) {
                 ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
                 for (size_t k0 = 0; k0 < n; k0 += 8) {
-                    alignas(32) RTCRayHit8 packet;
+                    alignas(32) RTCRayHit8 packet{};
                     alignas(32) int valid[8];
                     for (size_t j = 0; j < 8; ++j) {
                         const size_t k = std::min(k0 + j, n - 1);  // a short tail repeats a lane, masked off
@@ -295,7 +296,7 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
                         packet.ray.dir_x[j] = r.dir_x, packet.ray.dir_y[j] = r.dir_y, packet.ray.dir_z[j] = r.dir_z;
                         packet.ray.tnear[j] = r.tnear, packet.ray.tfar[j] = r.tfar, packet.ray.time[j] = 0;
                         packet.ray.mask[j] = r.mask, packet.ray.id[j] = r.id, packet.ray.flags[j] = 0;
-                        packet.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+                        packet.hit.geomID[j] = packet.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
                     }
                     rtcIntersect8(valid, scene_of[0], &ctx.base, &packet);
                 }
