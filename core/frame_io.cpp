@@ -49,7 +49,7 @@ Status encode_png(const Frame& frame, std::string& bytes) {
     // Filter type 0 (None) on every row: on rendered frames (flat background, smooth shading)
     // deflate's matches against the row above do what the Up/Paeth filters would, and skipping
     // libpng's adaptive filter search and zlib's level 6 for libdeflate's level 1 makes encoding
-    // 8-12x faster at sizes from -35% to +27% (bench/README, "Issue 22 point 2: levers").
+    // 4-9x faster at sizes from -24% to +27% (bench/README, "Issue 22 point 2: levers").
     const uint64_t stride = 3 * w + 1;
     if (stride * h > uint64_t(SIZE_MAX / 2)) return Status::error({}, "PNG: the image is too large");
     std::string raw(size_t(stride * h), '\0');
