@@ -1,5 +1,5 @@
 # ground_truth: a tree evaluated into an exact mesh with CGAL's corefinement booleans, the judge
-# the tracers are compared against. CGAL is included by exact_mesh.cpp alone.
+# the tracers are compared against. CGAL is included by exact_mesh.cpp and nef_fallback.cpp alone.
 find_package(CGAL REQUIRED)
 
 add_library(csgray_ground_truth STATIC
@@ -7,6 +7,8 @@ add_library(csgray_ground_truth STATIC
   exact_mesh.cpp
   mesh_boolean.cpp
   mesh_cache.cpp
+  mesh_volume.cpp
+  nef_fallback.cpp
   separation.cpp
   tessellate.cpp
 )

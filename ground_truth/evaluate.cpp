@@ -11,6 +11,7 @@
 #include "ground_truth/exact_mesh.h"
 #include "ground_truth/ground_truth.h"
 #include "ground_truth/mesh_cache.h"
+#include "ground_truth/mesh_volume.h"
 #include "ground_truth/separation.h"
 
 namespace csgray::ground_truth {
@@ -18,7 +19,7 @@ namespace csgray::ground_truth {
 namespace {
 
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
-constexpr uint32_t kEvaluationVersion = 2;
+constexpr uint32_t kEvaluationVersion = 4;
 
 
 Box reachable_bounds(const Tree& tree) {
@@ -36,8 +37,26 @@ Box reachable_bounds(const Tree& tree) {
 
 // A node's operands in evaluation order. With `spread`, a difference's subtracted unions give
 // their children as separate subtrahends: a - (b + c) = a - b - c, and the union of crossing
-// subtrahends (a Menger sponge's three sets of bars) is never built.
-std::vector<uint32_t> operands_of(const Tree& tree, const TreeNode& n, bool spread) {
+// subtrahends (a Menger sponge's three sets of bars) is never built. With `flatten`, a union's
+// union operands (OpenSCAD's nested groups) give theirs: the separation then merges each operand
+// with whatever it touches in the whole union, so two cylinders that only touch along an edge
+// (example022) meet after the cube that covers the edge, not before it. `same_frame(a, b)`: a
+// nested union is flattened only if it is evaluated in its parent's rotation frame.
+template <class SameFrame>
+std::vector<uint32_t> operands_of(const Tree& tree, const TreeNode& n, bool spread, bool flatten, const SameFrame& same_frame) {
+    if (n.kind == NodeKind::Union && flatten) {
+        std::vector<uint32_t> out;
+        std::vector<uint32_t> pending(n.children.rbegin(), n.children.rend());
+        const uint32_t self = uint32_t(&n - tree.nodes.data());
+        while (!pending.empty()) {
+            const uint32_t c = pending.back();
+            pending.pop_back();
+            const TreeNode& cn = tree.nodes[c];
+            if (cn.kind == NodeKind::Union && same_frame(self, c)) pending.insert(pending.end(), cn.children.rbegin(), cn.children.rend());
+            else out.push_back(c);
+        }
+        return out;
+    }
     if (!spread || n.kind != NodeKind::Difference) return n.children;
     std::vector<uint32_t> out{n.children[0]};
     for (size_t i = 1; i < n.children.size(); ++i) {
@@ -49,14 +68,15 @@ std::vector<uint32_t> operands_of(const Tree& tree, const TreeNode& n, bool spre
 }
 
 // Booleans the evaluation will run at most (one per operand after the first), for progress.
-uint64_t count_booleans(const Tree& tree, bool spread) {
+template <class SameFrame>
+uint64_t count_booleans(const Tree& tree, bool spread, bool flatten, const SameFrame& same_frame) {
     uint64_t count = 0;
     std::vector<uint32_t> stack{tree.root};
     while (!stack.empty()) {
         const TreeNode& n = tree.nodes[stack.back()];
         stack.pop_back();
         if (n.kind == NodeKind::Leaf) continue;
-        const std::vector<uint32_t> ops = operands_of(tree, n, spread);
+        const std::vector<uint32_t> ops = operands_of(tree, n, spread, flatten, same_frame);
         count += ops.size() - 1;
         stack.insert(stack.end(), ops.begin(), ops.end());
     }
@@ -286,6 +306,7 @@ Levers levers_from_environment(Levers l) {
     l.separate = s.find("separate") != std::string::npos;
     l.spread_differences = s.find("spread") != std::string::npos;
     l.common_frame = s.find("frame") != std::string::npos;
+    l.flatten_unions = s.find("flatten") != std::string::npos;
     return l;
 }
 
@@ -310,7 +331,7 @@ std::string evaluation_key(const Tree& tree, const EvaluateOptions& o, double ch
     d.value(uint32_t(o.mode));
     const Levers l = levers_from_environment(o.levers);
     d.value(uint32_t(l.round_between) | uint32_t(l.separate) << 1 | uint32_t(l.spread_differences) << 2 |
-            uint32_t(l.common_frame) << 3);
+            uint32_t(l.common_frame) << 3 | uint32_t(l.flatten_unions) << 4);
     if (o.mode == Tessellation::Smooth) d.value(chord_error);
     else d.value(o.fn), d.value(o.fa), d.value(o.fs);
     if (tree.empty()) return d.hex();
@@ -372,7 +393,15 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     }
     const Tree& tree = o.mode == Tessellation::Faceted ? faceted_copy : input;
     const Levers lv = levers_from_environment(o.levers);
-    const uint64_t total = count_booleans(tree, lv.spread_differences);
+    std::vector<Rotation> rotations;
+    const std::vector<int> rotation_of = lv.common_frame ? shared_rotations(tree, rotations) : std::vector<int>();
+    // A nested union whose leaves share a rotation its parent's do not is kept whole, so that it is
+    // still evaluated in its own frame.
+    auto same_frame = [&](uint32_t parent, uint32_t child) {
+        if (rotation_of.empty() || rotation_of[child] < 0) return true;
+        return rotation_of[parent] == rotation_of[child] || is_axis_aligned(rotations[size_t(rotation_of[child])]);
+    };
+    const uint64_t total = count_booleans(tree, lv.spread_differences, lv.flatten_unions, same_frame);
     const auto start = std::chrono::steady_clock::now();
     Heartbeat beat(o.progress && total > 0, total);
     const std::vector<Vec3> directions = separation_directions(tree);
@@ -381,13 +410,14 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         m.corners(corners);
         return extent_of(corners, directions);
     };
-    std::vector<Rotation> rotations;
-    const std::vector<int> rotation_of = lv.common_frame ? shared_rotations(tree, rotations) : std::vector<int>();
+    // Booleans done with Nef polyhedra (corefinement refused them): one warning, the first named.
+    size_t nef_booleans = 0;
+    SourceLocation first_nef;
     int active = -1;  // the rotation whose frame the leaves are evaluated in, or -1: world
     auto new_frame = [&](uint32_t node) {
         Frame f{node};
         if (tree.nodes[node].kind != NodeKind::Leaf) {
-            f.operands = operands_of(tree, tree.nodes[node], lv.spread_differences);
+            f.operands = operands_of(tree, tree.nodes[node], lv.spread_differences, lv.flatten_unions, same_frame);
             if (active < 0 && lv.common_frame && rotation_of[node] >= 0 && !is_axis_aligned(rotations[size_t(rotation_of[node])]))
                 f.frame_root = true, active = rotation_of[node];
         }
@@ -443,11 +473,19 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         Frame& parent = stack.back();
         const TreeNode& pn = tree.nodes[parent.node];
         // Name the operand that made it fail: its first leaf's location.
-        auto located = [&](Status st) {
+        auto operand_location = [&] {
             uint32_t at = parent.operands[parent.next_child - 1];
             while (tree.nodes[at].kind != NodeKind::Leaf) at = tree.nodes[at].children[0];
-            st.where = tree.primitives[tree.nodes[at].primitive].where;
+            return tree.primitives[tree.nodes[at].primitive].where;
+        };
+        auto located = [&](Status st) {
+            st.where = operand_location();
             return st;
+        };
+        bool nef = false;
+        auto note_nef = [&] {
+            if (nef && nef_booleans++ == 0) first_nef = operand_location();
+            nef = false;
         };
         const bool first = parent.next_child == 1;
         if (pn.kind == NodeKind::Union && lv.separate) {
@@ -462,8 +500,9 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                         if (separated(part.extent, parent.parts[i].extent)) continue;
                         ExactMesh other = std::move(parent.parts[i].mesh);
                         parent.parts.erase(parent.parts.begin() + std::ptrdiff_t(i));
-                        if (Status st = other.combine(NodeKind::Union, std::move(part.mesh), lv.round_between); !st.ok)
+                        if (Status st = other.combine(NodeKind::Union, std::move(part.mesh), lv.round_between, &nef); !st.ok)
                             return located(st);
+                        note_nef();
                         part.mesh = std::move(other);
                         part.extent = extent_of_mesh(part.mesh);
                         beat.faces = part.mesh.face_count();
@@ -489,7 +528,9 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                 // Apart: a difference keeps its first operand, an intersection is empty.
                 if (pn.kind == NodeKind::Intersection) parent.result = ExactMesh();
             } else {
-                if (Status st = parent.result.combine(pn.kind, std::move(produced), lv.round_between); !st.ok) return located(st);
+                if (Status st = parent.result.combine(pn.kind, std::move(produced), lv.round_between, &nef); !st.ok)
+                    return located(st);
+                note_nef();
                 parent.extent_valid = false;
             }
             beat.done++;
@@ -502,6 +543,14 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         }
     }
 
+    if (nef_booleans > 0)
+        out.warnings.push_back(Diagnostic::warning(
+            first_nef, std::to_string(nef_booleans) + (nef_booleans == 1 ? " boolean" : " booleans") +
+                           " (the first with the operand here) had no 2-manifold result by corefinement (solids touching along an "
+                           "edge or at a vertex) and were done with CGAL's Nef polyhedra, as OpenSCAD does every boolean (slower)"));
+    if (!final_mesh.manifold())
+        return Status::error(first_nef, "the result is not a 2-manifold: solids touch along an edge or at a vertex and no later "
+                                        "operation covers it (first at the operand here); a triangle mesh cannot hold it");
     const auto booleans_done = std::chrono::steady_clock::now();
     beat.enter_check(final_mesh.face_count());
     final_mesh.to_triangles(out.mesh, out.face_leaf);
@@ -513,7 +562,8 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                                                      "(thin slivers folded by an ulp where the exact result had faces nearly touching): a ray cast "
                                                      "is off by rounding at most there, but a slicer or a mesh check may report the mesh as "
                                                      "self-intersecting; most slicers repair it or print it as is"));
-    out.volume = final_mesh.volume();
+    // The volume of the mesh every consumer gets, summed accurately in doubles.
+    out.volume = accurate_volume(out.mesh);
     out.chord_error = chord;
     const auto end = std::chrono::steady_clock::now();
     if (o.progress && total > 0)

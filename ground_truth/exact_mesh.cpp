@@ -3,7 +3,9 @@
 // so a chain of operations never rounds between steps; only to_triangles() rounds.
 #include "ground_truth/exact_mesh.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include "ground_truth/cgal_mesh.h"
+#include "ground_truth/nef_fallback.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/convex_hull_3.h>
@@ -11,7 +13,6 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
@@ -27,15 +28,7 @@ namespace csgray::ground_truth {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using FaceIndex = Mesh::Face_index;
-using VertexIndex = Mesh::Vertex_index;
-using LeafMap = Mesh::Property_map<FaceIndex, int32_t>;
-
-constexpr const char* kLeafProperty = "f:csgray_leaf";
-
-LeafMap leaf_map(const Mesh& mesh) { return mesh.property_map<FaceIndex, int32_t>(kLeafProperty).first; }
+using namespace cgal;
 
 // The nearest double of a lazy exact number: its interval when that is already one or two ulps
 // wide (almost always), else the exact value. Forcing exact() on every corner of a large result
@@ -101,7 +94,18 @@ size_t ExactMesh::kept_exact_count() { return kept_exact.load(); }
 
 struct ExactMesh::Impl {
     Mesh mesh;
+    // Set while the solid is held as a Nef polyhedron (after a boolean corefinement refused,
+    // until the solid is a 2-manifold again); `mesh` is then stale.
+    NefPtr nef;
     Impl() { mesh.add_property_map<FaceIndex, int32_t>(kLeafProperty, -1); }
+    NefSolid& as_nef() {
+        if (!nef) nef = nef_from_mesh(mesh);
+        return *nef;
+    }
+    // Back to a mesh when the Nef solid is a 2-manifold.
+    void settle() {
+        if (nef && nef_to_mesh(*nef, mesh)) nef.reset();
+    }
 };
 
 // No Impl until there are faces: an evaluation stack of a million pending frames stays small.
@@ -110,8 +114,15 @@ ExactMesh::~ExactMesh() = default;
 ExactMesh::ExactMesh(ExactMesh&&) noexcept = default;
 ExactMesh& ExactMesh::operator=(ExactMesh&&) noexcept = default;
 
-bool ExactMesh::empty() const { return !impl_ || impl_->mesh.number_of_faces() == 0; }
-size_t ExactMesh::face_count() const { return impl_ ? impl_->mesh.number_of_faces() : 0; }
+bool ExactMesh::empty() const {
+    if (!impl_) return true;
+    return impl_->nef ? nef_empty(*impl_->nef) : impl_->mesh.number_of_faces() == 0;
+}
+size_t ExactMesh::face_count() const {
+    if (!impl_) return 0;
+    return impl_->nef ? nef_face_count(*impl_->nef) : impl_->mesh.number_of_faces();
+}
+bool ExactMesh::manifold() const { return !impl_ || !impl_->nef; }
 
 Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const SourceLocation& where,
                                  bool check_self_intersections, ExactMesh& out) {
@@ -181,7 +192,7 @@ Status ExactMesh::from_convex_points(const std::vector<Vec3>& points, int32_t le
     return Status::success();
 }
 
-Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
+Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result, bool* used_nef) {
     // Empty operands: the identities, and CGAL need not see them.
     if (op == NodeKind::Union) {
         if (other.empty()) return Status::success();
@@ -192,8 +203,26 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
     } else if (op == NodeKind::Difference) {
         if (empty() || other.empty()) return Status::success();
     }
+    if (op == NodeKind::Leaf) return Status::error({}, "internal: combine() on a leaf");
     Mesh& a = impl_->mesh;
     Mesh& b = other.impl_->mesh;
+    // Nef polyhedra where corefinement cannot go: an operand already held as one, or a result
+    // that is not a 2-manifold (CGAL declines, e.g. solids touching along an edge), or an
+    // operand corefinement throws on.
+    auto with_nef = [&]() -> Status {
+        try {
+            nef_combine(impl_->as_nef(), std::move(other.impl_->as_nef()), op);
+            impl_->settle();
+            if (!impl_->nef && round_result && a.number_of_faces() > 0 && !round_if_valid(a))
+                for (VertexIndex v : a.vertices()) CGAL::exact(a.point(v));
+        } catch (const std::exception& e) {
+            return Status::error({}, std::string("CGAL's Nef polyhedra failed on the ") + to_string(op) + ": " + e.what());
+        }
+        if (used_nef) *used_nef = true;
+        other = ExactMesh();
+        return Status::success();
+    };
+    if (impl_->nef || other.impl_->nef) return with_nef();
     try {
         LeafVisitor visitor;
         auto np1 = CGAL::parameters::visitor(visitor);
@@ -203,12 +232,11 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
             case NodeKind::Union: ok = PMP::corefine_and_compute_union(a, b, a, np1); break;
             case NodeKind::Intersection: ok = PMP::corefine_and_compute_intersection(a, b, a, np1); break;
             case NodeKind::Difference: ok = PMP::corefine_and_compute_difference(a, b, a, np1); break;
-            case NodeKind::Leaf: return Status::error({}, "internal: combine() on a leaf");
+            case NodeKind::Leaf: break;
         }
-        // CGAL declines when the result would not be a 2-manifold (e.g. solids touching along an edge).
-        if (!ok)
-            return Status::error({}, std::string("the ") + to_string(op) +
-                                         " has no manifold result (operands touch along an edge or at a vertex)");
+        // CGAL declines when the result would not be a 2-manifold (e.g. solids touching along an
+        // edge); both operands are then only corefined, the same solids as before.
+        if (!ok) return with_nef();
         a.collect_garbage();
         if (round_result && a.number_of_faces() > 0 && !round_if_valid(a)) {
             // Kept exact, but with each corner's history dropped: exact() evaluates a lazy
@@ -216,8 +244,8 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
             ++kept_exact;
             for (VertexIndex v : a.vertices()) CGAL::exact(a.point(v));
         }
-    } catch (const std::exception& e) {
-        return Status::error({}, std::string("CGAL corefinement failed: ") + e.what());
+    } catch (const std::exception&) {
+        return with_nef();
     }
     other = ExactMesh();
     return Status::success();
@@ -225,6 +253,7 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result) {
 
 void ExactMesh::transform(const Affine& a) {
     if (empty()) return;
+    if (impl_->nef) return nef_transform(*impl_->nef, a);
     Mesh& mesh = impl_->mesh;
     if (round_if_valid(mesh, &a)) return;
     const auto& m = a.m;
@@ -239,6 +268,10 @@ void ExactMesh::transform(const Affine& a) {
 void ExactMesh::append(ExactMesh&& other) {
     if (other.empty()) return;
     if (empty()) return std::swap(impl_, other.impl_);
+    if (impl_->nef || other.impl_->nef) {
+        (void)combine(NodeKind::Union, std::move(other));  // apart solids: no refusal to fall back from
+        return;
+    }
     // Surface_mesh's join copies the properties both meshes have: the leaf ids come along.
     impl_->mesh += other.impl_->mesh;
     other = ExactMesh();
@@ -247,6 +280,7 @@ void ExactMesh::append(ExactMesh&& other) {
 void ExactMesh::corners(std::vector<Vec3>& out) const {
     out.clear();
     if (empty()) return;
+    if (impl_->nef) return nef_corners(*impl_->nef, out);
     out.reserve(impl_->mesh.number_of_vertices());
     for (VertexIndex v : impl_->mesh.vertices()) {
         const Kernel::Point_3& p = impl_->mesh.point(v);
@@ -257,7 +291,7 @@ void ExactMesh::corners(std::vector<Vec3>& out) const {
 void ExactMesh::to_triangles(TriangleMesh& out, std::vector<int32_t>& face_leaf) const {
     out = TriangleMesh{};
     face_leaf.clear();
-    if (empty()) return;
+    if (empty() || !manifold()) return;
     const Mesh& mesh = impl_->mesh;
     std::unordered_map<uint32_t, uint32_t> index;
     index.reserve(mesh.number_of_vertices());
@@ -275,15 +309,6 @@ void ExactMesh::to_triangles(TriangleMesh& out, std::vector<int32_t>& face_leaf)
         out.triangles.push_back(tri);
         face_leaf.push_back(leaf[f]);
     }
-}
-
-double ExactMesh::volume() const {
-    if (empty()) return 0;
-    // Summed in the exact kernel; the interval answers unless it is too wide to round.
-    const Kernel::FT v = PMP::volume(impl_->mesh);
-    const auto& i = v.approx();
-    if (i.sup() - i.inf() <= 1e-12 * std::max(std::fabs(i.inf()), std::fabs(i.sup()))) return CGAL::to_double(i);
-    return CGAL::to_double(CGAL::exact(v));
 }
 
 Status check_rounded_mesh(const TriangleMesh& m, size_t& intersecting_pairs) {

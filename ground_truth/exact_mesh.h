@@ -35,7 +35,13 @@ public:
     // free of self-intersections (checked with exact predicates on the doubles), else kept
     // exact: the next corefinement then starts from doubles instead of a growing chain of lazy
     // exact numbers (the chain is what made long sequences of booleans slow).
-    Status combine(NodeKind op, ExactMesh&& other, bool round_result = false);
+    // Where corefinement refuses (a result that is not a 2-manifold: operands touching along an
+    // edge) the boolean is done with CGAL's Nef polyhedra, as OpenSCAD 2021.01 does every boolean,
+    // and `*used_nef` set; the solid stays a Nef polyhedron until a later boolean makes it a
+    // 2-manifold again (manifold()).
+    Status combine(NodeKind op, ExactMesh&& other, bool round_result = false, bool* used_nef = nullptr);
+    // False while the solid is a Nef polyhedron that is not a 2-manifold (no triangle mesh).
+    bool manifold() const;
     // this = this + other for solids known to be apart (no common point): the meshes side by side.
     void append(ExactMesh&& other);
     // The corners, rounded to doubles (for separation tests).
@@ -47,7 +53,6 @@ public:
     static size_t kept_exact_count();
     // Vertices rounded to double; per triangle the leaf id it came from.
     void to_triangles(TriangleMesh& mesh, std::vector<int32_t>& face_leaf) const;
-    double volume() const;  // exact, then rounded
 
 private:
     struct Impl;

@@ -13,13 +13,18 @@
 
 namespace csgray::ground_truth {
 
-// The shortcuts of the evaluation (docs/ground_truth.md, "Speed"); all on by default, each can be
+// The shortcuts of the evaluation (docs/ground_truth.md, "Speed"); on by default (but flatten_unions), each can be
 // turned off to measure it or to test that it changes nothing.
 struct Levers {
     bool round_between = true;       // corners rounded to doubles after each boolean when still valid
     bool separate = true;            // operands apart by a plane: appended / skipped, not corefined
     bool spread_differences = true;  // a - (b + c) evaluated as a - b - c
     bool common_frame = true;        // a subtree whose leaves share a rotation evaluated in its frame
+    // A union's union operands give their operands to it, so the separation sorts them all at
+    // once. Off by default: it spares example022 its Nef booleans (the cubes come before the
+    // touching cylinders) but merges each cylinder into the large union, 2.4 s against 0.7 s
+    // with the small unions and the Nef fallback.
+    bool flatten_unions = false;
 };
 
 struct EvaluateOptions {
@@ -32,14 +37,14 @@ struct EvaluateOptions {
     std::string cache_dir;  // empty: default_cache_dir()
     bool progress = false;  // a line on stderr about every second while booleans run
     Limits limits;          // --max-triangles for the faceted leaves
-    Levers levers;          // $CSGRAY_CGAL_LEVERS overrides (none, or a list of round,separate,spread,frame)
+    Levers levers;          // $CSGRAY_CGAL_LEVERS overrides (none, or a list of round,separate,spread,frame,flatten)
 };
 
 struct EvaluatedMesh {
     TriangleMesh mesh;               // closed, outward, world space; exactly free of self-intersections
                                      // before rounding to doubles (see warnings)
     std::vector<int32_t> face_leaf;  // per triangle: Primitive::input_index of the leaf it lies on
-    double volume = 0;               // computed in the exact kernel, rounded once
+    double volume = 0;               // of `mesh`, summed in double-double (mesh_volume.h)
     double chord_error = 0;          // the tessellation tolerance actually used (world units)
     Diagnostics warnings;            // e.g. faces that touch after rounding; not cached
     bool from_cache = false;
@@ -47,8 +52,10 @@ struct EvaluatedMesh {
 };
 
 // Evaluates bottom-up without recursion (n-ary operations folded left to right, as OpenSCAD
-// does). Errors name the leaf involved: a leaf mesh that is not a closed manifold, or an
-// operation CGAL cannot give a manifold result for.
+// does). A boolean whose result corefinement refuses (not a 2-manifold: operands touching along
+// an edge) is done with CGAL's Nef polyhedra instead, with a warning naming the operand. Errors
+// name the leaf involved: a leaf mesh that is not a closed manifold, or a final result that is
+// not a 2-manifold.
 Status evaluate(const Tree& tree, const EvaluateOptions& options, EvaluatedMesh& out);
 
 // For the rest of the process, evaluate() neither reads nor writes the cache whatever

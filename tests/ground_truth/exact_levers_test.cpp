@@ -49,7 +49,7 @@ std::vector<Vec3> box_corners(const Affine& t) {
 ground_truth::EvaluateOptions options(bool levers) {
     ground_truth::EvaluateOptions o;
     o.use_cache = false;
-    o.levers = levers ? ground_truth::Levers{} : ground_truth::Levers{false, false, false, false};
+    o.levers = levers ? ground_truth::Levers{} : ground_truth::Levers{false, false, false, false, false};
     return o;
 }
 
@@ -107,7 +107,9 @@ TEST(ExactLevers, AppendAndSpreadGiveTheVolumeOfCorefinement) {
             EXPECT_NEAR(test::mesh_volume(fast.mesh), plain.volume, 1e-9 * plain.volume) << c;
             EXPECT_TRUE(test::closed_and_oriented(fast.mesh)) << c;
             EXPECT_EQ(fast.face_leaf.size(), fast.mesh.triangles.size());
-            if (root == 0 && all_apart) EXPECT_NEAR(fast.volume, apart_volume, 1e-9 * apart_volume) << c;
+            if (root == 0 && all_apart) {
+                EXPECT_NEAR(fast.volume, apart_volume, 1e-9 * apart_volume) << c;
+            }
         }
     }
 }
@@ -122,6 +124,29 @@ TEST(ExactLevers, ApartOperandsOfIntersectionAndDifference) {
     ASSERT_TRUE(ground_truth::evaluate(test::two_leaves(NodeKind::Difference, a, b), options(true), m).ok);
     EXPECT_NEAR(m.volume, 1, 1e-15);
     EXPECT_TRUE(test::closed_and_oriented(m.mesh));
+}
+
+// A tube of coaxial $fn = 100 cylinders whose bottoms are coplanar (candleStand's centre candle,
+// its slowest boolean): the difference is the polygon annulus times the height (independent math: a regular n-gon of circumradius r has area n/2 r^2 sin(2 pi / n))
+// and closed, with the levers on and off.
+TEST(ExactLevers, CoaxialTubeOfManyCornersKeepsItsVolume) {
+    constexpr double kPi = 3.14159265358979323846;
+    for (bool levers : {true, false}) {
+        Primitive outer = test::make_leaf(PrimitiveKind::Cone, Affine::scaling({4, 4, 7}), 0);
+        outer.cone_r0 = outer.cone_r1 = 1;
+        Primitive inner = test::make_leaf(PrimitiveKind::Cone, Affine::scaling({2, 2, 8}), 1);
+        inner.cone_r0 = inner.cone_r1 = 1;
+        const Tree t = test::two_leaves(NodeKind::Difference, outer, inner);
+        ground_truth::EvaluateOptions o = options(levers);
+        o.mode = ground_truth::Tessellation::Faceted;
+        o.fn = 100;
+        ground_truth::EvaluatedMesh m;
+        ASSERT_TRUE(ground_truth::evaluate(t, o, m).ok);
+        const double area = 100 / 2.0 * std::sin(2 * kPi / 100) * (16 - 4);
+        EXPECT_NEAR(m.volume, 7 * area, 1e-12 * 7 * area) << levers;
+        EXPECT_NEAR(test::mesh_volume(m.mesh), 7 * area, 1e-12 * 7 * area) << levers;
+        EXPECT_TRUE(test::closed_and_oriented(m.mesh)) << levers;
+    }
 }
 
 // The CLI: a second conversion of the same tree reads the mesh the first stored (same bytes),
