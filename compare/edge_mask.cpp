@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/render_frame.h"
+
 namespace csgray::compare {
 
 namespace {
@@ -44,11 +46,12 @@ std::vector<uint8_t> edge_pixels(const Frame& f, const Camera& camera, const Edg
     const int w = f.width, h = f.height;
     std::vector<uint8_t> edge(size_t(w) * h, 0);
     std::vector<Vec3> points(edge.size());
+    const PrimaryRays rays(camera, w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             size_t i = size_t(y) * w + x;
             if (!is_hit(f, i)) continue;
-            Ray r = camera.primary_ray(x, y, w, h);
+            Ray r = rays(x, y);
             points[i] = r.origin + r.direction * double(f.depth[i]);
         }
     const double cos_crease = std::cos(c.crease_degrees * 3.14159265358979323846 / 180.0);

@@ -64,6 +64,7 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
     // frame's is along each unit ray. From the ray itself, so any projection core/camera.h
     // makes comes out right.
     const Vec3 forward = normalize(camera.target - camera.eye);
+    const PrimaryRays rays(camera, w, h);
     upload_color_.resize(f.color.size());
     upload_depth_.resize(f.depth.size());
     tbb::parallel_for(tbb::blocked_range<int>(0, h, 16), [&](const tbb::blocked_range<int>& rows) {
@@ -82,7 +83,7 @@ Status CpuViewPass::trace(const Camera& camera, int width, int height, int step,
                     upload_depth_[i] = std::numeric_limits<float>::infinity();
                     continue;
                 }
-                const Ray r = camera.primary_ray(x, y, w, h);
+                const Ray r = rays(x, y);
                 upload_depth_[i] = float(dot(r.origin + r.direction * double(f.depth[i]) - camera.eye, forward));
             }
     });
