@@ -17,6 +17,17 @@ namespace {
 #undef CSG_KERNEL_FUNCTIONS
 }  // namespace
 
+// CSGRAY_CLASSIFY_LEVER=0 turns the lever off, to measure it. Read once per process, not once
+// per context (each renderer makes one per thread and frame); the kernel tests the flag only
+// after the rarer conditions of the lever's branch, never per step.
+static bool classify_lever_from_environment() {
+    static const bool on = [] {
+        const char* lever = std::getenv("CSGRAY_CLASSIFY_LEVER");
+        return !(lever && std::strcmp(lever, "0") == 0);
+    }();
+    return on;
+}
+
 TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(scene.stack_bound, 1)) {
     view_.nodes = scene.nodes.data();
     view_.prims = scene.primitives.data();
@@ -27,8 +38,7 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.stack = stack_.data();
     view_.stack_capacity = uint(stack_.size());
     view_.flush_tolerance = flush_tolerance(scene);
-    const char* lever = std::getenv("CSGRAY_CLASSIFY_LEVER");
-    view_.classify_lever = !(lever && std::strcmp(lever, "0") == 0);
+    view_.classify_lever = classify_lever_from_environment();
 }
 
 CsgHit trace(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint root, uint max_iterations,

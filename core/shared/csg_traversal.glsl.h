@@ -25,6 +25,13 @@
 #ifndef CSG_CLASSIFY_LEVER
 #define CSG_CLASSIFY_LEVER true
 #endif
+// The covered-stretch walk (csg_cover_walk.glsl.h), part of the lever. Off in the GLSL build
+// (glsl_prelude.glsl) for now: on llvmpipe it disagrees with the C++ walk on 0.3% of the rays of
+// twenty chain trees under one union as written (GpuCoverWalk.*; each tree alone, and the
+// optimized scene, agree), not yet understood; the C++ walk matches the oracle there.
+#ifndef CSG_COVER_WALK
+#define CSG_COVER_WALK true
+#endif
 
 // Where the result before the first operand's hit is the same whatever the second operand is:
 // an intersection or difference entering its first operand (outside before), a union leaving it
@@ -136,7 +143,80 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 sp = top;
                 continue;
             }
-            if (CSG_CLASSIFY_LEVER && csg_classifies(op, result.enter) && CSG_NODE(second_child).info.x != CSG_LEAF) {
+            if (CSG_COVER_WALK && csg_classifies(op, result.enter) && CSG_NODE(second_child).info.x != CSG_LEAF &&
+                op != CSG_INTERSECTION && CSG_CLASSIFY_LEVER) {
+                // The covered-stretch walk (csg_cover_walk.glsl.h, docs/traversal.md). A difference
+                // entering its first operand F at t: with the frames below waiting for their first
+                // operand in a chain of differences (D_top = F - (C_j u ... u C_top), the cheese's
+                // block minus its groups of holes), D_top is outside up to t and, from t on, empty
+                // wherever the cutters' union covers the ray; so it is entered at t if nothing
+                // covers t, at the coverage's end r if F is inside there, else it is traced again
+                // from r. A union leaving its first operand at t inside its second: it is left where
+                // its own coverage ends.
+                uint seeds[CSG_WALK_SEEDS];
+                uint count = 1u;
+                uint bottom = top;
+                seeds[0] = op == CSG_UNION ? frame_node : second_child;
+                while (op == CSG_DIFFERENCE && bottom > 0u && count < uint(CSG_WALK_SEEDS)) {
+                    uint below = stack[bottom - 1u].node;
+                    uvec4 binfo = CSG_NODE(below).info;
+                    if (stack[bottom - 1u].state != CSG_WAIT_FIRST || binfo.x != CSG_DIFFERENCE ||
+                        binfo.y != stack[bottom].node)
+                        break;
+                    seeds[count] = binfo.z;
+                    count += 1u;
+                    bottom -= 1u;
+                }
+                // And the chain below: F = B - (the cutters of F's own difference chain), so that
+                // only the chain's base B need be classified where the coverage ends.
+                uint own = count;
+                uint base_node = first_child;
+                while (op == CSG_DIFFERENCE && count < uint(CSG_WALK_SEEDS)) {
+                    uvec4 finfo = CSG_NODE(base_node).info;
+                    if (finfo.x != CSG_DIFFERENCE) break;
+                    seeds[count] = finfo.z;
+                    count += 1u;
+                    base_node = finfo.y;
+                }
+                uint walk_steps = 0u;
+                uint walk_budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
+                CsgHit end_hit = csg_miss();
+                uint walk = csg_cover_walk(CSG_CTX_ARG seeds, count, own, o, d, inv_d, result.t, tie, walk_budget,
+                                           walk_steps, end_hit);
+                stats.iterations += walk_steps;
+                if (walk == CSG_WALK_OPEN && op == CSG_DIFFERENCE) {
+                    sp = bottom;  // nothing covers t: the first operand's entry is D_top's
+                    continue;
+                }
+                if (walk == CSG_WALK_COVERED && op == CSG_UNION) {
+                    result = end_hit;
+                    sp = top;
+                    continue;
+                }
+                if (walk == CSG_WALK_COVERED) {
+                    real we = 2.0 * csg_flush_slack(end_hit.t, tie);
+                    walk_steps = 0u;
+                    uint base = csg_membership(CSG_CTX_ARG base_node, o, d, inv_d, end_hit.t - we, end_hit.t + we, walk_steps);
+                    stats.iterations += walk_steps;
+                    if (base == CSG_IN) {
+                        // Leaving the cutters into F: D_top's surface, the cutter's face turned.
+                        result = end_hit;
+                        result.n = -result.n;
+                        result.enter = 1u;
+                        sp = bottom;
+                        continue;
+                    }
+                    if (base == CSG_OUT) {
+                        // D_top is empty on (its tmin, r]: its first crossing is its first after r.
+                        node = stack[bottom].node;
+                        sp = bottom;
+                        t0 = end_hit.t;
+                        descend = true;
+                        continue;
+                    }
+                }
+            }
+            if (csg_classifies(op, result.enter) && CSG_NODE(second_child).info.x != CSG_LEAF && CSG_CLASSIFY_LEVER) {
                 // The classification lever (docs/traversal.md): before the first operand's hit the
                 // result does not depend on the second operand (an intersection or difference
                 // entering the first, a union leaving it), so Table 1 needs only whether the

@@ -19,6 +19,8 @@
 #define CSG_MAX_STACK 64
 #endif
 #define CSG_STACK_DECL CsgFrame stack[CSG_MAX_STACK]
+// The covered-stretch walk is off in GLSL for now (csg_traversal.glsl.h says why).
+#define CSG_COVER_WALK false
 #define CSG_STACK_CAPACITY CSG_MAX_STACK
 #define CSG_ARRAY_BEGIN(T, N) T[N](
 #define CSG_ARRAY_END )

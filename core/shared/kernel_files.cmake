@@ -16,6 +16,7 @@ set(CSGRAY_KERNEL_FILES
   csg_table.glsl.h:functions
   csg_primitives.glsl.h:functions
   csg_membership.glsl.h:functions
+  csg_cover_walk.glsl.h:functions
   csg_traversal.glsl.h:functions
   csg_objects.glsl.h:functions
 )

@@ -1,0 +1,216 @@
+// The front-to-back walk of a union along the ray, for the classification lever
+// (csg_traversal.glsl.h, docs/traversal.md "Walking the covered stretch"): starting at t, how far
+// does the union of the subtrees seeds[0..count) cover the ray without a gap?
+//
+// Why a walk and not hops: a point query from the union's root per hop visits every box around
+// each exit again, and the last hop must visit all of them to prove no other leaf covers it. Here
+// the union's boxes sit in one min-heap keyed by where the ray enters them (leaves, once
+// intersected, by their entry), and the covered reach only grows: every leaf along the covered
+// stretch is intersected once (twice when entered ahead of the reach: entry, then exit), every
+// box once, and the walk stops at the first key beyond the reach, where nothing can extend it.
+//
+// The window rule is csg_membership's: around the start, [t - w, t + w] with w = twice the flush
+// slack; around the reach r, [r - w_r, r + w_r]. The walk fails (the caller traces instead, so the
+// event stays csg_decide's) wherever a boundary that could be one flush event with the answer lies
+// within such a window: a leaf's entry just beyond the reach, another leaf's exit just before it,
+// or a crossing within the start window when nothing covers the start. It fails too on an operation
+// below a seed that is not a union, a full heap, or the iteration budget.
+
+#define CSG_WALK_HEAP 64
+#define CSG_WALK_SEEDS 16
+// Heap items: node index << 3 | CSG_WALK_BELOW | kind.
+#define CSG_WALK_BELOW 4u   // under a seed at or after `own`: its crossings in the start window are judged
+#define CSG_WALK_NODE 0u    // a node whose box the ray meets from the key on (a leaf not yet intersected)
+#define CSG_WALK_ENTRY 1u   // a leaf the ray enters at the key
+#define CSG_WALK_RESUME 2u  // a leaf that is not convex, left at the key: it may be entered again
+// Outcomes.
+#define CSG_WALK_FAIL 0u
+#define CSG_WALK_OPEN 1u     // nothing covers the start window, and no boundary lies within it
+#define CSG_WALK_COVERED 2u  // a leaf covers the start window; exit_hit is where the coverage ends
+
+// Boxes, spheres, cones and convex polyhedra meet a line in one interval.
+bool csg_prim_convex(uint kind) { return kind != CSG_PRIM_MESH && kind != CSG_PRIM_TORUS; }
+
+uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint own, vec3 o, vec3 d, vec3 inv_d, real t,
+                    real tie, uint budget, CSG_INOUT(uint) steps, CSG_INOUT(CsgHit) exit_hit) {
+    // Items ahead of the reach wait in the heap, in order; items at or behind it must all be
+    // looked at anyway, in any order, so they go on a plain stack (no heap work for them).
+    real hkey[CSG_WALK_HEAP];
+    uint hitem[CSG_WALK_HEAP];
+    uint size = 0u;
+    real skey[CSG_WALK_HEAP];
+    uint sitem[CSG_WALK_HEAP];
+    uint depth = 0u;
+    real w0 = 2.0 * csg_flush_slack(t, tie);
+    real ta = t - w0;
+    real tb = t + w0;
+    bool covered = false;         // some leaf contains the whole start window
+    bool start_boundary = false;  // some leaf has a crossing within the start window
+    real reach = t;               // covered: where the coverage ends so far (exit_hit's t)
+    real second = -CSG_INF;       // the latest exit of a leaf other than the one at the reach
+    exit_hit = csg_miss();
+    uint seed = 0u;
+    while (true) {
+        // Up to two new items per step; the seeds go in through the same path, one per step.
+        uint npush = 0u;
+        real k0 = 0.0, k1 = 0.0;
+        uint i0 = 0u, i1 = 0u;
+        real wr = 2.0 * csg_flush_slack(reach, tie);
+        if (seed < count) {
+            CsgNode sn = CSG_NODE(seeds[seed]);
+            real e = csg_box_entry(sn.box_min, sn.box_max, o, inv_d, ta);
+            if (e < CSG_INF) {
+                k0 = e;
+                i0 = (seeds[seed] << 3u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
+                npush = 1u;
+            }
+            seed += 1u;
+        } else {
+            real key = 0.0;
+            uint item = 0u;
+            bool from_heap = depth == 0u;
+            if (!from_heap) {
+                depth -= 1u;
+                key = skey[depth];
+                item = sitem[depth];
+            } else {
+                if (size == 0u) break;
+                key = hkey[0];
+                // Every key left is at least this one: nothing more can extend the reach (or,
+                // not covered, lie within the start window).
+                if (key > reach + wr) break;
+                item = hitem[0];
+                size -= 1u;
+                if (size > 0u) {
+                    real lk = hkey[size];
+                    uint li = hitem[size];
+                    uint i = 0u;
+                    while (true) {
+                        uint c = 2u * i + 1u;
+                        if (c >= size) break;
+                        if (c + 1u < size && hkey[c + 1u] < hkey[c]) c += 1u;
+                        if (hkey[c] >= lk) break;
+                        hkey[i] = hkey[c];
+                        hitem[i] = hitem[c];
+                        i = c;
+                    }
+                    hkey[i] = lk;
+                    hitem[i] = li;
+                }
+            }
+            if (steps >= budget) return CSG_WALK_FAIL;
+            steps += 1u;
+            uint node = item >> 3u;
+            uint kind = item & 3u;
+            uint below = item & CSG_WALK_BELOW;
+            // Boxes and leaves wholly behind this are no part of the stretch's end.
+            real lo = covered ? reach - wr : ta;
+            CsgNode nd = CSG_NODE(node);
+            if (kind == CSG_WALK_NODE && nd.info.x != CSG_LEAF) {
+                if (nd.info.x != CSG_UNION) return CSG_WALK_FAIL;
+                CsgNode l = CSG_NODE(nd.info.y);
+                CsgNode r = CSG_NODE(nd.info.z);
+                real el = csg_box_entry(l.box_min, l.box_max, o, inv_d, lo);
+                real er = csg_box_entry(r.box_min, r.box_max, o, inv_d, lo);
+                if (el < CSG_INF) {
+                    k0 = el;
+                    i0 = (nd.info.y << 3u) | below | CSG_WALK_NODE;
+                    npush = 1u;
+                }
+                if (er < CSG_INF) {
+                    if (npush == 0u) {
+                        k0 = er;
+                        i0 = (nd.info.z << 3u) | below | CSG_WALK_NODE;
+                    } else {
+                        k1 = er;
+                        i1 = (nd.info.z << 3u) | below | CSG_WALK_NODE;
+                    }
+                    npush += 1u;
+                }
+            } else {
+                uint prim = nd.info.y;
+                // The leaf's next crossing: known (an entry at the key), or found from where its
+                // unknown part starts (the window, or its own last exit).
+                CsgHit h = csg_miss();
+                bool entering = kind == CSG_WALK_ENTRY;
+                real tn = key;
+                if (!entering) {
+                    h = csg_intersect_primitive(CSG_CTX_ARG prim, o, d, kind == CSG_WALK_RESUME ? key : lo);
+                    entering = h.leaf != CSG_NONE && h.enter != 0u;
+                    tn = h.t;
+                }
+                if (entering) {
+                    if (covered && tn <= reach) {
+                        // Entered within the covered stretch: it covers on to its exit.
+                        h = csg_intersect_primitive(CSG_CTX_ARG prim, o, d, tn);
+                        if (h.leaf == CSG_NONE || h.enter != 0u) return CSG_WALK_FAIL;  // a touch
+                        entering = false;
+                    } else if (kind == CSG_WALK_ENTRY) {
+                        // The heap's first item, beyond the reach: nothing else can extend it, so
+                        // an entry this close is one flush event with its end. Not covered: every
+                        // leaf containing the start (key ta) came first, so nothing will cover it,
+                        // and an entry within the start window is a boundary there, unless it is
+                        // the first operand's own (judged when it was traced): then it is dropped.
+                        if (covered || below == 0u) return CSG_WALK_FAIL;
+                    } else {
+                        k0 = tn;
+                        i0 = (node << 3u) | below | CSG_WALK_ENTRY;
+                        npush = 1u;
+                    }
+                }
+                if (!entering && h.leaf != CSG_NONE) {
+                    // Inside the leaf up to h.t.
+                    real te = h.t;
+                    if (!covered) {
+                        if (te <= tb) {
+                            start_boundary = start_boundary || below == 0u;
+                            second = max(second, te);
+                        } else {
+                            covered = true;
+                            reach = te;
+                            exit_hit = h;
+                        }
+                    } else if (te > reach) {
+                        second = max(second, reach);
+                        reach = te;
+                        exit_hit = h;
+                    } else {
+                        second = max(second, te);
+                    }
+                    if (!csg_prim_convex(CSG_PRIM(prim).info.x)) {
+                        k0 = te;
+                        i0 = (node << 3u) | below | CSG_WALK_RESUME;
+                        npush = 1u;
+                    }
+                }
+            }
+        }
+        for (uint p = 0u; p < npush; p++) {
+            real k = p == 0u ? k0 : k1;
+            uint it = p == 0u ? i0 : i1;
+            if (k <= reach && (it & 3u) != CSG_WALK_ENTRY) {
+                if (depth >= uint(CSG_WALK_HEAP)) return CSG_WALK_FAIL;
+                skey[depth] = k;
+                sitem[depth] = it;
+                depth += 1u;
+                continue;
+            }
+            if (size >= uint(CSG_WALK_HEAP)) return CSG_WALK_FAIL;
+            uint i = size;
+            size += 1u;
+            while (i > 0u) {
+                uint parent = (i - 1u) / 2u;
+                if (hkey[parent] <= k) break;
+                hkey[i] = hkey[parent];
+                hitem[i] = hitem[parent];
+                i = parent;
+            }
+            hkey[i] = k;
+            hitem[i] = it;
+        }
+    }
+    if (!covered) return start_boundary ? CSG_WALK_FAIL : CSG_WALK_OPEN;
+    // Another leaf's exit within the end's window: one flush event with it (csg_decide's).
+    if (second >= reach - 2.0 * csg_flush_slack(reach, tie)) return CSG_WALK_FAIL;
+    return CSG_WALK_COVERED;
+}

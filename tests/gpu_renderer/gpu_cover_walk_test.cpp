@@ -1,0 +1,97 @@
+// The GPU (float, llvmpipe in CI) against the CPU kernel (double, the covered-stretch walk on) on
+// the chain trees of tests/property/chain_trees.h: chains of differences cutting unions of heavy
+// overlap, flush cutters, tori, unions of groups, as written and optimized. The GLSL build has the
+// walk off for now (CSG_COVER_WALK, glsl_prelude.glsl: with it on, 28 of the as-written scene's
+// 9,000 rays differ from the CPU; each tree alone and the optimized scene agree), so today this
+// shows the GPU's per-node lever and the CPU's walk give the same surfaces; it is the test to run
+// when the walk is turned on in GLSL. Per ray, gpu_vs_cpu_test.cpp's bars: the same primitive on
+// >= 99.9% of rays, t within 1e-4 relative where both hit the same one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/camera.h"
+#include "core/flatten.h"
+#include "core/kernel.h"
+#include "gpu_test_support.h"
+#include "optimizer/optimize.h"
+#include "property/chain_trees.h"
+#include "test_helpers.h"
+
+namespace csgray {
+namespace {
+
+struct Count {
+    uint64_t rays = 0, hits = 0, id_mismatches = 0, t_mismatches = 0, same_t_other_id = 0;
+    std::string first;
+    void add(const Ray& ray, const RayHit& gpu, const RayHit& cpu) {
+        ++rays;
+        hits += cpu.hit();
+        bool ok = gpu.id == cpu.id;
+        // A different primitive at the same t: coincident faces (flush boxes in a union share a
+        // plane), where either id is right; t must still agree.
+        if (!ok && gpu.hit() && cpu.hit() &&
+            std::fabs(gpu.t - cpu.t) <= 1e-4 * std::max({std::fabs(cpu.t), length(ray.origin), 1e-30}))
+            ok = true, ++same_t_other_id;
+        id_mismatches += !ok;
+        if (ok && gpu.hit() && cpu.hit()) {
+            double scale = std::max({std::fabs(cpu.t), length(ray.origin), 1e-30});
+            bool t_ok = std::fabs(gpu.t - cpu.t) <= 1e-4 * scale;
+            t_mismatches += !t_ok;
+            ok = t_ok;
+        }
+        if (!ok && first.empty()) first = test::describe(ray, gpu, cpu) + " (gpu, cpu)";
+    }
+    void check(const char* what, uint64_t min_hits) const {
+        std::printf("%s: %llu rays (%llu hit), %llu ids differ (and %llu at the same t), %llu t differ\n", what,
+                    (unsigned long long)rays, (unsigned long long)hits, (unsigned long long)id_mismatches,
+                    (unsigned long long)same_t_other_id, (unsigned long long)t_mismatches);
+        EXPECT_GE(1.0 - double(id_mismatches) / double(rays), 0.999) << first;
+        EXPECT_EQ(t_mismatches, 0u) << first;
+        EXPECT_GT(hits, min_hits);
+    }
+};
+
+std::vector<RayHit> gpu_hits(const FlatScene& scene, const std::vector<Ray>& rays) {
+    std::unique_ptr<GpuRenderer> gpu;
+    Status st = GpuRenderer::create(scene, {}, gpu);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    std::vector<RayHit> hits(rays.size());
+    if (!gpu) return hits;
+    TraceStats stats;
+    EXPECT_TRUE(gpu->trace(rays, hits, stats).ok);
+    EXPECT_EQ(stats.aborted, 0u);
+    return hits;
+}
+
+void check_chains(bool optimized) {
+    std::vector<Box> bounds;
+    Tree tree = test::chain::side_by_side(20, bounds);
+    FlatScene scene = optimized ? optimizer::optimize(tree) : flatten(tree);
+    std::vector<Ray> rays;
+    for (size_t k = 0; k < bounds.size(); ++k) {
+        std::vector<Ray> some = test::overlap::rays_for(k * 37 + 3, bounds[k], 300);
+        for (Ray& r : some) r.origin = r.origin + Vec3{12.0 * double(k), 0, 0};
+        rays.insert(rays.end(), some.begin(), some.end());
+    }
+    std::vector<RayHit> cpu = test::trace_kernel(scene, rays);
+    std::vector<RayHit> gpu = gpu_hits(scene, rays);
+    Count count;
+    for (size_t i = 0; i < rays.size(); ++i) count.add(rays[i], gpu[i], cpu[i]);
+    count.check(optimized ? "chains, optimized" : "chains, as written", count.rays / 5);
+}
+
+TEST(GpuCoverWalk, MatchesCpuOnChainsAsWritten) {
+    CSGRAY_SKIP_WITHOUT_GPU();
+    check_chains(false);
+}
+
+TEST(GpuCoverWalk, MatchesCpuOnOptimizedChains) {
+    CSGRAY_SKIP_WITHOUT_GPU();
+    check_chains(true);
+}
+
+}  // namespace
+}  // namespace csgray

@@ -1,0 +1,136 @@
+// The covered-stretch walk (core/shared/csg_cover_walk.glsl.h, docs/traversal.md "Walking the
+// covered stretch") against the all-intersections oracle, on chains of differences whose cutters
+// are unions of heavy overlap (the dense cheese's shape), flush with the base and with each other
+// exactly and to rounding, tori among them, an intersection inside a group (the walk gives up),
+// and unions of groups; as written and optimized, from outside and from random tmins. The kernel
+// with the lever (the walk) must agree with the oracle at least as often as without it, and take
+// fewer steps. Fixed seeds; a failure prints the seed, the ray and the tree.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "core/flatten.h"
+#include "core/kernel.h"
+#include "optimizer/optimize.h"
+#include "oracle/oracle_renderer.h"
+#include "property/chain_trees.h"
+#include "test_helpers.h"
+
+namespace csgray {
+namespace {
+
+struct Tally {
+    uint64_t total = 0, hits = 0, mismatches = 0, aborted = 0, iterations = 0;
+};
+
+std::vector<RayHit> trace(const FlatScene& scene, const std::vector<Ray>& rays, bool lever, Tally& tally) {
+    std::vector<RayHit> hits(rays.size());
+    kernel::TraceContext ctx(scene);
+    ctx.view().classify_lever = lever;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        kernel::CsgStats st{};
+        const Ray& r = rays[i];
+        kernel::CsgHit h = kernel::trace(ctx.view(), {r.origin.x, r.origin.y, r.origin.z},
+                                         {r.direction.x, r.direction.y, r.direction.z}, r.tmin, 0,
+                                         default_iteration_bound(scene), st);
+        tally.aborted += st.aborted;
+        tally.iterations += st.iterations;
+        hits[i] = to_ray_hit(scene, h);
+    }
+    return hits;
+}
+
+// Rays down the abutting rows (along x, through their shared faces) and straight down, besides
+// the overlap rays (random, and at the flush top and side).
+std::vector<Ray> chain_rays(uint64_t seed, const Box& bounds, int count) {
+    std::vector<Ray> rays = test::overlap::rays_for(seed, bounds, count);
+    std::mt19937_64 rng(seed + 99);
+    for (int i = 0; i < count / 4; ++i) {
+        Ray r;
+        r.origin = {-3, 0.5 * int(test::overlap::uniform(rng, 0, 8)) + 0.375, 0.5 * int(test::overlap::uniform(rng, 0, 8)) + 0.375};
+        r.direction = {1, i % 2 == 0 ? 0.0 : test::overlap::uniform(rng, -1e-9, 1e-9), 0};
+        rays.push_back(r);
+    }
+    return rays;
+}
+
+void run(bool optimized, bool random_tmin, uint64_t first_seed) {
+    const int trees = test::property_cases(70);
+    Tally on, off;
+    int printed = 0;
+    for (uint64_t seed = first_seed; seed < first_seed + uint64_t(trees); ++seed) {
+        Tree tree = test::chain::chain_tree(seed);
+        FlatScene truth = flatten(tree);
+        FlatScene scene = optimized ? optimizer::optimize(tree) : flatten(tree);
+        std::vector<Ray> rays = chain_rays(seed * 7919 + 11, truth.bounds, 200);
+        if (random_tmin) {
+            std::mt19937_64 rng(seed);
+            for (Ray& r : rays) r.tmin = test::overlap::uniform(rng, 0, 8);
+        }
+        OracleRenderer oracle(truth);
+        std::vector<RayHit> expected = test::trace_with(oracle, rays);
+        std::vector<RayHit> with = trace(scene, rays, true, on);
+        std::vector<RayHit> without = trace(scene, rays, false, off);
+        for (size_t i = 0; i < rays.size(); ++i) {
+            ++on.total;
+            ++off.total;
+            on.hits += expected[i].hit();
+            off.mismatches += !test::same_first_hit(without[i], expected[i]);
+            if (test::same_first_hit(with[i], expected[i])) continue;
+            ++on.mismatches;
+            if (printed++ < 3)
+                std::printf("mismatch: tree seed %llu, %s (walk vs oracle)\n%s\n", (unsigned long long)seed,
+                            test::describe(rays[i], with[i], expected[i]).c_str(), test::to_csg_text(tree).c_str());
+        }
+    }
+    std::printf("%llu rays (%llu hit): walk %llu mismatches, %llu steps; traced %llu mismatches, %llu steps\n",
+                (unsigned long long)on.total, (unsigned long long)on.hits, (unsigned long long)on.mismatches,
+                (unsigned long long)on.iterations, (unsigned long long)off.mismatches, (unsigned long long)off.iterations);
+    EXPECT_GE(1.0 - double(on.mismatches) / double(on.total), 0.9999);
+    EXPECT_LE(on.mismatches, off.mismatches);
+    EXPECT_EQ(on.aborted, 0u);
+    EXPECT_GT(on.hits, on.total / 5);
+    EXPECT_LT(on.iterations, off.iterations);
+}
+
+TEST(CoverWalk, ChainsOfOverlappingUnionsMatchOracle) { run(false, false, 1); }
+
+TEST(CoverWalk, OptimizedChainsMatchOracle) { run(true, false, 1001); }
+
+TEST(CoverWalk, OptimizedChainsFromRandomTminMatchOracle) { run(true, true, 2001); }
+
+// GpuCoverWalk.*'s scene: twenty chain trees in one root union, as written (fewer rays), so
+// union frames wait below each chain (the walk must not take them for part of it).
+TEST(CoverWalk, ChainsSideBySideInOneUnionMatchOracle) {
+    std::vector<Box> bounds;
+    Tree tree = test::chain::side_by_side(20, bounds);
+    FlatScene scene = flatten(tree);
+    std::vector<Ray> rays;
+    for (size_t k = 0; k < bounds.size(); ++k) {
+        std::vector<Ray> some = test::overlap::rays_for(k * 37 + 3, bounds[k], 120);
+        for (Ray& r : some) r.origin = r.origin + Vec3{12.0 * double(k), 0, 0};
+        rays.insert(rays.end(), some.begin(), some.end());
+    }
+    OracleRenderer oracle(scene);
+    std::vector<RayHit> expected = test::trace_with(oracle, rays);
+    Tally on, off;
+    std::vector<RayHit> with = trace(scene, rays, true, on);
+    std::vector<RayHit> without = trace(scene, rays, false, off);
+    for (size_t i = 0; i < rays.size(); ++i) {
+        on.mismatches += !test::same_first_hit(with[i], expected[i]);
+        off.mismatches += !test::same_first_hit(without[i], expected[i]);
+        if (!test::same_first_hit(with[i], expected[i]) && on.mismatches <= 3)
+            std::printf("mismatch: %s (walk vs oracle)\n", test::describe(rays[i], with[i], expected[i]).c_str());
+    }
+    std::printf("%zu rays: walk %llu mismatches, %llu steps; traced %llu mismatches, %llu steps\n", rays.size(),
+                (unsigned long long)on.mismatches, (unsigned long long)on.iterations,
+                (unsigned long long)off.mismatches, (unsigned long long)off.iterations);
+    EXPECT_EQ(on.mismatches, 0u);
+    EXPECT_LE(on.mismatches, off.mismatches);
+    EXPECT_EQ(on.aborted, 0u);
+    EXPECT_LT(on.iterations, off.iterations);
+}
+
+}  // namespace
+}  // namespace csgray
