@@ -12,9 +12,30 @@
 namespace csgray::kernel {
 // Internal linkage: the shared functions exist once, behind the wrappers below.
 namespace {
+// The automaton twice: without the covered-stretch walk (its mere call in the loop costs City and
+// Satellites 4-5% more instructions per step, measured with cachegrind), and with it, for scenes
+// where it can run (csg_chain_cover's chains).
+#define CSG_COVER_WALK false
 #define CSG_KERNEL_FUNCTIONS
 #include "core/kernel_files.h"  // generated from core/shared/kernel_files.cmake
 #undef CSG_KERNEL_FUNCTIONS
+#undef CSG_COVER_WALK
+namespace walking {
+#define CSG_COVER_WALK true
+#include "core/shared/csg_traversal.glsl.h"
+#undef CSG_COVER_WALK
+}  // namespace walking
+
+// A difference whose first operand is a difference and one of whose operands is an operation:
+// where csg_chain_cover can walk more than one union (the optimized cheese: block - G1 - G2 ...).
+bool has_chain(const FlatScene& scene) {
+    const auto& n = scene.nodes;
+    for (const CsgNode& node : n) {
+        if (node.info.x != CSG_DIFFERENCE || n[node.info.y].info.x != CSG_DIFFERENCE) continue;
+        if (n[node.info.z].info.x != CSG_LEAF || n[n[node.info.y].info.z].info.x != CSG_LEAF) return true;
+    }
+    return false;
+}
 }  // namespace
 
 // CSGRAY_CLASSIFY_LEVER=0 turns the lever off, to measure it. Read once per process, not once
@@ -39,10 +60,12 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.stack_capacity = uint(stack_.size());
     view_.flush_tolerance = flush_tolerance(scene);
     view_.classify_lever = classify_lever_from_environment();
+    view_.cover_walk = has_chain(scene);
 }
 
 CsgHit trace(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint root, uint max_iterations,
              CsgStats& stats) {
+    if (ctx.cover_walk) return walking::csg_trace(ctx, origin, dir, tmin, root, max_iterations, stats);
     return csg_trace(ctx, origin, dir, tmin, root, max_iterations, stats);
 }
 

@@ -30,6 +30,10 @@ struct CsgSceneView {
     // The classification lever (docs/traversal.md). Off only to measure or test it: TraceContext
     // reads CSGRAY_CLASSIFY_LEVER=0 from the environment (bench/README's before/after rows).
     bool classify_lever = true;
+    // The covered-stretch walk (part of the lever): traced by a second copy of the automaton, used
+    // only for scenes with a chain of differences that cut unions (TraceContext scans for one), so
+    // the others run the loop compiled without it.
+    bool cover_walk = true;
 };
 
 // A per-thread traversal stack sized from the scene's bound.

@@ -40,6 +40,68 @@ bool csg_classifies(uint op, uint first_enters) {
     return op == CSG_UNION ? first_enters == 0u : first_enters != 0u;
 }
 
+// The covered-stretch walk's use by csg_trace (docs/traversal.md, "Walking the covered stretch"),
+// out of line so that the automaton's loop compiles as it did without it (measured: +4% steps'
+// instructions on City and Satellites when it was written inline, though it never ran there).
+// `hit` comes in as the first operand's hit at t and goes out as the answer; `bottom` goes out as
+// the chain's lowest frame (D_top's). The seeds: the union itself (op a union), or the cutters of
+// the difference frames waiting in a chain from `top` down (CSG_FRAME_*: the C++ stack; GLSL
+// cannot reach csg_trace's array from here and sees no frames, a shorter chain, still exact),
+// then the chain below the first operand, down to its base B.
+#define CSG_CHAIN_FAIL 0u        // give up: classify and trace as before
+#define CSG_CHAIN_RESULT 1u      // `hit` is D_top's first crossing (the chain's frames pop)
+#define CSG_CHAIN_RESTART 2u     // D_top is to be traced again from hit.t
+#define CSG_CHAIN_UNION_EXIT 3u  // `hit` is the union's first crossing (its exit)
+CSG_NOINLINE uint csg_chain_cover(CSG_CTX_PARAM uint top, uint frame_node, uint op, uint first_child, uint second_child,
+                                  vec3 o, vec3 d, vec3 inv_d, real tie, uint budget, CSG_INOUT(uint) steps,
+                                  CSG_INOUT(CsgHit) hit, CSG_INOUT(uint) bottom) {
+    uint seeds[CSG_WALK_SEEDS];
+    uint count = 1u;
+    seeds[0] = op == CSG_UNION ? frame_node : second_child;
+    bottom = top;
+    while (op == CSG_DIFFERENCE && bottom > 0u && count < uint(CSG_WALK_SEEDS)) {
+        uint below = CSG_FRAME_NODE(bottom - 1u);
+        uvec4 binfo = CSG_NODE(below).info;
+        uint above = bottom == top ? frame_node : CSG_FRAME_NODE(bottom);
+        if (CSG_FRAME_STATE(bottom - 1u) != CSG_WAIT_FIRST || binfo.x != CSG_DIFFERENCE || binfo.y != above) break;
+        seeds[count] = binfo.z;
+        count += 1u;
+        bottom -= 1u;
+    }
+    if (op == CSG_UNION) {
+        CsgHit end_hit = csg_miss();
+        if (csg_cover_walk(CSG_CTX_ARG seeds, count, count, o, d, inv_d, hit.t, tie, budget, steps, end_hit) != CSG_WALK_COVERED)
+            return CSG_CHAIN_FAIL;
+        hit = end_hit;
+        return CSG_CHAIN_UNION_EXIT;
+    }
+    // F = B - (the cutters of F's own difference chain): then only B need be classified where the
+    // coverage ends, and F's own crossings at t were judged when F was traced.
+    uint own = count;
+    uint base_node = first_child;
+    while (count < uint(CSG_WALK_SEEDS)) {
+        uvec4 finfo = CSG_NODE(base_node).info;
+        if (finfo.x != CSG_DIFFERENCE) break;
+        seeds[count] = finfo.z;
+        count += 1u;
+        base_node = finfo.y;
+    }
+    if (count < 2u) return CSG_CHAIN_FAIL;
+    CsgHit end_hit = csg_miss();
+    uint walk = csg_cover_walk(CSG_CTX_ARG seeds, count, own, o, d, inv_d, hit.t, tie, budget, steps, end_hit);
+    if (walk == CSG_WALK_OPEN) return CSG_CHAIN_RESULT;  // nothing covers t: F's entry is D_top's
+    if (walk != CSG_WALK_COVERED) return CSG_CHAIN_FAIL;
+    real we = 2.0 * csg_flush_slack(end_hit.t, tie);
+    uint base = csg_membership(CSG_CTX_ARG base_node, o, d, inv_d, end_hit.t - we, end_hit.t + we, steps);
+    if (base == CSG_UNDECIDED) return CSG_CHAIN_FAIL;
+    hit = end_hit;
+    if (base == CSG_OUT) return CSG_CHAIN_RESTART;
+    // Leaving the cutters into B: D_top's surface, the cutter's face turned.
+    hit.n = -hit.n;
+    hit.enter = 1u;
+    return CSG_CHAIN_RESULT;
+}
+
 // First boundary crossing of the solid rooted at `root` strictly after tmin, along o + t d.
 // Crossings of two operands closer than the scene's flush tolerance (CSG_FLUSH_TOLERANCE, a
 // world distance) are one event (csg_decide).
@@ -143,77 +205,33 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 sp = top;
                 continue;
             }
-            if (CSG_COVER_WALK && csg_classifies(op, result.enter) && CSG_NODE(second_child).info.x != CSG_LEAF &&
-                op != CSG_INTERSECTION && CSG_CLASSIFY_LEVER) {
-                // The covered-stretch walk (csg_cover_walk.glsl.h, docs/traversal.md). A difference
-                // entering its first operand F at t: with the frames below waiting for their first
-                // operand in a chain of differences (D_top = F - (C_j u ... u C_top), the cheese's
-                // block minus its groups of holes), D_top is outside up to t and, from t on, empty
-                // wherever the cutters' union covers the ray; so it is entered at t if nothing
-                // covers t, at the coverage's end r if F is inside there, else it is traced again
-                // from r. A union leaving its first operand at t inside its second: it is left where
-                // its own coverage ends.
-                uint seeds[CSG_WALK_SEEDS];
-                uint count = 1u;
+            if (CSG_COVER_WALK && op == CSG_DIFFERENCE && result.enter != 0u && CSG_NODE(second_child).info.x != CSG_LEAF &&
+                CSG_CLASSIFY_LEVER) {
+                // A difference entering its first operand F at t (the covered-stretch walk,
+                // csg_cover_walk.glsl.h, docs/traversal.md): with the frames below waiting for their
+                // first operand in a chain of differences (D_top = F - (C_j u ... u C_top): the
+                // cheese's block minus its groups of holes), D_top is outside up to t and empty
+                // wherever the cutters' union covers the ray: entered at t if nothing covers t, else
+                // where that coverage ends, r, if F is inside there, else traced again from r. One
+                // walk for the whole chain instead of a membership query per level.
                 uint bottom = top;
-                seeds[0] = op == CSG_UNION ? frame_node : second_child;
-                while (op == CSG_DIFFERENCE && bottom > 0u && count < uint(CSG_WALK_SEEDS)) {
-                    uint below = stack[bottom - 1u].node;
-                    uvec4 binfo = CSG_NODE(below).info;
-                    if (stack[bottom - 1u].state != CSG_WAIT_FIRST || binfo.x != CSG_DIFFERENCE ||
-                        binfo.y != stack[bottom].node)
-                        break;
-                    seeds[count] = binfo.z;
-                    count += 1u;
-                    bottom -= 1u;
-                }
-                // And the chain below: F = B - (the cutters of F's own difference chain), so that
-                // only the chain's base B need be classified where the coverage ends.
-                uint own = count;
-                uint base_node = first_child;
-                while (op == CSG_DIFFERENCE && count < uint(CSG_WALK_SEEDS)) {
-                    uvec4 finfo = CSG_NODE(base_node).info;
-                    if (finfo.x != CSG_DIFFERENCE) break;
-                    seeds[count] = finfo.z;
-                    count += 1u;
-                    base_node = finfo.y;
-                }
                 uint walk_steps = 0u;
                 uint walk_budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
-                CsgHit end_hit = csg_miss();
-                uint walk = csg_cover_walk(CSG_CTX_ARG seeds, count, own, o, d, inv_d, result.t, tie, walk_budget,
-                                           walk_steps, end_hit);
+                CsgHit end_hit = result;
+                uint walk = csg_chain_cover(CSG_CTX_ARG top, frame_node, op, first_child, second_child, o, d, inv_d, tie,
+                                            walk_budget, walk_steps, end_hit, bottom);
                 stats.iterations += walk_steps;
-                if (walk == CSG_WALK_OPEN && op == CSG_DIFFERENCE) {
-                    sp = bottom;  // nothing covers t: the first operand's entry is D_top's
+                if (walk == CSG_CHAIN_RESTART) {
+                    node = stack[bottom].node;
+                    sp = bottom;
+                    t0 = end_hit.t;
+                    descend = true;
                     continue;
                 }
-                if (walk == CSG_WALK_COVERED && op == CSG_UNION) {
+                if (walk != CSG_CHAIN_FAIL) {
                     result = end_hit;
-                    sp = top;
+                    sp = bottom;
                     continue;
-                }
-                if (walk == CSG_WALK_COVERED) {
-                    real we = 2.0 * csg_flush_slack(end_hit.t, tie);
-                    walk_steps = 0u;
-                    uint base = csg_membership(CSG_CTX_ARG base_node, o, d, inv_d, end_hit.t - we, end_hit.t + we, walk_steps);
-                    stats.iterations += walk_steps;
-                    if (base == CSG_IN) {
-                        // Leaving the cutters into F: D_top's surface, the cutter's face turned.
-                        result = end_hit;
-                        result.n = -result.n;
-                        result.enter = 1u;
-                        sp = bottom;
-                        continue;
-                    }
-                    if (base == CSG_OUT) {
-                        // D_top is empty on (its tmin, r]: its first crossing is its first after r.
-                        node = stack[bottom].node;
-                        sp = bottom;
-                        t0 = end_hit.t;
-                        descend = true;
-                        continue;
-                    }
                 }
             }
             if (csg_classifies(op, result.enter) && CSG_NODE(second_child).info.x != CSG_LEAF && CSG_CLASSIFY_LEVER) {
@@ -232,6 +250,22 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                     if (csg_member(op, in_first, in_second) != csg_member(op, !in_first, in_second)) {
                         sp = top;  // a surface: the first operand's hit is the result's
                         continue;
+                    }
+                    if (in_second && op == CSG_UNION && CSG_COVER_WALK) {
+                        // A union leaving its first operand at t inside its second: it is left where
+                        // its own coverage ends (the covered-stretch walk over the union itself).
+                        uint bottom = top;
+                        uint walk_steps = 0u;
+                        uint walk_budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
+                        CsgHit end_hit = result;
+                        uint walk = csg_chain_cover(CSG_CTX_ARG top, frame_node, op, first_child, second_child, o, d, inv_d,
+                                                    tie, walk_budget, walk_steps, end_hit, bottom);
+                        stats.iterations += walk_steps;
+                        if (walk == CSG_CHAIN_UNION_EXIT) {
+                            result = end_hit;
+                            sp = top;
+                            continue;
+                        }
                     }
                     // No surface here: the next one lies beyond the hit, where the second operand's
                     // next crossing is its first after the hit (none within the window).

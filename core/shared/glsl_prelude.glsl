@@ -22,5 +22,9 @@
 // The covered-stretch walk is off in GLSL for now (csg_traversal.glsl.h says why).
 #define CSG_COVER_WALK false
 #define CSG_STACK_CAPACITY CSG_MAX_STACK
+// csg_trace's stack is its own local array: helpers see no frames (csg_chain_cover).
+#define CSG_FRAME_NODE(i) 0u
+#define CSG_FRAME_STATE(i) CSG_NONE
+#define CSG_NOINLINE
 #define CSG_ARRAY_BEGIN(T, N) T[N](
 #define CSG_ARRAY_END )

@@ -67,5 +67,11 @@ struct uvec4 {
 // The traversal stack: GLSL declares a fixed local array; the CPU reference sizes it per tree.
 #define CSG_STACK_DECL CsgFrame *stack = ctx.stack
 #define CSG_STACK_CAPACITY ctx.stack_capacity
+// A rarely taken, large function kept out of its caller's loop (its registers and code would
+// slow every step of the automaton); GLSL has no such hint.
+// The traversal stack's frames, for the covered-stretch walk's chain (csg_traversal.glsl.h).
+#define CSG_FRAME_NODE(i) ctx.stack[i].node
+#define CSG_FRAME_STATE(i) ctx.stack[i].state
+#define CSG_NOINLINE __attribute__((noinline))
 #define CSG_ARRAY_BEGIN(T, N) {
 #define CSG_ARRAY_END }
