@@ -23,6 +23,11 @@ namespace csgray::geometry {
 // itself) is fanned from its first corner. A face of more than 64 corners (a long cap outline,
 // planar in practice, where any covering is right) is filled by GLU's sweep in the same
 // projection instead, in O(n log n): ear clipping and the flips would be cubic in it.
+// What is proven equal to OpenSCAD's triangles: non-planar quads (convex and nearly rectangular,
+// against openscad's STL). A non-convex or longer non-planar face gets ear clipping and the
+// flips, which land on libtess2's triangles where the constrained Delaunay triangulation is
+// unique; within the flips' slack of a tie they may pick the other diagonal. Every such face is
+// still covered exactly once (FaceTriangulation.NonConvexFaceIsCoveredOnce).
 void triangulate_face_openscad(const std::vector<Vec3>& vertices, const uint32_t* corners, size_t count,
                                std::vector<std::array<uint32_t, 3>>& out);
 
