@@ -19,7 +19,7 @@ namespace csgray::ground_truth {
 namespace {
 
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
-constexpr uint32_t kEvaluationVersion = 4;
+constexpr uint32_t kEvaluationVersion = 5;  // 5: broken Mesh leaves repaired or left out
 
 
 Box reachable_bounds(const Tree& tree) {
@@ -448,8 +448,22 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                 // Only a Mesh leaf comes from outside; every other tessellation is simple by construction.
                 const bool foreign = p.kind == PrimitiveKind::Mesh;
                 if (Status st = tessellate_leaf(tree, p, topt, leaf); !st.ok) return st;
-                if (Status st = ExactMesh::from_triangles(leaf, int32_t(p.input_index), p.where, foreign, produced); !st.ok)
+                std::string repaired;
+                if (Status st = ExactMesh::from_triangles(leaf, int32_t(p.input_index), p.where, foreign, produced,
+                                                          foreign ? &repaired : nullptr);
+                    !st.ok)
                     return st;
+                if (!repaired.empty() && produced.empty()) {
+                    // OpenSCAD converts a leaf to a Nef polyhedron (and refuses an open one) only
+                    // where it meets a boolean of two or more operands; the whole model as one
+                    // polyhedron it exports as it is, open, which no closed mesh can hold.
+                    bool in_boolean = false;
+                    for (size_t i = 0; i < top; ++i) in_boolean |= stack[i].operands.size() >= 2;
+                    if (!in_boolean)
+                        return Status::error(p.where, "the polyhedron is not closed and is the whole model (OpenSCAD exports it "
+                                                      "as it is, open; a closed mesh cannot hold it)");
+                }
+                if (!repaired.empty()) out.warnings.push_back(Diagnostic::warning(p.where, repaired));
             }
         } else if (stack[top].next_child < stack[top].operands.size()) {
             const uint32_t child = stack[top].operands[stack[top].next_child++];

@@ -125,7 +125,8 @@ size_t ExactMesh::face_count() const {
 bool ExactMesh::manifold() const { return !impl_ || !impl_->nef; }
 
 Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const SourceLocation& where,
-                                 bool check_self_intersections, ExactMesh& out) {
+                                 bool check_self_intersections, ExactMesh& out, std::string* repair) {
+    if (repair) repair->clear();
     out = ExactMesh();
     out.impl_ = std::make_unique<Impl>();
     Mesh& mesh = out.impl_->mesh;
@@ -137,24 +138,54 @@ Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const 
             vertex.push_back(mesh.add_vertex(Kernel::Point_3(v.x, v.y, v.z)));
         }
         LeafMap leaf = leaf_map(mesh);
+        size_t skipped = 0;
         for (const auto& t : in.triangles) {
             if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;  // a sliver of a pole; no area
-            // add_face refuses faces that would make the surface non-manifold.
+            // add_face refuses faces that would make the surface non-manifold. OpenSCAD 2021.01's
+            // polyhedron builder skips such a face (Polyhedron_incremental_builder_3::test_facet)
+            // and goes on; so does this, for a leaf from outside.
             FaceIndex f = mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]);
-            if (f == Mesh::null_face())
-                return Status::error(where, "the leaf's triangles do not form a manifold surface (an edge is used twice the same way)");
+            if (f == Mesh::null_face()) {
+                if (!repair) return Status::error(where, "the leaf's triangles do not form a manifold surface (an edge is used twice the same way)");
+                ++skipped;
+                continue;
+            }
             leaf[f] = leaf_id;
         }
+        const std::string skipped_text =
+            skipped == 0 ? std::string()
+                         : std::to_string(skipped) + (skipped == 1 ? " triangle" : " triangles") +
+                               " skipped (each would use an edge a second time the same way: a duplicate face, or one wound "
+                               "against its neighbours), as OpenSCAD's render skips them";
         if (mesh.number_of_faces() == 0) return Status::success();
-        if (!CGAL::is_closed(mesh)) return Status::error(where, "the leaf's surface is not closed (it has border edges)");
+        if (!CGAL::is_closed(mesh)) {
+            if (!repair) return Status::error(where, "the leaf's surface is not closed (it has border edges)");
+            size_t border = 0;
+            for (auto h : mesh.halfedges()) border += mesh.is_border(h);
+            // OpenSCAD's render converts each operand of a boolean to a Nef polyhedron; an open
+            // one it refuses with this error and goes on without the object.
+            *repair = "the polyhedron is not closed (" + std::to_string(border) + " border edges" +
+                      (skipped ? "; " + skipped_text : std::string()) +
+                      "): left out of the result, as OpenSCAD's render leaves it out (\"ERROR: The given mesh is not closed! "
+                      "Unable to convert to CGAL_Nef_Polyhedron.\")";
+            out = ExactMesh();
+            return Status::success();
+        }
+        if (skipped) *repair = skipped_text + "; the rest is closed and is used";
         // Corefinement is undefined on self-intersecting input, so refuse it here with the leaf named.
         if (check_self_intersections && PMP::does_self_intersect(mesh)) {
             // Zero-area triangles count as self-intersections; tessellated caps have them wherever
             // an outline has collinear points (text's straight strokes: GEB.scad's "E"). Flipped or
             // collapsed away, no point of the solid changes; only a true crossing is refused.
-            if (!PMP::remove_degenerate_faces(mesh)) return Status::error(where, "the leaf's surface intersects itself");
+            // No repair for a true crossing: OpenSCAD 2021.01's render gives no valid solid for it
+            // either (a union with it returns its faces as they are, partly inward, and drops the
+            // other operands; a difference stops with a CGAL assertion and keeps the minuend).
+            const char* crossing =
+                "the leaf's surface intersects itself (OpenSCAD's render gives no valid solid for it either: "
+                "its Nef polyhedron breaks the booleans it is in; split it into separate closed polyhedra)";
+            if (!PMP::remove_degenerate_faces(mesh)) return Status::error(where, crossing);
             mesh.collect_garbage();
-            if (PMP::does_self_intersect(mesh)) return Status::error(where, "the leaf's surface intersects itself");
+            if (PMP::does_self_intersect(mesh)) return Status::error(where, crossing);
             leaf = leaf_map(mesh);  // faces made by the flips belong to the leaf too
             for (FaceIndex f : mesh.faces()) leaf[f] = leaf_id;
         }

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/status.h"
@@ -20,8 +21,12 @@ public:
     // A closed, outward-oriented, self-intersection-free triangle mesh whose every face came from
     // the leaf `leaf_id`; anything else is an error located at `where`. An inward mesh is turned.
     // The self-intersection test (costly) can be skipped for tessellations made by construction.
+    // With `repair` (a polyhedron() or import()ed leaf), what OpenSCAD 2021.01's render does
+    // instead of an error: triangles that would make the surface non-manifold are skipped, and a
+    // leaf still not closed is left out (`out` empty); `*repair` then says what was done (empty
+    // when nothing was). A self-intersecting leaf stays an error (openscad has no valid solid).
     static Status from_triangles(const TriangleMesh& mesh, int32_t leaf_id, const SourceLocation& where,
-                                 bool check_self_intersections, ExactMesh& out);
+                                 bool check_self_intersections, ExactMesh& out, std::string* repair = nullptr);
 
     // The convex hull of a convex polyhedron's corners (world space); a flat or empty set of
     // corners gives an empty solid.

@@ -1,0 +1,206 @@
+// Polyhedron leaves that are not valid closed meshes: the exact path does what the real openscad
+// 2021.01 render does with the same .scad (issue 19, point 4). Each test renders the model with
+// `openscad -o x.stl` and with `csgray convert x.scad y.stl`, and compares the two STLs' volumes
+// (computed here from the triangles) and csgray's warning or error, which must name the polyhedron
+// by file:line:col. What openscad prints is asserted too, so a different openscad shows up as such.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "importers/openscad/stl_reader.h"
+#include "openscad_oracle.h"
+#include "test_helpers.h"
+
+namespace csgray {
+namespace {
+
+// A 10 mm cube's corners; faces in openscad's order (clockwise seen from outside).
+const char* kCorners = "[[0,0,0],[10,0,0],[10,10,0],[0,10,0],[0,0,10],[10,0,10],[10,10,10],[0,10,10]]";
+const char* kCubeFaces = "[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3]]";
+
+std::string polyhedron(const std::string& points, const std::string& faces) {
+    return "polyhedron(points=" + points + ", faces=" + faces + ");";
+}
+
+struct Export {
+    int rc = -1;
+    std::string log;
+    TriangleMesh mesh;
+};
+
+// openscad's export of `scad` (written as dir/name.scad) and its log.
+Export openscad_run(const test::TempDir& dir, const std::string& scad, const std::string& name) {
+    Export r;
+    const std::string in = dir.file(name + ".scad"), out = dir.file(name + "_openscad.stl");
+    test::write_file(in, scad + "\n");
+    r.rc = test::run_command("openscad --export-format binstl -o " + out + " " + in + " 2>&1", &r.log);
+    if (r.rc == 0) EXPECT_TRUE(openscad::read_stl_file(out, r.mesh).ok) << r.log;
+    return r;
+}
+
+// csgray's exact mesh of the same file (written by openscad_run first).
+Export csgray_run(const test::TempDir& dir, const std::string& name) {
+    Export r;
+    const std::string in = dir.file(name + ".scad"), out = dir.file(name + "_csgray.stl");
+    r.rc = test::run_command(test::csgray_binary() + " convert --no-cache " + in + " " + out + " 2>&1", &r.log);
+    if (r.rc == 0) EXPECT_TRUE(openscad::read_stl_file(out, r.mesh).ok) << r.log;
+    return r;
+}
+
+bool has(const std::string& log, const std::string& text) { return log.find(text) != std::string::npos; }
+
+// The line of `log` that holds `text` ("" if none).
+std::string line_with(const std::string& log, const std::string& text) {
+    const size_t at = log.find(text);
+    if (at == std::string::npos) return "";
+    const size_t begin = log.rfind('\n', at), end = log.find('\n', at);
+    return log.substr(begin == std::string::npos ? 0 : begin + 1, end == std::string::npos ? std::string::npos : end - (begin == std::string::npos ? 0 : begin + 1));
+}
+
+// csgray's warning or error holding `text` names the polyhedron: "csgray: [warning: ]PATH.scad (exported .csg):LINE:COL: ...".
+::testing::AssertionResult located(const std::string& log, const std::string& text, const std::string& scad_path, bool warning) {
+    const std::string line = line_with(log, text);
+    const std::string prefix = std::string("csgray: ") + (warning ? "warning: " : "") + scad_path + " (exported .csg):";
+    if (line.rfind(prefix, 0) != 0) return ::testing::AssertionFailure() << "no line \"" << prefix << "L:C: ..." << text << "\" in:\n" << log;
+    const std::string rest = line.substr(prefix.size());
+    int l = 0, c = 0;
+    if (std::sscanf(rest.c_str(), "%d:%d:", &l, &c) != 2 || l < 1 || c < 1)
+        return ::testing::AssertionFailure() << "no line:col in " << line;
+    return ::testing::AssertionSuccess();
+}
+
+// The same solid: volumes within float rounding of openscad's STL corners.
+void expect_same_volume(const Export& csgray, const Export& openscad) {
+    const double ours = test::scad::volume(csgray.mesh), theirs = test::scad::volume(openscad.mesh);
+    EXPECT_NEAR(ours, theirs, 1e-6 * std::max(1.0, std::fabs(theirs))) << csgray.log << "\n--- openscad:\n" << openscad.log;
+}
+
+TEST(MeshRepair, OpenPolyhedronBesideACubeIsLeftOutAsOpenscadDoes) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // The cube without its top face, beside a cube: openscad refuses the open one and goes on.
+    const std::string scad = "cube(10);\ntranslate([20,0,0]) " +
+                             polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]");
+    const Export o = openscad_run(dir, scad, "open");
+    ASSERT_EQ(o.rc, 0) << o.log;
+    EXPECT_TRUE(has(o.log, "The given mesh is not closed! Unable to convert to CGAL_Nef_Polyhedron.")) << o.log;
+    EXPECT_NEAR(test::scad::volume(o.mesh), 1000, 1e-6);
+    const Export c = csgray_run(dir, "open");
+    ASSERT_EQ(c.rc, 0) << c.log;
+    expect_same_volume(c, o);
+    EXPECT_TRUE(located(c.log, "the polyhedron is not closed (4 border edges): left out of the result, as OpenSCAD's render leaves it out",
+                        dir.file("open.scad"), true));
+}
+
+TEST(MeshRepair, OpenPolyhedronAsTheWholeModelIsAnErrorWhereOpenscadExportsItOpen) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // No boolean: openscad never converts it to a Nef polyhedron and writes its 5 faces as they are.
+    const Export o = openscad_run(dir, polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]"), "alone");
+    ASSERT_EQ(o.rc, 0) << o.log;
+    EXPECT_FALSE(has(o.log, "not closed")) << o.log;
+    EXPECT_EQ(o.mesh.triangles.size(), 10u);
+    const Export c = csgray_run(dir, "alone");
+    EXPECT_NE(c.rc, 0) << c.log;
+    EXPECT_TRUE(located(c.log, "the polyhedron is not closed and is the whole model", dir.file("alone.scad"), false));
+}
+
+TEST(MeshRepair, OpenPolyhedronAsMinuendEmptiesTheDifferenceAsOpenscadDoes) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string scad = "difference() { " + polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]") +
+                             " translate([5,5,5]) cube(10); }\ncube(5);";
+    const Export o = openscad_run(dir, scad, "minuend");
+    ASSERT_EQ(o.rc, 0) << o.log;
+    EXPECT_NEAR(test::scad::volume(o.mesh), 125, 1e-6);  // only cube(5) is left
+    const Export c = csgray_run(dir, "minuend");
+    ASSERT_EQ(c.rc, 0) << c.log;
+    expect_same_volume(c, o);
+    EXPECT_TRUE(located(c.log, "left out of the result", dir.file("minuend.scad"), true));
+}
+
+TEST(MeshRepair, FaceWoundAgainstItsNeighboursLeavesThePolyhedronOutAsOpenscadDoes) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // The bottom face reversed: openscad's builder skips the faces that clash with it, the rest is
+    // open, and the object is left out; the cube beside it stays.
+    const std::string scad = "difference() { " + polyhedron(kCorners, "[[3,2,1,0],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3]]") +
+                             " translate([5,5,5]) cube(10); }\ntranslate([30,0,0]) cube(5);";
+    const Export o = openscad_run(dir, scad, "wound");
+    ASSERT_EQ(o.rc, 0) << o.log;
+    EXPECT_TRUE(has(o.log, "The given mesh is not closed!")) << o.log;
+    EXPECT_NEAR(test::scad::volume(o.mesh), 125, 1e-6);
+    const Export c = csgray_run(dir, "wound");
+    ASSERT_EQ(c.rc, 0) << c.log;
+    expect_same_volume(c, o);
+    EXPECT_TRUE(located(c.log, "skipped (each would use an edge a second time the same way", dir.file("wound.scad"), true));
+    EXPECT_TRUE(has(line_with(c.log, "skipped (each would"), "left out of the result")) << c.log;
+}
+
+TEST(MeshRepair, EveryFaceInwardIsTheSameSolidAsInOpenscad) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string scad = "difference() { " + polyhedron(kCorners, "[[3,2,1,0],[0,1,5,4],[4,5,6,7],[1,2,6,5],[2,3,7,6],[3,0,4,7]]") +
+                             " translate([5,5,5]) cube(10); }";
+    const Export o = openscad_run(dir, scad, "inward");
+    ASSERT_EQ(o.rc, 0) << o.log;
+    EXPECT_NEAR(test::scad::volume(o.mesh), 875, 1e-6);
+    const Export c = csgray_run(dir, "inward");
+    ASSERT_EQ(c.rc, 0) << c.log;
+    expect_same_volume(c, o);
+}
+
+TEST(MeshRepair, DuplicateAndZeroAreaFacesAreSkippedAsOpenscadDoes) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // Top and front split at (5,0,10) (a T-vertex on a straight edge), plus the zero-area face
+    // [4,8,5] along that edge; and a cube with a repeated-corner face [4,5,6,6] doubling half its top.
+    const std::string degenerate =
+        "difference() { polyhedron(points=[[0,0,0],[10,0,0],[10,10,0],[0,10,0],[0,0,10],[10,0,10],[10,10,10],[0,10,10],[5,0,10]], "
+        "faces=[[0,1,2,3],[4,8,5,1,0],[7,6,5,8,4],[5,6,2,1],[6,7,3,2],[7,4,0,3],[4,8,5]]); translate([5,5,5]) cube(10); }";
+    const std::string duplicate = "difference() { " +
+                                  polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3],[0,1,1],[4,5,6,6]]") +
+                                  " translate([5,5,5]) cube(10); }";
+    for (const auto& [name, scad] : {std::pair<std::string, std::string>{"degenerate", degenerate}, {"duplicate", duplicate}}) {
+        SCOPED_TRACE(name);
+        const Export o = openscad_run(dir, scad, name);
+        ASSERT_EQ(o.rc, 0) << o.log;
+        EXPECT_FALSE(has(o.log, "ERROR")) << o.log;
+        EXPECT_NEAR(test::scad::volume(o.mesh), 875, 1e-6);
+        const Export c = csgray_run(dir, name);
+        ASSERT_EQ(c.rc, 0) << c.log;
+        expect_same_volume(c, o);
+        EXPECT_TRUE(located(c.log, "1 triangle skipped (each would use an edge a second time the same way", dir.file(std::string(name) + ".scad"), true));
+        EXPECT_TRUE(has(line_with(c.log, "1 triangle skipped"), "the rest is closed and is used")) << c.log;
+    }
+}
+
+TEST(MeshRepair, SelfIntersectingPolyhedronStaysAnErrorWhereOpenscadHasNoValidSolid) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    // Two overlapping tetrahedra in one polyhedron (a bow-tie of solids).
+    const std::string bow =
+        "polyhedron(points=[[0,0,0],[10,0,0],[0,10,0],[0,0,10],[2,2,2],[12,2,2],[2,12,2],[2,2,12]], "
+        "faces=[[0,1,2],[0,3,1],[0,2,3],[1,3,2],[4,5,6],[4,7,5],[4,6,7],[5,7,6]]);";
+    // Union: openscad returns the bow-tie's faces as they are, the second tetrahedron inward (the
+    // signed volume cancels), and the cube is lost.
+    const Export u = openscad_run(dir, "union() { " + bow + " translate([30,0,0]) cube(10); }", "bow_union");
+    ASSERT_EQ(u.rc, 0) << u.log;
+    EXPECT_LT(std::fabs(test::scad::volume(u.mesh)), 1000) << "openscad now keeps the cube: revisit the error";
+    // Difference: a CGAL assertion, and the subtrahend is dropped.
+    const Export d = openscad_run(dir, "difference() { translate([-2,-2,-2]) cube(20); " + bow + " }", "bow_difference");
+    ASSERT_EQ(d.rc, 0) << d.log;
+    EXPECT_TRUE(has(d.log, "CGAL error in CGALUtils::applyBinaryOperator difference")) << d.log;
+    EXPECT_NEAR(test::scad::volume(d.mesh), 8000, 1e-6);
+    for (const char* name : {"bow_union", "bow_difference"}) {
+        const Export c = csgray_run(dir, name);
+        EXPECT_NE(c.rc, 0) << c.log;
+        EXPECT_TRUE(located(c.log, "the leaf's surface intersects itself (OpenSCAD's render gives no valid solid for it either", dir.file(std::string(name) + ".scad"), false));
+        EXPECT_FALSE(test::read_file(dir.file(std::string(name) + "_csgray.stl")).size() > 0) << "no partial file";
+    }
+}
+
+}  // namespace
+}  // namespace csgray
