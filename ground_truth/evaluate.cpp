@@ -19,7 +19,7 @@ namespace csgray::ground_truth {
 namespace {
 
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
-constexpr uint32_t kEvaluationVersion = 5;  // 5: broken Mesh leaves repaired or left out
+constexpr uint32_t kEvaluationVersion = 5;  // 5: broken Mesh leaves repaired or left out; warnings cached
 
 
 Box reachable_bounds(const Tree& tree) {
@@ -378,7 +378,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     if (o.use_cache && !mesh_cache_disabled) {
         cache_file = (o.cache_dir.empty() ? default_cache_dir() : o.cache_dir) + "/" + evaluation_key(input, o, chord) + ".mesh";
         // A cached mesh is held to this run's --max-triangles, as a fresh one would be.
-        if (read_cached_mesh(cache_file, out)) {
+        if (read_cached_mesh(cache_file, input, out)) {
             if (o.progress)
                 std::fprintf(stderr, "csgray: CGAL: mesh read from the cache, %s (--no-cache evaluates again)\n", cache_file.c_str());
             return check_mesh_triangles(o.limits, out.mesh.triangles.size(), {cache_file});
@@ -413,6 +413,10 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     // Booleans done with Nef polyhedra (corefinement refused them): one warning, the first named.
     size_t nef_booleans = 0;
     SourceLocation first_nef;
+    int32_t first_nef_leaf = -1;
+    // Per warning, the input index of the leaf it names (-1: none), so a cached mesh's warnings
+    // are said again at the current tree's locations.
+    std::vector<int32_t> warning_leaf;
     int active = -1;  // the rotation whose frame the leaves are evaluated in, or -1: world
     auto new_frame = [&](uint32_t node) {
         Frame f{node};
@@ -463,7 +467,10 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                         return Status::error(p.where, "the polyhedron is not closed and is the whole model (OpenSCAD exports it "
                                                       "as it is, open; a closed mesh cannot hold it)");
                 }
-                if (!repaired.empty()) out.warnings.push_back(Diagnostic::warning(p.where, repaired));
+                if (!repaired.empty()) {
+                    out.warnings.push_back(Diagnostic::warning(p.where, repaired));
+                    warning_leaf.push_back(int32_t(p.input_index));
+                }
             }
         } else if (stack[top].next_child < stack[top].operands.size()) {
             const uint32_t child = stack[top].operands[stack[top].next_child++];
@@ -487,18 +494,19 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         Frame& parent = stack.back();
         const TreeNode& pn = tree.nodes[parent.node];
         // Name the operand that made it fail: its first leaf's location.
-        auto operand_location = [&] {
+        auto operand_leaf = [&]() -> const Primitive& {
             uint32_t at = parent.operands[parent.next_child - 1];
             while (tree.nodes[at].kind != NodeKind::Leaf) at = tree.nodes[at].children[0];
-            return tree.primitives[tree.nodes[at].primitive].where;
+            return tree.primitives[tree.nodes[at].primitive];
         };
+        auto operand_location = [&] { return operand_leaf().where; };
         auto located = [&](Status st) {
             st.where = operand_location();
             return st;
         };
         bool nef = false;
         auto note_nef = [&] {
-            if (nef && nef_booleans++ == 0) first_nef = operand_location();
+            if (nef && nef_booleans++ == 0) first_nef = operand_location(), first_nef_leaf = int32_t(operand_leaf().input_index);
             nef = false;
         };
         const bool first = parent.next_child == 1;
@@ -561,7 +569,8 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         out.warnings.push_back(Diagnostic::warning(
             first_nef, std::to_string(nef_booleans) + (nef_booleans == 1 ? " boolean" : " booleans") +
                            " (the first with the operand here) had no 2-manifold result by corefinement (solids touching along an "
-                           "edge or at a vertex) and were done with CGAL's Nef polyhedra, as OpenSCAD does every boolean (slower)"));
+                           "edge or at a vertex) and were done with CGAL's Nef polyhedra, as OpenSCAD does every boolean (slower)")),
+            warning_leaf.push_back(first_nef_leaf);
     if (!final_mesh.manifold())
         return Status::error(first_nef, "the result is not a 2-manifold: solids touch along an edge or at a vertex and no later "
                                         "operation covers it (first at the operand here); a triangle mesh cannot hold it");
@@ -575,7 +584,8 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                                                      " pairs of faces intersect once the exact result is rounded to doubles "
                                                      "(thin slivers folded by an ulp where the exact result had faces nearly touching): a ray cast "
                                                      "is off by rounding at most there, but a slicer or a mesh check may report the mesh as "
-                                                     "self-intersecting; most slicers repair it or print it as is"));
+                                                     "self-intersecting; most slicers repair it or print it as is")),
+            warning_leaf.push_back(-1);
     // The volume of the mesh every consumer gets, summed accurately in doubles.
     out.volume = accurate_volume(out.mesh);
     out.chord_error = chord;
@@ -587,7 +597,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     if (!cache_file.empty()) {
         out.cache_file = cache_file;
         // A cache that cannot be written costs only time: warn, keep the result.
-        if (Status st = write_cached_mesh(cache_file, out); !st.ok)
+        if (Status st = write_cached_mesh(cache_file, out, warning_leaf); !st.ok)
             std::fprintf(stderr, "csgray: warning: %s\n", st.to_string().c_str());
         else if (o.progress)
             std::fprintf(stderr, "csgray: CGAL: mesh stored in the cache, %s\n", cache_file.c_str());

@@ -46,7 +46,8 @@ struct EvaluatedMesh {
     std::vector<int32_t> face_leaf;  // per triangle: Primitive::input_index of the leaf it lies on
     double volume = 0;               // of `mesh`, summed in double-double (mesh_volume.h)
     double chord_error = 0;          // the tessellation tolerance actually used (world units)
-    Diagnostics warnings;            // e.g. faces that touch after rounding; not cached
+    Diagnostics warnings;            // e.g. faces that touch after rounding, leaves repaired; cached
+                                     // with their leaves' input indices, located again on a read
     bool from_cache = false;
     std::string cache_file;  // where the result was read or written; empty without a cache
 };

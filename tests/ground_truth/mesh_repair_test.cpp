@@ -107,6 +107,24 @@ TEST(MeshRepair, OpenPolyhedronAsTheWholeModelIsAnErrorWhereOpenscadExportsItOpe
     EXPECT_TRUE(located(c.log, "the polyhedron is not closed and is the whole model", dir.file("alone.scad"), false));
 }
 
+// A second convert is served from the mesh cache and says again what was left out, at the leaf.
+TEST(MeshRepair, CachedMeshRepeatsTheRepairWarning) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string in = dir.file("cached.scad");
+    test::write_file(in, "cube(10);\ntranslate([20,0,0]) " +
+                             polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]") + "\n");
+    const std::string cmd = "CSGRAY_CACHE_DIR=" + dir.file("cache") + " " + test::csgray_binary() + " convert " + in + " ";
+    std::string first, second;
+    ASSERT_EQ(test::run_command(cmd + dir.file("a.stl") + " 2>&1", &first), 0) << first;
+    ASSERT_EQ(test::run_command(cmd + dir.file("b.stl") + " 2>&1", &second), 0) << second;
+    EXPECT_TRUE(has(second, "mesh read from the cache")) << second;
+    EXPECT_TRUE(located(first, "left out of the result", in, true));
+    EXPECT_TRUE(located(second, "left out of the result", in, true));
+    EXPECT_EQ(line_with(first, "left out of the result"), line_with(second, "left out of the result"));
+    EXPECT_EQ(test::read_file(dir.file("a.stl")), test::read_file(dir.file("b.stl")));
+}
+
 TEST(MeshRepair, OpenPolyhedronAsMinuendEmptiesTheDifferenceAsOpenscadDoes) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
