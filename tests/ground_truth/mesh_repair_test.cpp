@@ -220,5 +220,30 @@ TEST(MeshRepair, SelfIntersectingPolyhedronStaysAnErrorWhereOpenscadHasNoValidSo
     }
 }
 
+// Per pixel as well: compare's mesh column (csgray's exact mesh) agrees with openscad's own STL
+// on the repaired models (a lone cube beside a left-out polyhedron; a cube kept after skipping
+// clashing triangles).
+TEST(MeshRepair, CompareAgreesWithOpenscadOnRepairedModels) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string models[] = {
+        "cube(10);\ntranslate([20,0,0]) " + polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]"),
+        "difference() { " + polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3],[0,1,1],[4,5,6,6]]") +
+            " translate([5,5,5]) cube(10); }",
+    };
+    int k = 0;
+    for (const std::string& scad : models) {
+        SCOPED_TRACE(scad);
+        const std::string in = dir.file("m" + std::to_string(k) + ".scad");
+        test::write_file(in, scad + "\n");
+        std::string log;
+        const int rc = test::run_command(test::csgray_binary() + " compare " + in + " --renderers mesh,openscad --size 120x90 --no-cache --report " +
+                                             dir.file("report" + std::to_string(k++)) + " 2>&1",
+                                         &log);
+        EXPECT_EQ(rc, 0) << log;
+        EXPECT_TRUE(has(log, "agree: 1/1 pairs within tolerance")) << log;
+    }
+}
+
 }  // namespace
 }  // namespace csgray
