@@ -464,7 +464,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                     bool in_boolean = false;
                     for (size_t i = 0; i < top; ++i) in_boolean |= stack[i].operands.size() >= 2;
                     if (!in_boolean)
-                        return Status::error(p.where, "the polyhedron is not closed and is the whole model (OpenSCAD exports it "
+                        return Status::error(p.where, "the mesh is not closed and is the whole model (OpenSCAD exports it "
                                                       "as it is, open; a closed mesh cannot hold it)");
                 }
                 if (!repaired.empty()) {

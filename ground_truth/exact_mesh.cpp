@@ -155,8 +155,9 @@ Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const 
         const std::string skipped_text =
             skipped == 0 ? std::string()
                          : std::to_string(skipped) + (skipped == 1 ? " triangle" : " triangles") +
-                               " skipped (each would use an edge a second time the same way: a duplicate face, or one wound "
-                               "against its neighbours), as OpenSCAD's render skips them";
+                               " skipped (each would make the surface non-manifold: an edge used a second time the same way "
+                               "or by a third face; a duplicate face, one wound against its neighbours, solids meeting at an "
+                               "edge), as OpenSCAD's render skips them";
         if (mesh.number_of_faces() == 0) return Status::success();
         if (!CGAL::is_closed(mesh)) {
             if (!repair) return Status::error(where, "the leaf's surface is not closed (it has border edges)");
@@ -164,7 +165,7 @@ Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const 
             for (auto h : mesh.halfedges()) border += mesh.is_border(h);
             // OpenSCAD's render converts each operand of a boolean to a Nef polyhedron; an open
             // one it refuses with this error and goes on without the object.
-            *repair = "the polyhedron is not closed (" + std::to_string(border) + " border edges" +
+            *repair = "the mesh is not closed (" + std::to_string(border) + " border edges" +
                       (skipped ? "; " + skipped_text : std::string()) +
                       "): left out of the result, as OpenSCAD's render leaves it out (\"ERROR: The given mesh is not closed! "
                       "Unable to convert to CGAL_Nef_Polyhedron.\")";

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
 
 #include "importers/openscad/stl_reader.h"
 #include "openscad_oracle.h"
@@ -90,7 +91,7 @@ TEST(MeshRepair, OpenPolyhedronBesideACubeIsLeftOutAsOpenscadDoes) {
     const Export c = csgray_run(dir, "open");
     ASSERT_EQ(c.rc, 0) << c.log;
     expect_same_volume(c, o);
-    EXPECT_TRUE(located(c.log, "the polyhedron is not closed (4 border edges): left out of the result, as OpenSCAD's render leaves it out",
+    EXPECT_TRUE(located(c.log, "the mesh is not closed (4 border edges): left out of the result, as OpenSCAD's render leaves it out",
                         dir.file("open.scad"), true));
 }
 
@@ -104,7 +105,7 @@ TEST(MeshRepair, OpenPolyhedronAsTheWholeModelIsAnErrorWhereOpenscadExportsItOpe
     EXPECT_EQ(o.mesh.triangles.size(), 10u);
     const Export c = csgray_run(dir, "alone");
     EXPECT_NE(c.rc, 0) << c.log;
-    EXPECT_TRUE(located(c.log, "the polyhedron is not closed and is the whole model", dir.file("alone.scad"), false));
+    EXPECT_TRUE(located(c.log, "the mesh is not closed and is the whole model", dir.file("alone.scad"), false));
 }
 
 // A second convert is served from the mesh cache and says again what was left out, at the leaf.
@@ -153,8 +154,42 @@ TEST(MeshRepair, FaceWoundAgainstItsNeighboursLeavesThePolyhedronOutAsOpenscadDo
     const Export c = csgray_run(dir, "wound");
     ASSERT_EQ(c.rc, 0) << c.log;
     expect_same_volume(c, o);
-    EXPECT_TRUE(located(c.log, "skipped (each would use an edge a second time the same way", dir.file("wound.scad"), true));
+    EXPECT_TRUE(located(c.log, "skipped (each would make the surface non-manifold", dir.file("wound.scad"), true));
     EXPECT_TRUE(has(line_with(c.log, "skipped (each would"), "left out of the result")) << c.log;
+}
+
+// Two cubes in one polyhedron sharing only an edge (used by four faces): openscad's builder skips
+// the faces that would make it non-manifold, the rest is open, and it is left out; an imported
+// STL with a facet missing is left out the same way.
+TEST(MeshRepair, EdgeSharingPolyhedronAndOpenImportAreLeftOutAsOpenscadDoes) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const std::string cube_stl = dir.file("cube.stl");
+    test::write_file(dir.file("cube.scad"), "cube(10);\n");
+    ASSERT_TRUE(test::scad::openscad_export(dir.file("cube.scad"), cube_stl, "asciistl"));
+    // The ASCII STL without its last facet.
+    std::string text = test::read_file(cube_stl);
+    const size_t last = text.rfind("facet normal");
+    ASSERT_NE(last, std::string::npos);
+    text = text.substr(0, last) + "endsolid OpenSCAD_Model\n";
+    test::write_file(dir.file("open.stl"), text);
+    const std::string edge_pair =
+        "polyhedron(points=[[0,0,0],[10,0,0],[10,10,0],[0,10,0],[0,0,10],[10,0,10],[10,10,10],[0,10,10],"
+        "[20,10,0],[20,20,0],[10,20,0],[20,10,10],[20,20,10],[10,20,10]], faces=[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],"
+        "[6,7,3,2],[7,4,0,3],[2,8,9,10],[6,11,8,2],[13,12,11,6],[11,12,9,8],[12,13,10,9],[13,6,2,10]]);\ntranslate([40,0,0]) cube(5);";
+    const std::string open_import = "cube(10);\ntranslate([20,0,0]) import(\"" + dir.file("open.stl") + "\");";
+    for (const auto& [name, scad, volume] :
+         {std::tuple<std::string, std::string, double>{"edge_pair", edge_pair, 125}, {"open_import", open_import, 1000}}) {
+        SCOPED_TRACE(name);
+        const Export o = openscad_run(dir, scad, name);
+        ASSERT_EQ(o.rc, 0) << o.log;
+        EXPECT_TRUE(has(o.log, "The given mesh is not closed! Unable to convert to CGAL_Nef_Polyhedron.")) << o.log;
+        EXPECT_NEAR(test::scad::volume(o.mesh), volume, 1e-6);
+        const Export c = csgray_run(dir, name);
+        ASSERT_EQ(c.rc, 0) << c.log;
+        expect_same_volume(c, o);
+        EXPECT_TRUE(located(c.log, "left out of the result, as OpenSCAD's render leaves it out", dir.file(name + ".scad"), true));
+    }
 }
 
 TEST(MeshRepair, EveryFaceInwardIsTheSameSolidAsInOpenscad) {
@@ -190,7 +225,7 @@ TEST(MeshRepair, DuplicateAndZeroAreaFacesAreSkippedAsOpenscadDoes) {
         const Export c = csgray_run(dir, name);
         ASSERT_EQ(c.rc, 0) << c.log;
         expect_same_volume(c, o);
-        EXPECT_TRUE(located(c.log, "1 triangle skipped (each would use an edge a second time the same way", dir.file(std::string(name) + ".scad"), true));
+        EXPECT_TRUE(located(c.log, "1 triangle skipped (each would make the surface non-manifold", dir.file(std::string(name) + ".scad"), true));
         EXPECT_TRUE(has(line_with(c.log, "1 triangle skipped"), "the rest is closed and is used")) << c.log;
     }
 }
