@@ -54,9 +54,12 @@ struct EvaluatedMesh {
 
 // Evaluates bottom-up without recursion (n-ary operations folded left to right, as OpenSCAD
 // does). A boolean whose result corefinement refuses (not a 2-manifold: operands touching along
-// an edge) is done with CGAL's Nef polyhedra instead, with a warning naming the operand. Errors
-// name the leaf involved: a leaf mesh that is not a closed manifold, or a final result that is
-// not a 2-manifold.
+// an edge) is done with CGAL's Nef polyhedra instead, with a warning naming the operand. A broken
+// polyhedron/import leaf gets what OpenSCAD 2021.01's render gives it, with a warning naming it:
+// triangles that would make it non-manifold skipped, and left out if still open inside a boolean
+// (docs/ground_truth.md, "Meshes OpenSCAD accepts"). Errors name the leaf involved: a
+// self-intersecting leaf mesh, an open one that is the whole model, or a final result that is not
+// a 2-manifold.
 Status evaluate(const Tree& tree, const EvaluateOptions& options, EvaluatedMesh& out);
 
 // For the rest of the process, evaluate() neither reads nor writes the cache whatever
