@@ -46,16 +46,20 @@ struct EvaluatedMesh {
     std::vector<int32_t> face_leaf;  // per triangle: Primitive::input_index of the leaf it lies on
     double volume = 0;               // of `mesh`, summed in double-double (mesh_volume.h)
     double chord_error = 0;          // the tessellation tolerance actually used (world units)
-    Diagnostics warnings;            // e.g. faces that touch after rounding; not cached
+    Diagnostics warnings;            // e.g. faces that touch after rounding, leaves repaired; cached
+                                     // with their leaves' input indices, located again on a read
     bool from_cache = false;
     std::string cache_file;  // where the result was read or written; empty without a cache
 };
 
 // Evaluates bottom-up without recursion (n-ary operations folded left to right, as OpenSCAD
 // does). A boolean whose result corefinement refuses (not a 2-manifold: operands touching along
-// an edge) is done with CGAL's Nef polyhedra instead, with a warning naming the operand. Errors
-// name the leaf involved: a leaf mesh that is not a closed manifold, or a final result that is
-// not a 2-manifold.
+// an edge) is done with CGAL's Nef polyhedra instead, with a warning naming the operand. A broken
+// polyhedron/import leaf gets what OpenSCAD 2021.01's render gives it, with a warning naming it:
+// triangles that would make it non-manifold skipped, and left out if still open inside a boolean
+// (docs/ground_truth.md, "Meshes OpenSCAD accepts"). Errors name the leaf involved: a
+// self-intersecting leaf mesh, an open one that is the whole model, or a final result that is not
+// a 2-manifold.
 Status evaluate(const Tree& tree, const EvaluateOptions& options, EvaluatedMesh& out);
 
 // For the rest of the process, evaluate() neither reads nor writes the cache whatever
