@@ -27,6 +27,11 @@ endif()
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(core)
+# OCCT and VTK live in modules opened on first use (core/module_loader.h): a module finds csgray's
+# own functions in the executable, so every executable that links core exports them (only
+# csgray's namespace: the list keeps std:: and third-party symbols internal).
+target_link_options(csgray_core INTERFACE
+  "$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:LINKER:--dynamic-list=${CMAKE_SOURCE_DIR}/cmake/module_exports.list>")
 add_subdirectory(geometry)
 add_subdirectory(optimizer)
 add_subdirectory(cpu_reference)

@@ -10,6 +10,7 @@ find_package(TBB REQUIRED)
 add_library(csgray_core STATIC
   atomic_file.cpp
   child_process.cpp
+  module_loader.cpp
   cleanup_registry.cpp
   signals.cpp
   scratch_dir.cpp
@@ -36,7 +37,7 @@ add_library(csgray_core STATIC
 )
 # nlohmann: OpenSCAD's colour scheme files are JSON (header-only).
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb PRIVATE nlohmann_json::nlohmann_json ${LIBDEFLATE_LIBRARY})
+target_link_libraries(csgray_core PUBLIC PNG::PNG TBB::tbb PRIVATE nlohmann_json::nlohmann_json ${LIBDEFLATE_LIBRARY} ${CMAKE_DL_LIBS})
 target_include_directories(csgray_core PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
 # The kernel's C++ includes, generated from its one file list (core/shared/kernel_files.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/shared/kernel_files.cmake)

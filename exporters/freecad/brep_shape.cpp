@@ -1,3 +1,5 @@
+// Built into libcsgray_occt.so (importers/freecad/brep_occt_module.h) with hidden visibility: only
+// the entry table is exported.
 #include "exporters/freecad/brep_shape.h"
 
 #include <BRepBuilderAPI_GTransform.hxx>
@@ -22,6 +24,7 @@
 
 #include "core/convex_faces.h"
 #include "geometry/unit_shapes.h"
+#include "importers/freecad/brep_occt_module.h"
 
 namespace csgray::exporters::freecad {
 
@@ -107,7 +110,8 @@ TopoDS_Shape mapped_revolution(const Primitive& p) {
 
 }  // namespace
 
-Status primitive_brep(const Tree& tree, const Primitive& p, std::string& brep_text) {
+// primitive_brep's body.
+static Status occt_primitive_brep(const Tree& tree, const Primitive& p, std::string& brep_text) {
     try {
         TopoDS_Shape shape;
         if (p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Torus) {
@@ -130,3 +134,13 @@ Status primitive_brep(const Tree& tree, const Primitive& p, std::string& brep_te
 }
 
 }  // namespace csgray::exporters::freecad
+
+extern "C" __attribute__((visibility("default"))) const csgray::freecad::OcctWriterEntryPoints*
+csgray_occt_writer_entry_points() {
+    static const csgray::freecad::OcctWriterEntryPoints table = [] {
+        csgray::freecad::OcctWriterEntryPoints t;
+        t.primitive_brep = &csgray::exporters::freecad::occt_primitive_brep;
+        return t;
+    }();
+    return &table;
+}

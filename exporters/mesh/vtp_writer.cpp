@@ -1,47 +1,20 @@
 #include "exporters/mesh/vtp_writer.h"
 
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
-
 #include "core/atomic_file.h"
+#include "core/module_loader.h"
+#include "exporters/mesh/vtp_module.h"
 
 namespace csgray::exporters {
 
 Status encode_vtp(const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf, std::string& out) {
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();  // the mesh's doubles, not float: a ground truth is not rounded
-    points->SetNumberOfPoints(vtkIdType(mesh.vertices.size()));
-    for (size_t i = 0; i < mesh.vertices.size(); ++i)
-        points->SetPoint(vtkIdType(i), mesh.vertices[i].x, mesh.vertices[i].y, mesh.vertices[i].z);
-    vtkNew<vtkCellArray> polys;
-    for (const auto& t : mesh.triangles) {
-        vtkIdType ids[3] = {vtkIdType(t[0]), vtkIdType(t[1]), vtkIdType(t[2])};
-        polys->InsertNextCell(3, ids);
-    }
-    vtkNew<vtkPolyData> data;
-    data->SetPoints(points);
-    data->SetPolys(polys);
-    if (face_leaf && face_leaf->size() == mesh.triangles.size()) {
-        vtkNew<vtkIntArray> leaf;
-        leaf->SetName("leaf");
-        leaf->SetNumberOfValues(vtkIdType(face_leaf->size()));
-        for (size_t i = 0; i < face_leaf->size(); ++i) leaf->SetValue(vtkIdType(i), (*face_leaf)[i]);
-        data->GetCellData()->AddArray(leaf);
-    }
-    // VTK writes into a string, then core/atomic_file puts it in place whole; VTK's own file output
-    // would leave a partial file behind on failure.
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetInputData(data);
-    writer->SetDataModeToBinary();
-    writer->SetWriteToOutputString(1);
-    if (writer->Write() != 1) return Status::error({}, "VTK could not encode the mesh");
-    out = writer->GetOutputString();
-    return Status::success();
+    // VTK itself is in libcsgray_vtp.so (vtp_module.h), loaded on the first .vtp.
+    void* address = nullptr;
+    if (Status st = module_symbol({}, kVtpModuleFile, kVtpEntrySymbol, address); !st.ok) return st;
+    const VtpEntryPoints* vtp = reinterpret_cast<const VtpEntryPoints* (*)()>(address)();
+    if (!vtp || vtp->size != sizeof(VtpEntryPoints))
+        return Status::error({}, std::string("csgray's module ") + module_directory() + "/" + kVtpModuleFile +
+                                     " is from another build of csgray (rebuild it)");
+    return vtp->encode_vtp(mesh, face_leaf, out);
 }
 
 Status write_vtp_file(const std::string& path, const TriangleMesh& mesh, const std::vector<int32_t>* face_leaf) {

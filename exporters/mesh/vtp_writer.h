@@ -1,5 +1,6 @@
-// VTK's XML PolyData (.vtp), through VTK 9's own writer, so ParaView opens the mesh. Its own
-// small library: only this translation unit includes VTK.
+// VTK's XML PolyData (.vtp), through VTK 9's own writer, so ParaView opens the mesh. VTK itself
+// is in libcsgray_vtp.so (vtp_module.h), opened on the first .vtp; an error names the module
+// when it cannot be opened.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -16,6 +16,7 @@
 #include "core/byte_io.h"
 #include "core/child_process.h"
 #include "importers/freecad/brep_worker.h"
+#include "importers/freecad/brep_occt_module.h"
 
 namespace csgray::freecad {
 namespace {
@@ -95,6 +96,11 @@ bool decode_brep_result(const std::string& bytes, const SourceLocation& where, S
 Status start_brep_worker(const std::string& brep, bool binary, const SourceLocation& where,
                          const BrepMeshOptions& options, BrepWorker& out) {
     out = {};
+    // OCCT's module is opened here, before the fork: the worker inherits the mapping (dlopen in
+    // the child of a threaded process could block on a loader lock another thread held), and a
+    // missing module is one clear error, not one per crashed worker.
+    const OcctReaderEntryPoints* occt = nullptr;
+    if (Status st = occt_reader(where, occt); !st.ok) return st;
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0)
         return Status::error(where, std::string("cannot read the stored shape: pipe: ") + std::strerror(errno));

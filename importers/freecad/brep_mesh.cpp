@@ -1,4 +1,8 @@
+// Built into libcsgray_occt.so (brep_occt_module.h) with hidden visibility: only the entry table
+// is exported, so the executable's brep_to_mesh_in_process (brep_mesh_loader.cpp) can never take
+// the place of this file's functions.
 #include "importers/freecad/brep_mesh.h"
+#include "importers/freecad/brep_occt_module.h"
 
 #include <BRepBndLib.hxx>
 #include <BinTools.hxx>
@@ -74,8 +78,9 @@ size_t count_open_edges(const TriangleMesh& m) {
 
 }  // namespace
 
-Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
-                               TriangleMesh& mesh, BrepInfo& info, bool binary) {
+// brep_to_mesh_in_process's body.
+static Status occt_brep_to_mesh(const std::string& brep, const SourceLocation& where, const BrepMeshOptions& options,
+                         TriangleMesh& mesh, BrepInfo& info, bool binary) {
     mesh = {};
     info = {};
     try {
@@ -194,3 +199,13 @@ Status brep_to_mesh_in_process(const std::string& brep, const SourceLocation& wh
 }
 
 }  // namespace csgray::freecad
+
+extern "C" __attribute__((visibility("default"))) const csgray::freecad::OcctReaderEntryPoints*
+csgray_occt_reader_entry_points() {
+    static const csgray::freecad::OcctReaderEntryPoints table = [] {
+        csgray::freecad::OcctReaderEntryPoints t;
+        t.brep_to_mesh = &csgray::freecad::occt_brep_to_mesh;
+        return t;
+    }();
+    return &table;
+}
