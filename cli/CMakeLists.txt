@@ -7,3 +7,5 @@ target_compile_definitions(csgray_cli_lib PRIVATE CSGRAY_VERSION="${PROJECT_VERS
 
 add_executable(csgray main.cpp)
 target_link_libraries(csgray PRIVATE csgray_cli_lib)
+# The export list the OCCT/VTK modules resolve csgray's functions through (top-level CMakeLists.txt).
+set_property(TARGET csgray APPEND PROPERTY LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/module_exports.list)
