@@ -41,7 +41,7 @@ namespace csgray::freecad {
 template <class Table>
 Status occt_table(const SourceLocation& where, const char* symbol, const Table* (*linked)(), const Table*& out) {
 #ifdef CSGRAY_OCCT_LINKED
-    (void)symbol;
+    (void)where, (void)symbol;
     out = linked();
     return Status::success();
 #else
