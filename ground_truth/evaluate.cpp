@@ -478,7 +478,8 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
             continue;
         } else if (!stack[top].parts.empty()) {
             // The union's parts are apart: side by side they are the union.
-            for (Part& part : stack[top].parts) produced.append(std::move(part.mesh));
+            for (Part& part : stack[top].parts)
+                if (Status st = produced.append(std::move(part.mesh)); !st.ok) return st;
         } else {
             produced = std::move(stack[top].result);
         }

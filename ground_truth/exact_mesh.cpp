@@ -239,8 +239,7 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result, boo
     Mesh& a = impl_->mesh;
     Mesh& b = other.impl_->mesh;
     // Nef polyhedra where corefinement cannot go: an operand already held as one, or a result
-    // that is not a 2-manifold (CGAL declines, e.g. solids touching along an edge), or an
-    // operand corefinement throws on.
+    // that is not a 2-manifold (CGAL declines, e.g. solids touching along an edge).
     auto with_nef = [&]() -> Status {
         try {
             nef_combine(impl_->as_nef(), std::move(other.impl_->as_nef()), op);
@@ -276,8 +275,10 @@ Status ExactMesh::combine(NodeKind op, ExactMesh&& other, bool round_result, boo
             ++kept_exact;
             for (VertexIndex v : a.vertices()) CGAL::exact(a.point(v));
         }
-    } catch (const std::exception&) {
-        return with_nef();
+    } catch (const std::exception& e) {
+        // Not the Nef fallback: an exception part way through may leave a and b half corefined,
+        // and Nef solids built from them would be wrong without a word.
+        return Status::error({}, std::string("CGAL corefinement failed: ") + e.what());
     }
     other = ExactMesh();
     return Status::success();
@@ -297,16 +298,18 @@ void ExactMesh::transform(const Affine& a) {
     }
 }
 
-void ExactMesh::append(ExactMesh&& other) {
-    if (other.empty()) return;
-    if (empty()) return std::swap(impl_, other.impl_);
-    if (impl_->nef || other.impl_->nef) {
-        (void)combine(NodeKind::Union, std::move(other));  // apart solids: no refusal to fall back from
-        return;
+Status ExactMesh::append(ExactMesh&& other) {
+    if (other.empty()) return Status::success();
+    if (empty()) {
+        std::swap(impl_, other.impl_);
+        return Status::success();
     }
+    // A Nef solid has no triangle mesh to set beside the other: its union (of apart solids).
+    if (impl_->nef || other.impl_->nef) return combine(NodeKind::Union, std::move(other));
     // Surface_mesh's join copies the properties both meshes have: the leaf ids come along.
     impl_->mesh += other.impl_->mesh;
     other = ExactMesh();
+    return Status::success();
 }
 
 void ExactMesh::corners(std::vector<Vec3>& out) const {

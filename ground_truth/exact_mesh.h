@@ -47,8 +47,9 @@ public:
     Status combine(NodeKind op, ExactMesh&& other, bool round_result = false, bool* used_nef = nullptr);
     // False while the solid is a Nef polyhedron that is not a 2-manifold (no triangle mesh).
     bool manifold() const;
-    // this = this + other for solids known to be apart (no common point): the meshes side by side.
-    void append(ExactMesh&& other);
+    // this = this + other for solids known to be apart (no common point): the meshes side by side
+    // (a Nef solid's union, whose failure is returned).
+    Status append(ExactMesh&& other);
     // The corners, rounded to doubles (for separation tests).
     void corners(std::vector<Vec3>& out) const;
     // this = a(this) for an affine map with positive determinant: the corners mapped in doubles
