@@ -30,6 +30,7 @@ add_library(csgray_geometry STATIC
   svg_reader.cpp
   amf_reader.cpp
   threemf_reader.cpp
+  xml_document.cpp
 )
 find_package(Qhull REQUIRED CONFIG)
 target_link_libraries(csgray_geometry PUBLIC csgray_core PRIVATE PkgConfig::POLYCLIPPING PkgConfig::GLU PkgConfig::CSGRAY_TEXT PkgConfig::LIBXML2 PkgConfig::GEOMETRY_LIBZIP

@@ -3,39 +3,25 @@
 #include <libxml/xmlreader.h>
 
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <unordered_map>
 
 #include "core/read_file.h"
+#include "geometry/strict_number.h"
+#include "geometry/xml_document.h"
 
 namespace csgray::geometry {
 
 namespace {
 
-// libxml2's generic (unstructured) error callback, silenced.
-void ignore_generic_error(void*, const char*, ...) {}
 
-// boost::lexical_cast's whole-text rule (no surrounding spaces), an optional '+' allowed.
 template <class T>
 bool lexical(std::string_view s, T& out) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    if (s.empty() || s.front() == '+') return false;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+    return parse_strict(s, out);
 }
 
-struct XmlError {
-    int line = 0;
-    std::string message;
-};
-void on_xml_error(void* ctx, xmlErrorPtr e) {
-    auto* err = static_cast<XmlError*>(ctx);
-    if (!err->message.empty() || !e) return;
-    err->line = e->line;
-    err->message = e->message ? e->message : "malformed XML";
-    while (!err->message.empty() && (err->message.back() == '\n' || err->message.back() == ' ')) err->message.pop_back();
-}
 
 // One object being read: its vertices, and its triangles' corners remapped to the used ones.
 struct Object {
@@ -51,17 +37,11 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
     out.clear();
     zipped = text.size() >= 4 && text.substr(0, 4) == std::string_view("PK\3\4", 4);
     if (zipped) return Status::success();
-    static std::once_flag init;
-    std::call_once(init, [] { xmlInitParser(); });
-    // libxml2's encoding errors bypass the reader's handler and print to stderr; this thread's
-    // generic handler is silenced (the structured handler below still reports the error).
-    xmlSetGenericErrorFunc(nullptr, ignore_generic_error);
     if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "AMF file too large");
-    xmlTextReaderPtr reader =
-        xmlReaderForMemory(text.data(), int(text.size()), display_name.c_str(), nullptr, XML_PARSE_NOENT | XML_PARSE_NONET);
-    if (!reader) return Status::error({display_name}, "cannot read the AMF");
     XmlError err;
-    xmlTextReaderSetStructuredErrorHandler(reader, on_xml_error, &err);
+    const XmlReader owned = open_xml_reader(text, display_name, &err);
+    if (!owned) return Status::error({display_name}, "cannot read the AMF");
+    xmlTextReader* const reader = owned.get();
     const std::string object = "/amf/object", coordinates = "/amf/object/mesh/vertices/vertex/coordinates",
                       triangle = "/amf/object/mesh/volume/triangle";
     std::string xpath;
@@ -73,7 +53,7 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
     Status result = Status::success();
     int ret = 0;
     auto fail = [&](std::string message) {
-        result = Status::error({display_name, xmlTextReaderGetParserLineNumber(reader), 0, {}}, std::move(message));
+        result = Status::error({display_name, xml_node_line(reader), 0, {}}, std::move(message));
     };
     while (result.ok && (ret = xmlTextReaderRead(reader)) == 1) {
         const int type = xmlTextReaderNodeType(reader);
@@ -124,12 +104,18 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
             const xmlChar* rv = xmlTextReaderConstValue(reader);
             const std::string_view value = rv ? reinterpret_cast<const char*>(rv) : "";
             bool ok = true;
-            if (xpath == coordinates + "/x") ok = lexical(value, x);
-            else if (xpath == coordinates + "/y") ok = lexical(value, y);
-            else if (xpath == coordinates + "/z") ok = lexical(value, z);
+            bool finite = true;
+            if (xpath == coordinates + "/x") ok = lexical(value, x), finite = std::isfinite(x);
+            else if (xpath == coordinates + "/y") ok = lexical(value, y), finite = std::isfinite(y);
+            else if (xpath == coordinates + "/z") ok = lexical(value, z), finite = std::isfinite(z);
             else if (xpath == triangle + "/v1") ok = lexical(value, v[0]);
             else if (xpath == triangle + "/v2") ok = lexical(value, v[1]);
             else if (xpath == triangle + "/v3") ok = lexical(value, v[2]);
+            if (ok && !finite) {
+                // from_chars reads "nan" and "inf"; such a vertex would empty the model.
+                fail("vertex coordinate '" + std::string(value) + "' is not finite");
+                break;
+            }
             if (!ok) {
                 if (warnings)
                     warnings->push_back(Diagnostic::warning(
@@ -140,7 +126,6 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
             }
         }
     }
-    xmlFreeTextReader(reader);
     if (!result.ok) {
         out.clear();
         return result;

@@ -13,6 +13,7 @@
 #include "core/read_file.h"
 #include "geometry/openscad_facets.h"
 #include "geometry/shapes_2d.h"
+#include "geometry/strict_number.h"
 
 namespace csgray::geometry {
 
@@ -77,19 +78,8 @@ private:
     bool eof_ = false;
 };
 
-// boost::lexical_cast's strictness: the whole text, an optional sign, nothing else.
-bool parse_int(std::string_view s, int& out) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    if (s.empty() || s.front() == '+') return false;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-bool parse_double(std::string_view s, double& out) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    if (s.empty() || s.front() == '+') return false;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
+bool parse_int(std::string_view s, int& out) { return parse_strict(s, out); }
+bool parse_double(std::string_view s, double& out) { return parse_strict(s, out); }
 
 class Reader {
 public:
@@ -300,18 +290,30 @@ private:
         return Status::success();
     }
 
-    // OpenSCAD's `while (start > stop) stop += period`, bounded: a sweep of a million turns is
-    // refused rather than looped over.
+    // OpenSCAD's `while (start > stop) stop += period`, step by step for the same rounding, but
+    // bounded: a sweep of a million turns is refused rather than looped over, and so are angles
+    // so large that adding a period leaves them unchanged (the loop would never end).
     Status unwrap(double start, double& stop, double period) {
+        if (!std::isfinite(start) || !std::isfinite(stop))
+            return Status::error(at(entity_line_), mode_ + " has a non-finite angle");
         if (start > stop && !(start - stop <= period * 1e6))
             return Status::error(at(entity_line_), mode_ + " has a start angle beyond reach of its end angle");
-        while (start > stop) stop += period;
+        while (start > stop) {
+            const double next = stop + period;
+            if (!(next > stop))
+                return Status::error(at(entity_line_), mode_ + " has angles too large to unwrap (" +
+                                                           std::to_string(stop) + ")");
+            stop = next;
+        }
         return Status::success();
     }
 
     Status ellipse() {
         const double cx = xs_[0], cy = ys_[0], ex = xs_[1], ey = ys_[1];
         const double r_major = std::sqrt(ex * ex + ey * ey);
+        // OpenSCAD divides by it and makes NaN points.
+        if (!(r_major > 0.0) || !std::isfinite(r_major))
+            return Status::error(at(entity_line_), "ELLIPSE has a zero or non-finite major axis");
         double cosval = std::clamp(ex / r_major, -1.0, 1.0);
         double rot = std::acos(cosval);
         if (ey < 0.0) rot = 2 * M_PI - rot;

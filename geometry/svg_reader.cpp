@@ -16,13 +16,13 @@
 #include "core/read_file.h"
 #include "geometry/clipper_2d.h"
 #include "geometry/shapes_2d.h"
+#include "geometry/strict_number.h"
+#include "geometry/xml_document.h"
 
 namespace csgray::geometry {
 
 namespace {
 
-// libxml2's generic (unstructured) error callback, silenced.
-void ignore_generic_error(void*, const char*, ...) {}
 
 struct M3 {
     double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -48,11 +48,8 @@ using Path = std::vector<P3>;
 
 // libsvg's parse_double: Spirit's real parser over the whole text, else 0.
 double parse_double(std::string_view s) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    if (s.empty() || s.front() == '+') return 0;
     double d = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), d);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size() ? d : 0;
+    return parse_strict(s, d) ? d : 0;
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
@@ -524,23 +521,61 @@ std::string style_value(const std::string& style, const std::string& name) {
     return {};
 }
 
+// A coordinate Clipper's 10^4 stroke grid can hold (its IntPoint conversion is undefined beyond).
+bool strokable(const Path& p) {
+    return std::all_of(p.begin(), p.end(), [](const P3& v) { return std::fabs(v.x) < 1e14 && std::fabs(v.y) < 1e14; });
+}
+
+// Clipper's own bound on a coordinate (hiRange); beyond it Execute throws.
+constexpr double kClipperRange = 4.6e18;
+
 // shape::offset_path: the polyline on a 10^4 grid offset by half the stroke width with Clipper's
-// open end and join types, each result closed by repeating its first point.
-void offset_stroke(std::vector<Path>& list, const Path& path, std::map<std::string, std::string>& a) {
+// open end and join types, each result closed by repeating its first point. An empty string, or
+// why the stroke is refused: a width that is not finite or takes the outline beyond Clipper's
+// range, an outline whose points (estimated before Clipper makes them) would pass the limit with
+// the `points` already made, or Clipper failing.
+std::string offset_stroke(std::vector<Path>& list, const Path& path, std::map<std::string, std::string>& a,
+                          const Limits& limits, uint64_t points) {
     auto attr = [&](const char* k) { return a[k].empty() ? style_value(a["style"], k) : a[k]; };
     double width = parse_double(attr("stroke-width"));
+    if (!std::isfinite(width)) return "has a stroke-width that is not finite";
     if (width < 0.01) width = 1;
     const std::string cap = attr("stroke-linecap"), join = attr("stroke-linejoin");
     const ClipperLib::EndType end = cap == "butt" ? ClipperLib::etOpenButt : cap == "round" ? ClipperLib::etOpenRound
                                                                                              : ClipperLib::etOpenSquare;
     const ClipperLib::JoinType jt = join == "bevel" ? ClipperLib::jtSquare : join == "round" ? ClipperLib::jtRound
                                                                                             : ClipperLib::jtMiter;
+    const double delta = width * 5000.0;
+    double reach = 0;
+    for (const P3& v : path) reach = std::max({reach, std::fabs(v.x) * 10000, std::fabs(v.y) * 10000});
+    // A miter reaches twice the offset (Clipper's default MiterLimit), a square cap sqrt(2) times.
+    if (!(reach + 2.0 * delta < kClipperRange)) return "has a stroke-width that takes its outline beyond Clipper's range";
+    // Clipper's point count: a round join or cap gets up to a full circle of steps, where a full
+    // circle has pi / acos(1 - ArcTolerance / delta) (at most delta * pi) of them, ArcTolerance
+    // being 0.25 (or delta / 4 if less); other joins a few points each, on both sides of the line.
+    double per_vertex = 4;
+    if (jt == ClipperLib::jtRound || end == ClipperLib::etOpenRound) {
+        const double y = std::min(0.25, delta * 0.25);
+        double steps = M_PI / std::acos(1.0 - y / delta);
+        if (steps > delta * M_PI) steps = delta * M_PI;
+        per_vertex += steps;
+    }
+    const double estimate = 2.0 * per_vertex * double(path.size() + 1);
+    if (!(double(points) + estimate <= double(limits.mesh_triangles)))
+        return "would make more points (about " + std::to_string(uint64_t(std::min(estimate, 1e19))) +
+               ") than the limit";
     ClipperLib::Path line;
     for (const P3& v : path) line.push_back(ClipperLib::IntPoint(ClipperLib::cInt(v.x * 10000), ClipperLib::cInt(v.y * 10000)));
-    ClipperLib::ClipperOffset co;
-    co.AddPath(line, jt, end);
     ClipperLib::Paths result;
-    co.Execute(result, width * 5000.0);
+    try {
+        ClipperLib::ClipperOffset co;
+        co.AddPath(line, jt, end);
+        co.Execute(result, delta);
+    } catch (const std::exception& e) {
+        return std::string("could not be stroked by Clipper: ") + e.what();
+    } catch (...) {
+        return "could not be stroked by Clipper";
+    }
     for (const ClipperLib::Path& p : result) {
         if (p.empty()) continue;
         Path out;
@@ -548,11 +583,7 @@ void offset_stroke(std::vector<Path>& list, const Path& path, std::map<std::stri
         out.push_back({p[0].X / 10000.0, p[0].Y / 10000.0, 0});
         list.push_back(std::move(out));
     }
-}
-
-// A coordinate Clipper's 10^4 stroke grid can hold (its IntPoint conversion is undefined beyond).
-bool strokable(const Path& p) {
-    return std::all_of(p.begin(), p.end(), [](const P3& v) { return std::fabs(v.x) < 1e14 && std::fabs(v.y) < 1e14; });
+    return {};
 }
 
 struct Shape {
@@ -576,17 +607,6 @@ std::map<std::string, std::string> attributes(xmlTextReaderPtr reader) {
     return out;
 }
 
-struct XmlError {
-    int line = 0;
-    std::string message;
-};
-void on_xml_error(void* ctx, xmlErrorPtr e) {
-    auto* err = static_cast<XmlError*>(ctx);
-    if (!err->message.empty() || !e) return;
-    err->line = e->line;
-    err->message = e->message ? e->message : "malformed XML";
-    while (!err->message.empty() && (err->message.back() == '\n' || err->message.back() == ' ')) err->message.pop_back();
-}
 
 double to_mm(const Length& l, double viewbox, bool viewbox_valid, double dpi) {
     constexpr double kInch = 25.4;
@@ -615,17 +635,11 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     (void)warnings;
     out = Polygon2d{};
     unsupported.clear();
-    static std::once_flag init;
-    std::call_once(init, [] { xmlInitParser(); });
-    // libxml2's encoding errors bypass the reader's handler and print to stderr; this thread's
-    // generic handler is silenced (the structured handler below still reports the error).
-    xmlSetGenericErrorFunc(nullptr, ignore_generic_error);
     if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "SVG file too large");
-    xmlTextReaderPtr reader = xmlReaderForMemory(text.data(), int(text.size()), display_name.c_str(), nullptr,
-                                                 XML_PARSE_NOENT | XML_PARSE_NONET);
-    if (!reader) return Status::error({display_name}, "cannot read the SVG");
     XmlError err;
-    xmlTextReaderSetStructuredErrorHandler(reader, on_xml_error, &err);
+    XmlReader owned = open_xml_reader(text, display_name, &err);
+    if (!owned) return Status::error({display_name}, "cannot read the SVG");
+    xmlTextReader* const reader = owned.get();
 
     std::vector<Shape> shapes;
     // The open containers: each one's transform= and whether it has a parent (libsvg's chain
@@ -654,10 +668,11 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 if (name == "svg" && !shapes.empty()) unsupported = "a nested <svg>";
                 if (!unsupported.empty()) break;
                 Shape sh;
-                bool bad_stroke = false;
+                std::string bad_stroke;
                 const Stroke stroke = [&](std::vector<Path>& list, const Path& p) {
-                    if (!strokable(p)) bad_stroke = true;
-                    else offset_stroke(list, p, a);
+                    if (!bad_stroke.empty()) return;
+                    if (!strokable(p)) bad_stroke = "has a coordinate beyond Clipper's range";
+                    else bad_stroke = offset_stroke(list, p, a, options.limits, points);
                 };
                 auto num = [&](const char* k) { return parse_double(a[k]); };
                 if (name == "svg") {
@@ -713,11 +728,9 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 } else if (name == "path") {
                     sh.paths = parse_path(a["d"], stroke);
                 }
-                if (bad_stroke) {
-                    const int line = xmlTextReaderGetParserLineNumber(reader);
-                    xmlFreeTextReader(reader);
-                    return Status::error({display_name, line, 0, {}},
-                                         "a stroked <" + name + "> has a coordinate beyond Clipper's range");
+                if (!bad_stroke.empty()) {
+                    const int line = xml_node_line(reader);
+                    return Status::error({display_name, line, 0, {}}, "a stroked <" + name + "> " + bad_stroke);
                 }
                 // The element's own transform and its containers', innermost first, the outermost
                 // container's left out (libsvg's apply_transform stops at the shape without parent).
@@ -737,7 +750,6 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                     }
                 }
                 if (Status lim = check_mesh_triangles(options.limits, points, {display_name}); !lim.ok) {
-                    xmlFreeTextReader(reader);
                     return lim;
                 }
                 shapes.push_back(std::move(sh));
@@ -751,7 +763,7 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
             if ((name == "g" || name == "text" || name == "tspan") && !stack.empty()) stack.pop_back();
         }
     }
-    xmlFreeTextReader(reader);
+    owned.reset();
     if (!unsupported.empty()) return Status::success();
     if (ret != 0 || !err.message.empty())
         return Status::error({display_name, err.line, 0, {}},

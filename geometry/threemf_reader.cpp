@@ -11,24 +11,13 @@
 #include <mutex>
 #include <unordered_map>
 
+#include "geometry/xml_document.h"
+
 namespace csgray::geometry {
 
 namespace {
 
-// libxml2's generic (unstructured) error callback, silenced.
-void ignore_generic_error(void*, const char*, ...) {}
 
-struct XmlError {
-    int line = 0;
-    std::string message;
-};
-void on_xml_error(void* ctx, xmlErrorPtr e) {
-    auto* err = static_cast<XmlError*>(ctx);
-    if (!err->message.empty() || !e) return;
-    err->line = e->line;
-    err->message = e->message ? e->message : "malformed XML";
-    while (!err->message.empty() && (err->message.back() == '\n' || err->message.back() == ' ')) err->message.pop_back();
-}
 
 std::string attribute(xmlTextReaderPtr r, const char* name) {
     xmlChar* v = xmlTextReaderGetAttribute(r, reinterpret_cast<const xmlChar*>(name));
@@ -42,14 +31,6 @@ bool to_number(const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end == s.c_str() + s.size() && std::isfinite(out);
-}
-
-xmlTextReaderPtr open_reader(std::string_view xml, const std::string& name) {
-    static std::once_flag init;
-    std::call_once(init, [] { xmlInitParser(); });
-    xmlSetGenericErrorFunc(nullptr, ignore_generic_error);
-    if (xml.size() > size_t(std::numeric_limits<int>::max())) return nullptr;
-    return xmlReaderForMemory(xml.data(), int(xml.size()), name.c_str(), nullptr, XML_PARSE_NONET);
 }
 
 // One entry of the zip, bounded by the limits (a lying size or a bomb is refused).
@@ -82,10 +63,10 @@ Status read_entry(zip_t* z, const std::string& name, const std::string& path, co
 Status parse_3mf_model(std::string_view xml, const std::string& display_name, const Limits& limits,
                        std::vector<TriangleMesh>& out) {
     out.clear();
-    xmlTextReaderPtr r = open_reader(xml, display_name);
-    if (!r) return Status::error({display_name}, "cannot read the 3MF model");
     XmlError err;
-    xmlTextReaderSetStructuredErrorHandler(r, on_xml_error, &err);
+    const XmlReader owned = open_xml_reader(xml, display_name, &err);
+    if (!owned) return Status::error({display_name}, "cannot read the 3MF model");
+    xmlTextReader* const r = owned.get();
     std::vector<Vec3> vertices;
     TriangleMesh mesh;
     std::unordered_map<uint32_t, uint32_t> used;
@@ -93,7 +74,7 @@ Status parse_3mf_model(std::string_view xml, const std::string& display_name, co
     uint64_t triangles = 0;
     Status result = Status::success();
     int ret = 0;
-    auto fail = [&](std::string m) { result = Status::error({display_name, xmlTextReaderGetParserLineNumber(r), 0, {}}, std::move(m)); };
+    auto fail = [&](std::string m) { result = Status::error({display_name, xml_node_line(r), 0, {}}, std::move(m)); };
     while (result.ok && (ret = xmlTextReaderRead(r)) == 1) {
         const int type = xmlTextReaderNodeType(r);
         const xmlChar* ln = xmlTextReaderConstLocalName(r);
@@ -105,11 +86,18 @@ Status parse_3mf_model(std::string_view xml, const std::string& display_name, co
                 mesh = TriangleMesh{};
                 used.clear();
             } else if (in_mesh && name == "vertex") {
-                double c[3];
+                double c[3] = {0, 0, 0};
                 const char* axes[3] = {"x", "y", "z"};
-                for (int k = 0; k < 3 && result.ok; ++k)
-                    if (!to_number(attribute(r, axes[k]), c[k])) fail(std::string("vertex ") + axes[k] + " is not a number");
-                // lib3mf keeps positions as floats.
+                for (int k = 0; k < 3 && result.ok; ++k) {
+                    // lib3mf keeps positions as floats: one beyond a float's range is no position
+                    // (and converting it would be undefined).
+                    if (!to_number(attribute(r, axes[k]), c[k]))
+                        fail(std::string("vertex ") + axes[k] + " is not a number");
+                    else if (!(std::fabs(c[k]) <= double(std::numeric_limits<float>::max())) ||
+                             !std::isfinite(double(float(c[k]))))
+                        fail(std::string("vertex ") + axes[k] + " is beyond a float's range");
+                }
+                if (!result.ok) break;
                 vertices.push_back({double(float(c[0])), double(float(c[1])), double(float(c[2]))});
             } else if (in_mesh && name == "triangle") {
                 std::array<uint32_t, 3> t{};
@@ -136,7 +124,6 @@ Status parse_3mf_model(std::string_view xml, const std::string& display_name, co
             if (!mesh.triangles.empty()) out.push_back(std::move(mesh));
         }
     }
-    xmlFreeTextReader(r);
     if (!result.ok) {
         out.clear();
         return result;
@@ -158,7 +145,8 @@ Status read_3mf_file(const std::string& path, const Limits& limits, std::vector<
     bool found = false;
     if (Status st = read_entry(z.get(), "_rels/.rels", path, limits, rels, found); !st.ok) return st;
     if (found) {
-        xmlTextReaderPtr r = open_reader(rels, path + ":_rels/.rels");
+        const XmlReader owned = open_xml_reader(rels, path + ":_rels/.rels", nullptr);
+        xmlTextReader* const r = owned.get();
         while (r && xmlTextReaderRead(r) == 1) {
             const xmlChar* ln = xmlTextReaderConstLocalName(r);
             if (xmlTextReaderNodeType(r) != XML_READER_TYPE_ELEMENT || !ln ||
@@ -171,7 +159,6 @@ Status read_3mf_file(const std::string& path, const Limits& limits, std::vector<
                 break;
             }
         }
-        if (r) xmlFreeTextReader(r);
     }
     std::string xml;
     if (Status st = read_entry(z.get(), model_name, path, limits, xml, found); !st.ok) return st;

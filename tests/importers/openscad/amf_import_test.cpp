@@ -3,6 +3,9 @@
 // and of the quirks its reader has, give the vertices of openscad's STL of the same import; a
 // model importing one loads with no openscad run beyond the .csg export.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -168,6 +171,67 @@ TEST(ThreeMfImport, OpenscadsOwnExportReadsBack) {
     ASSERT_TRUE(read_scad_file(dir.file("m.scad"), t, nullptr, options).ok);
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     EXPECT_EQ(stats.openscad_runs, 0u);
+}
+
+// An external entity is never read: one naming a file that holds a number leaves that number
+// out of the vertices, and one naming a FIFO nobody writes to does not block (the test finishing
+// shows it).
+TEST(AmfReader, ExternalEntitiesAreNeverRead) {
+    test::TempDir dir;
+    const std::string number = dir.file("number"), fifo = dir.file("fifo");
+    {
+        std::FILE* f = std::fopen(number.c_str(), "w");
+        ASSERT_NE(f, nullptr);
+        std::fputs("7.5", f);
+        std::fclose(f);
+    }
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    std::string body = box_object(0, 0, 0, 0, 1, 1, 1);
+    body.replace(body.find("<x>1.000000</x>"), 15, "<x>&n;</x>");
+    body.replace(body.find("<y>1.000000</y>"), 15, "<y>&f;</y>");
+    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE amf [\n<!ENTITY n SYSTEM \"" + number +
+                            "\">\n<!ENTITY f SYSTEM \"" + fifo + "\">\n]>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n";
+    std::vector<TriangleMesh> out;
+    bool zipped = false;
+    const Status st = geometry::parse_amf(doc, "ent.amf", {}, out, zipped);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    for (const Vec3& v : all_vertices(out)) EXPECT_NE(v.x, 7.5);
+}
+
+// nan and inf, which from_chars reads, are no coordinates: an error naming the line, not a model
+// that turns empty.
+TEST(AmfReader, NonFiniteCoordinatesAreLocatedErrors) {
+    for (const char* bad : {"nan", "inf", "-inf"}) {
+        SCOPED_TRACE(bad);
+        std::string body = box_object(0, 0, 0, 0, 1, 1, 1);
+        body.replace(body.find("<z>1.000000</z>"), 15, std::string("<z>") + bad + "</z>");
+        std::vector<TriangleMesh> out;
+        bool zipped = false;
+        const Status st = geometry::parse_amf(amf(body), "nan.amf", {}, out, zipped);
+        EXPECT_FALSE(st.ok);
+        EXPECT_EQ(st.where.file, "nan.amf");
+        EXPECT_EQ(st.where.line, 3);
+        EXPECT_TRUE(out.empty());
+    }
+}
+
+// A coordinate beyond a float's range (lib3mf keeps floats) is an error naming the line; so is
+// one that is not a number, and no vertex is made from it.
+TEST(ThreeMfReader, CoordinatesBeyondAFloatAreLocatedErrors) {
+    const std::string head = "<?xml version=\"1.0\"?>\n<model xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\" "
+                             "unit=\"millimeter\"><resources>\n<object id=\"1\" type=\"model\"><mesh><vertices>\n";
+    const std::string tail = "\n<vertex x=\"1\" y=\"0\" z=\"0\"/><vertex x=\"0\" y=\"1\" z=\"0\"/></vertices><triangles>"
+                             "<triangle v1=\"0\" v2=\"1\" v3=\"2\"/></triangles></mesh></object></resources></model>";
+    for (const char* v : {"<vertex x=\"1e39\" y=\"0\" z=\"0\"/>", "<vertex x=\"0\" y=\"-3.5e38\" z=\"0\"/>",
+                          "<vertex x=\"0\" y=\"0\" z=\"inf\"/>", "<vertex x=\"zz\" y=\"0\" z=\"0\"/>"}) {
+        SCOPED_TRACE(v);
+        std::vector<TriangleMesh> out;
+        const Status st = geometry::parse_3mf_model(head + v + tail, "big.model", {}, out);
+        EXPECT_FALSE(st.ok);
+        EXPECT_EQ(st.where.file, "big.model");
+        EXPECT_EQ(st.where.line, 4);  // the vertex
+        EXPECT_TRUE(out.empty());
+    }
 }
 
 TEST(ThreeMfReader, ObjectsIndicesAndFloats) {

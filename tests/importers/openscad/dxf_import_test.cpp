@@ -374,6 +374,21 @@ TEST(DxfReader, BadInputIsAnErrorNamingFileAndLine) {
     st = geometry::parse_dxf(dxf(entities(arc(0, 0, 1, 1e300, 0))), "spin.dxf", opts(), p);
     EXPECT_FALSE(st.ok);
     EXPECT_EQ(st.where.line, 6);
+    // Angles so large that adding 360 leaves the end angle as it is: OpenSCAD's unwrap loop
+    // would never end; the reader returns (the test finishing shows it) with an error.
+    for (const std::string& e : {arc(0, 0, 1, 1e20, 99999999999999983616.0),
+                                 ellipse(0, 0, 1, 0, 0.5, 1e20, 99999999999999983616.0)}) {
+        st = geometry::parse_dxf(dxf(entities(e)), "huge.dxf", opts(), p);
+        EXPECT_FALSE(st.ok);
+        EXPECT_EQ(st.where.file, "huge.dxf");
+        EXPECT_EQ(st.where.line, 6);
+        EXPECT_TRUE(p.empty());
+    }
+    // A zero major axis: a clear error rather than NaN points.
+    st = geometry::parse_dxf(dxf(entities(ellipse(0, 0, 0, 0, 0.5, 0, 1))), "flat.dxf", opts(), p);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.line, 6);
+    EXPECT_NE(st.message.find("major axis"), std::string::npos) << st.message;
     geometry::DxfOptions many = opts("", 0, 0, 1, 1e8);
     many.limits.mesh_triangles = 1000;
     st = geometry::parse_dxf(dxf(entities(circle(0, 0, 1))), "fine.dxf", many, p);

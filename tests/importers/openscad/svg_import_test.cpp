@@ -4,6 +4,9 @@
 // binary STL); what the reader leaves to openscad (a nested <svg>) is reported as such, and a model
 // importing a supported SVG loads with no openscad run beyond the .csg export.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -139,6 +142,53 @@ TEST(SvgReader, NestedSvgIsLeftToOpenscadAndBadXmlIsAnError) {
     st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "<line x1=\"0\" y1=\"0\" x2=\"1e300\" y2=\"0\"/>"),
                              "far.svg", {}, p, why);
     EXPECT_FALSE(st.ok);
+}
+
+// An external entity is never read: one naming a file whose content is a shape adds no shape,
+// and one naming a FIFO nobody writes to does not block (the test finishing shows it).
+TEST(SvgReader, ExternalEntitiesAreNeverRead) {
+    test::TempDir dir;
+    const std::string shape = dir.file("shape.xml"), fifo = dir.file("fifo");
+    {
+        std::FILE* f = std::fopen(shape.c_str(), "w");
+        ASSERT_NE(f, nullptr);
+        std::fputs("<rect x=\"0\" y=\"0\" width=\"5\" height=\"5\"/>", f);
+        std::fclose(f);
+    }
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg [\n<!ENTITY x SYSTEM \"" + shape +
+                            "\">\n<!ENTITY f SYSTEM \"" + fifo +
+                            "\">\n]>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10mm\" height=\"10mm\">\n&x;\n&f;\n</svg>\n";
+    geometry::Polygon2d p;
+    std::string why;
+    const Status st = geometry::parse_svg(doc, "ent.svg", {}, p, why);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    EXPECT_TRUE(p.empty());
+}
+
+// A stroke too wide for Clipper, not finite, or whose round joins would make billions of points
+// is an error naming the file and the element's line, found before Clipper runs (no exception
+// escapes, no gigabytes are made).
+TEST(SvgReader, AbsurdStrokeWidthsAreLocatedErrors) {
+    std::string zigzag = "0,0";
+    for (int i = 1; i < 200; ++i) zigzag += " " + std::to_string(i) + "," + std::to_string(i % 2 * 10);
+    const std::string cases[] = {
+        "<polyline points=\"0,0 10,0\" stroke-width=\"1e15\"/>",
+        "<polyline points=\"0,0 10,0\" stroke-width=\"inf\"/>",
+        "<polyline points=\"0,0 10,0\" stroke-width=\"nan\"/>",
+        "<polyline points=\"" + zigzag + "\" stroke-width=\"1e9\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>",
+    };
+    for (const std::string& c : cases) {
+        SCOPED_TRACE(c.substr(0, 60));
+        geometry::Polygon2d p;
+        std::string why;
+        const Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "\n" + c), "wide.svg", {}, p, why);
+        EXPECT_FALSE(st.ok);
+        EXPECT_EQ(st.where.file, "wide.svg");
+        EXPECT_EQ(st.where.line, 4);
+        EXPECT_NE(st.message.find("<polyline>"), std::string::npos) << st.message;
+        EXPECT_TRUE(p.empty());
+    }
 }
 
 // The whole path: an import of a supported SVG is evaluated in-process, one with a nested <svg>
