@@ -129,7 +129,17 @@ private:
     std::vector<Point> points_;
     std::vector<Line> lines_;
     std::unordered_map<std::string, std::vector<Line>> blocks_;
-    std::unordered_map<Key, std::vector<int>, KeyHash> grid_;
+    // One grid cell: the line indices listed in it, in listing order (the order OpenSCAD's
+    // joining scans them in), and what the joining keeps to stay near linear: how many listings
+    // are of enabled lines, where the listings still worth scanning start, and whether a block
+    // listed lines here (then one index can be listed any number of times, else at most twice).
+    struct Cell {
+        std::vector<int> lines;
+        int enabled = 0;
+        size_t first = 0;
+        bool blocks = false;
+    };
+    std::unordered_map<Key, Cell, KeyHash> grid_;
     std::vector<std::vector<Key>> cells_of_;  // line index -> the cells that list it
 
     void warn(int line, std::string message) {
@@ -161,7 +171,9 @@ private:
         return int(points_.size()) - 1;
     }
     void list_in_cell(Key k, int index) {
-        grid_[k].push_back(index);
+        Cell& cell = grid_[k];
+        cell.lines.push_back(index);
+        if (in_blocks_) cell.blocks = true;
         if (size_t(index) >= cells_of_.size()) cells_of_.resize(size_t(index) + 1);
         cells_of_[size_t(index)].push_back(k);
     }
@@ -386,13 +398,23 @@ private:
         return Status::success();
     }
 
-    // A line's end `j` is open when no other enabled line is listed in its cell.
+    // A listing that can never again count or be walked to: a disabled line, or a block's
+    // listing under an index no entity line got.
+    bool dead(int k) const { return size_t(k) >= lines_.size() || lines_[size_t(k)].disabled; }
+
+    // A line's end `j` is open when no other enabled line is listed in its cell: the cell's
+    // enabled listings less the line's own there.
     bool open_end(int index, int j) const {
         const auto it = grid_.find(points_[size_t(lines_[size_t(index)].end(j))].key);
         if (it == grid_.end()) return true;
-        for (int k : it->second)
-            if (k != index && size_t(k) < lines_.size() && !lines_[size_t(k)].disabled) return false;
-        return true;
+        int own = 0;
+        for (const Key& c : cells_of_[size_t(index)]) own += c == it->first;
+        return it->second.enabled - own == 0;
+    }
+
+    void disable(int k) {
+        lines_[size_t(k)].disabled = true;
+        for (const Key& c : cells_of_[size_t(k)]) --grid_[c].enabled;
     }
 
     // From line `current`, entered at its end `point`: every line reached end to end, each
@@ -403,18 +425,21 @@ private:
         while (true) {
             const int far = lines_[size_t(current)].end(1 - point);
             indices.push_back(far);
-            lines_[size_t(current)].disabled = true;
+            disable(current);
             on_disable(current);
             const Key ref = points_[size_t(far)].key;
             bool found = false;
             const auto it = grid_.find(ref);
-            if (it != grid_.end())
-                for (int k : it->second) {
-                    if (size_t(k) >= lines_.size() || lines_[size_t(k)].disabled) continue;
+            if (it != grid_.end()) {
+                Cell& cell = it->second;
+                while (cell.first < cell.lines.size() && dead(cell.lines[cell.first])) ++cell.first;
+                for (size_t i = cell.first; i < cell.lines.size() && !found; ++i) {
+                    const int k = cell.lines[i];
+                    if (dead(k)) continue;
                     for (int e = 0; e < 2 && !found; ++e)
                         if (points_[size_t(lines_[size_t(k)].end(e))].key == ref) current = k, point = e, found = true;
-                    if (found) break;
                 }
+            }
             if (!found) return indices;
         }
     }
@@ -428,18 +453,35 @@ private:
         std::vector<Path> paths;
         // Open chains, each from the first enabled line (by index) with an open end. Only a line
         // sharing a cell with a disabled one can become open, so candidates are queued then.
+        // Each line is queued at most once at a time, and only when a disable may have opened it:
+        // without blocks a line is listed at most twice in a cell, so a cell with more than two
+        // enabled listings opens none of its lines.
         std::priority_queue<int, std::vector<int>, std::greater<int>> candidates;
+        std::vector<char> queued(lines_.size(), 0);
+        auto enqueue = [&](int k) {
+            if (queued[size_t(k)]) return;
+            queued[size_t(k)] = 1;
+            candidates.push(k);
+        };
+        for (auto& [key, cell] : grid_)
+            for (int k : cell.lines) cell.enabled += !dead(k);
         for (int i = 0; i < int(lines_.size()); ++i)
-            if (open_end(i, 0) || open_end(i, 1)) candidates.push(i);
+            if (open_end(i, 0) || open_end(i, 1)) enqueue(i);
         auto requeue = [&](int disabled) {
-            if (size_t(disabled) >= cells_of_.size()) return;
-            for (const Key& c : cells_of_[size_t(disabled)])
-                for (int k : grid_[c])
-                    if (size_t(k) < lines_.size() && !lines_[size_t(k)].disabled) candidates.push(k);
+            for (const Key& c : cells_of_[size_t(disabled)]) {
+                Cell& cell = grid_[c];
+                if (cell.enabled > 2 && !cell.blocks) continue;
+                // Few enabled listings left: drop the dead ones (order kept) so scans stay short.
+                cell.lines.erase(std::remove_if(cell.lines.begin(), cell.lines.end(), [&](int k) { return dead(k); }),
+                                 cell.lines.end());
+                cell.first = 0;
+                for (int k : cell.lines) enqueue(k);
+            }
         };
         while (!candidates.empty()) {
             const int i = candidates.top();
             candidates.pop();
+            queued[size_t(i)] = 0;
             if (lines_[size_t(i)].disabled) continue;
             const int j = open_end(i, 0) ? 0 : open_end(i, 1) ? 1 : -1;
             if (j < 0) continue;

@@ -403,6 +403,39 @@ TEST(DxfReader, BadInputIsAnErrorNamingFileAndLine) {
     EXPECT_TRUE(geometry::parse_dxf("0\nSECTION\n2\nENTITIES\n0\nLINE\n10\n", "t.dxf", opts(), p).ok);
 }
 
+// Joining stays near linear where every line meets one point: a star of 20000 LINEs from the
+// origin (quadratic or worse scans took minutes) finishes, with the paths OpenSCAD's joining
+// makes of it: the first line with an open end (by index) is walked from that end through the
+// origin into the next enabled line there, so line pairs (2m, 2m+1) become the open paths
+// b(2m) -> origin -> b(2m+1), each written last point first; the ends snap to the 2^-10 grid.
+TEST(DxfReader, StarOfManyLinesJoinsInPairs) {
+    constexpr int kLines = 20000;
+    constexpr double kR = 1000, kGrid = 0.0009765625;
+    std::vector<geometry::Vec2> tips;
+    std::string body;
+    for (int i = 0; i < kLines; ++i) {
+        const double a = 2 * M_PI * i / kLines;
+        const std::string x = num(kR * std::cos(a)), y = num(kR * std::sin(a));
+        body += line(0, 0, std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr));
+        const double px = std::strtod(x.c_str(), nullptr), py = std::strtod(y.c_str(), nullptr);
+        tips.push_back({double(int64_t(std::round(px / kGrid))) * kGrid, double(int64_t(std::round(py / kGrid))) * kGrid});
+    }
+    geometry::Polygon2d p;
+    const Status st = geometry::parse_dxf(dxf(entities(body)), "star.dxf", opts(), p);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    ASSERT_EQ(p.outlines.size(), size_t(kLines / 2));
+    for (int m = 0; m < kLines / 2; ++m) {
+        const auto& o = p.outlines[size_t(m)].points;
+        ASSERT_EQ(o.size(), 3u) << m;
+        EXPECT_EQ(o[0].x, tips[size_t(2 * m + 1)].x) << m;
+        EXPECT_EQ(o[0].y, tips[size_t(2 * m + 1)].y) << m;
+        EXPECT_EQ(o[1].x, 0.0) << m;
+        EXPECT_EQ(o[1].y, 0.0) << m;
+        EXPECT_EQ(o[2].x, tips[size_t(2 * m)].x) << m;
+        EXPECT_EQ(o[2].y, tips[size_t(2 * m)].y) << m;
+    }
+}
+
 // The load runs one openscad process, the .csg export: the CLI's note counts none beyond it.
 TEST(DxfImport, CliLoadRunsNoOpenscadBeyondTheExport) {
     CSGRAY_REQUIRE_OPENSCAD();
