@@ -550,17 +550,24 @@ std::string offset_stroke(std::vector<Path>& list, const Path& path, std::map<st
     for (const P3& v : path) reach = std::max({reach, std::fabs(v.x) * 10000, std::fabs(v.y) * 10000});
     // A miter reaches twice the offset (Clipper's default MiterLimit), a square cap sqrt(2) times.
     if (!(reach + 2.0 * delta < kClipperRange)) return "has a stroke-width that takes its outline beyond Clipper's range";
-    // Clipper's point count: a round join or cap gets up to a full circle of steps, where a full
-    // circle has pi / acos(1 - ArcTolerance / delta) (at most delta * pi) of them, ArcTolerance
-    // being 0.25 (or delta / 4 if less); other joins a few points each, on both sides of the line.
-    double per_vertex = 4;
+    // Clipper's point count, estimated from above: both sides of the line get a few points per
+    // vertex; a round join gets StepsPerRad * its turn (plus one) on the outer side, a round cap
+    // half a circle, where a full circle has pi / acos(1 - y / delta) steps (at most delta * pi),
+    // y being ArcTolerance 0.25 (or delta / 4 if less).
+    double estimate = 8.0 * double(path.size() + 2);
     if (jt == ClipperLib::jtRound || end == ClipperLib::etOpenRound) {
         const double y = std::min(0.25, delta * 0.25);
         double steps = M_PI / std::acos(1.0 - y / delta);
         if (steps > delta * M_PI) steps = delta * M_PI;
-        per_vertex += steps;
+        if (end == ClipperLib::etOpenRound) estimate += steps + 4;
+        if (jt == ClipperLib::jtRound)
+            for (size_t i = 1; i + 1 < path.size(); ++i) {
+                const double ax = path[i].x - path[i - 1].x, ay = path[i].y - path[i - 1].y;
+                const double bx = path[i + 1].x - path[i].x, by = path[i + 1].y - path[i].y;
+                const double turn = std::fabs(std::atan2(ax * by - ay * bx, ax * bx + ay * by));
+                estimate += 2.0 * (steps / (2 * M_PI) * (std::isfinite(turn) ? turn : M_PI) + 2);
+            }
     }
-    const double estimate = 2.0 * per_vertex * double(path.size() + 1);
     if (!(double(points) + estimate <= double(limits.mesh_triangles)))
         return "would make more points (about " + std::to_string(uint64_t(std::min(estimate, 1e19))) +
                ") than the limit";

@@ -189,6 +189,15 @@ TEST(SvgReader, AbsurdStrokeWidthsAreLocatedErrors) {
         EXPECT_NE(st.message.find("<polyline>"), std::string::npos) << st.message;
         EXPECT_TRUE(p.empty());
     }
+    // The same zigzag with an ordinary width strokes.
+    geometry::Polygon2d p;
+    std::string why;
+    const Status st = geometry::parse_svg(
+        page("width=\"10mm\" height=\"10mm\"",
+             "<polyline points=\"" + zigzag + "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>"),
+        "fine.svg", {}, p, why);
+    EXPECT_TRUE(st.ok) << st.to_string();
+    EXPECT_FALSE(p.empty());
 }
 
 // The whole path: an import of a supported SVG is evaluated in-process, one with a nested <svg>
