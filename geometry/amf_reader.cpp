@@ -2,10 +2,8 @@
 
 #include <libxml/xmlreader.h>
 
-#include <charconv>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <unordered_map>
 
 #include "core/read_file.h"
@@ -15,13 +13,6 @@
 namespace csgray::geometry {
 
 namespace {
-
-
-template <class T>
-bool lexical(std::string_view s, T& out) {
-    return parse_strict(s, out);
-}
-
 
 // One object being read: its vertices, and its triangles' corners remapped to the used ones.
 struct Object {
@@ -105,12 +96,12 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
             const std::string_view value = rv ? reinterpret_cast<const char*>(rv) : "";
             bool ok = true;
             bool finite = true;
-            if (xpath == coordinates + "/x") ok = lexical(value, x), finite = std::isfinite(x);
-            else if (xpath == coordinates + "/y") ok = lexical(value, y), finite = std::isfinite(y);
-            else if (xpath == coordinates + "/z") ok = lexical(value, z), finite = std::isfinite(z);
-            else if (xpath == triangle + "/v1") ok = lexical(value, v[0]);
-            else if (xpath == triangle + "/v2") ok = lexical(value, v[1]);
-            else if (xpath == triangle + "/v3") ok = lexical(value, v[2]);
+            if (xpath == coordinates + "/x") ok = parse_strict(value, x), finite = std::isfinite(x);
+            else if (xpath == coordinates + "/y") ok = parse_strict(value, y), finite = std::isfinite(y);
+            else if (xpath == coordinates + "/z") ok = parse_strict(value, z), finite = std::isfinite(z);
+            else if (xpath == triangle + "/v1") ok = parse_strict(value, v[0]);
+            else if (xpath == triangle + "/v2") ok = parse_strict(value, v[1]);
+            else if (xpath == triangle + "/v3") ok = parse_strict(value, v[2]);
             if (ok && !finite) {
                 // from_chars reads "nan" and "inf"; such a vertex would empty the model.
                 fail("vertex coordinate '" + std::string(value) + "' is not finite");

@@ -1,7 +1,6 @@
 #include "geometry/dxf_reader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <functional>

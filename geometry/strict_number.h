@@ -2,9 +2,7 @@
 // boost::lexical_cast's strictness, which OpenSCAD's DXF, AMF and SVG readers use: the whole
 // text is the number, an optional single '+' allowed, no surrounding spaces.
 #include <charconv>
-#include <cmath>
 #include <string_view>
-#include <type_traits>
 
 namespace csgray::geometry {
 
@@ -15,8 +13,5 @@ bool parse_strict(std::string_view s, T& out) {
     const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
     return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
-
-// The same, and finite (from_chars reads "nan" and "inf").
-inline bool parse_strict_finite(std::string_view s, double& out) { return parse_strict(s, out) && std::isfinite(out); }
 
 }  // namespace csgray::geometry

@@ -10,7 +10,6 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <vector>
 
 #include "core/read_file.h"
@@ -22,7 +21,6 @@
 namespace csgray::geometry {
 
 namespace {
-
 
 struct M3 {
     double m[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -613,7 +611,6 @@ std::map<std::string, std::string> attributes(xmlTextReaderPtr reader) {
     xmlTextReaderMoveToElement(reader);
     return out;
 }
-
 
 double to_mm(const Length& l, double viewbox, bool viewbox_valid, double dpi) {
     constexpr double kInch = 25.4;

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <unordered_map>
 
 #include "geometry/xml_document.h"
@@ -16,8 +15,6 @@
 namespace csgray::geometry {
 
 namespace {
-
-
 
 std::string attribute(xmlTextReaderPtr r, const char* name) {
     xmlChar* v = xmlTextReaderGetAttribute(r, reinterpret_cast<const xmlChar*>(name));
