@@ -67,7 +67,9 @@ if [ -n "${PACK:-}" ]; then
   mkdir -p "$stage/bin" "$stage/lib"
   cp "$CSGRAY" "$stage/bin/csgray"
   # glibc and the C++ runtime stay the machine's own (newer ones run older binaries); libepoxy
-  # dlopens libEGL, so glvnd's dispatchers go in by name.
+  # dlopens libEGL, so glvnd's dispatchers go in by name. The OCCT and VTK modules
+  # (libcsgray_occt.so, libcsgray_vtp.so) stay out: the bench reads no .FCStd and writes no .vtp,
+  # and a bundled csgray asked to says which module it misses.
   { ldd "$CSGRAY" | awk '/=>/ { print $3 }'
     ldconfig -p | awk '/libEGL\.so\.1 |libOpenGL\.so\.0 |libGLdispatch\.so\.0 / { print $NF }'
   } | grep -vE '/(libc|libm|libdl|libpthread|librt|ld-linux[^/]*|libstdc\+\+|libgcc_s)\.so' | sort -u |
