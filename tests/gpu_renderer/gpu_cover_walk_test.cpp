@@ -15,6 +15,7 @@
 #include "core/camera.h"
 #include "core/flatten.h"
 #include "core/kernel.h"
+#include "gpu_cpu_agreement.h"
 #include "gpu_test_support.h"
 #include "optimizer/optimize.h"
 #include "property/chain_trees.h"
@@ -22,49 +23,6 @@
 
 namespace csgray {
 namespace {
-
-struct Count {
-    uint64_t rays = 0, hits = 0, id_mismatches = 0, t_mismatches = 0, same_t_other_id = 0;
-    std::string first;
-    void add(const Ray& ray, const RayHit& gpu, const RayHit& cpu) {
-        ++rays;
-        hits += cpu.hit();
-        bool ok = gpu.id == cpu.id;
-        // A different primitive at the same t: coincident faces (flush boxes in a union share a
-        // plane), where either id is right; t must still agree.
-        if (!ok && gpu.hit() && cpu.hit() &&
-            std::fabs(gpu.t - cpu.t) <= 1e-4 * std::max({std::fabs(cpu.t), length(ray.origin), 1e-30}))
-            ok = true, ++same_t_other_id;
-        id_mismatches += !ok;
-        if (ok && gpu.hit() && cpu.hit()) {
-            double scale = std::max({std::fabs(cpu.t), length(ray.origin), 1e-30});
-            bool t_ok = std::fabs(gpu.t - cpu.t) <= 1e-4 * scale;
-            t_mismatches += !t_ok;
-            ok = t_ok;
-        }
-        if (!ok && first.empty()) first = test::describe(ray, gpu, cpu) + " (gpu, cpu)";
-    }
-    void check(const char* what, uint64_t min_hits) const {
-        std::printf("%s: %llu rays (%llu hit), %llu ids differ (and %llu at the same t), %llu t differ\n", what,
-                    (unsigned long long)rays, (unsigned long long)hits, (unsigned long long)id_mismatches,
-                    (unsigned long long)same_t_other_id, (unsigned long long)t_mismatches);
-        EXPECT_GE(1.0 - double(id_mismatches) / double(rays), 0.999) << first;
-        EXPECT_EQ(t_mismatches, 0u) << first;
-        EXPECT_GT(hits, min_hits);
-    }
-};
-
-std::vector<RayHit> gpu_hits(const FlatScene& scene, const std::vector<Ray>& rays) {
-    std::unique_ptr<GpuRenderer> gpu;
-    Status st = GpuRenderer::create(scene, {}, gpu);
-    EXPECT_TRUE(st.ok) << st.to_string();
-    std::vector<RayHit> hits(rays.size());
-    if (!gpu) return hits;
-    TraceStats stats;
-    EXPECT_TRUE(gpu->trace(rays, hits, stats).ok);
-    EXPECT_EQ(stats.aborted, 0u);
-    return hits;
-}
 
 void check_chains(bool optimized) {
     std::vector<Box> bounds;
@@ -77,8 +35,8 @@ void check_chains(bool optimized) {
         rays.insert(rays.end(), some.begin(), some.end());
     }
     std::vector<RayHit> cpu = test::trace_kernel(scene, rays);
-    std::vector<RayHit> gpu = gpu_hits(scene, rays);
-    Count count;
+    std::vector<RayHit> gpu = test::gpu_hits(scene, rays);
+    test::GpuCpuAgreement count;
     for (size_t i = 0; i < rays.size(); ++i) count.add(rays[i], gpu[i], cpu[i]);
     count.check(optimized ? "chains, optimized" : "chains, as written", count.rays / 5);
 }

@@ -12,6 +12,7 @@
 
 #include "core/flatten.h"
 #include "property/overlap_trees.h"
+#include "property/side_by_side.h"
 
 namespace csgray::test::chain {
 
@@ -78,29 +79,9 @@ inline Tree chain_tree(uint64_t seed) {
     return tree;
 }
 
-// Several chain trees side by side (12 units apart; each fits in [-3, 7]^3) in one scene: one shader build.
+// Several chain trees side by side (each fits in [-3, 7]^3) in one scene: one shader build.
 inline Tree side_by_side(int count, std::vector<Box>& bounds) {
-    Tree all;
-    std::vector<uint32_t> roots;
-    for (int k = 0; k < count; ++k) {
-        Tree t = chain_tree(uint64_t(k + 1));
-        const uint32_t node_base = uint32_t(all.nodes.size()), prim_base = uint32_t(all.primitives.size());
-        const Affine shift = Affine::translation({12.0 * k, 0, 0});
-        for (Primitive p : t.primitives) {
-            p.transform = shift * p.transform;
-            p.input_index += prim_base;
-            all.primitives.push_back(p);
-        }
-        for (TreeNode n : t.nodes) {
-            if (n.kind == NodeKind::Leaf) n.primitive += prim_base;
-            for (uint32_t& c : n.children) c += node_base;
-            all.nodes.push_back(n);
-        }
-        roots.push_back(t.root + node_base);
-        bounds.push_back(flatten(t).bounds);  // unshifted: rays are made for it, then shifted
-    }
-    all.root = all.add_operation(NodeKind::Union, roots);
-    return all;
+    return test::side_by_side(count, chain_tree, bounds);
 }
 
 }  // namespace csgray::test::chain
