@@ -15,31 +15,11 @@
 #include "optimizer/optimize.h"
 #include "oracle/oracle_renderer.h"
 #include "property/chain_trees.h"
+#include "property/lever_vs_oracle.h"
 #include "test_helpers.h"
 
 namespace csgray {
 namespace {
-
-struct Tally {
-    uint64_t total = 0, hits = 0, mismatches = 0, aborted = 0, iterations = 0;
-};
-
-std::vector<RayHit> trace(const FlatScene& scene, const std::vector<Ray>& rays, bool lever, Tally& tally) {
-    std::vector<RayHit> hits(rays.size());
-    kernel::TraceContext ctx(scene);
-    ctx.view().classify_lever = lever;
-    for (size_t i = 0; i < rays.size(); ++i) {
-        kernel::CsgStats st{};
-        const Ray& r = rays[i];
-        kernel::CsgHit h = kernel::trace(ctx.view(), {r.origin.x, r.origin.y, r.origin.z},
-                                         {r.direction.x, r.direction.y, r.direction.z}, r.tmin, 0,
-                                         default_iteration_bound(scene), st);
-        tally.aborted += st.aborted;
-        tally.iterations += st.iterations;
-        hits[i] = to_ray_hit(scene, h);
-    }
-    return hits;
-}
 
 // Rays down the abutting rows (along x, through their shared faces) and straight down, besides
 // the overlap rays (random, and at the flush top and side).
@@ -56,42 +36,15 @@ std::vector<Ray> chain_rays(uint64_t seed, const Box& bounds, int count) {
 }
 
 void run(bool optimized, bool random_tmin, uint64_t first_seed) {
-    const int trees = test::property_cases(70);
-    Tally on, off;
-    int printed = 0;
-    for (uint64_t seed = first_seed; seed < first_seed + uint64_t(trees); ++seed) {
-        Tree tree = test::chain::chain_tree(seed);
-        FlatScene truth = flatten(tree);
-        FlatScene scene = optimized ? optimizer::optimize(tree) : flatten(tree);
-        std::vector<Ray> rays = chain_rays(seed * 7919 + 11, truth.bounds, 200);
-        if (random_tmin) {
-            std::mt19937_64 rng(seed);
-            for (Ray& r : rays) r.tmin = test::overlap::uniform(rng, 0, 8);
-        }
-        OracleRenderer oracle(truth);
-        std::vector<RayHit> expected = test::trace_with(oracle, rays);
-        std::vector<RayHit> with = trace(scene, rays, true, on);
-        std::vector<RayHit> without = trace(scene, rays, false, off);
-        for (size_t i = 0; i < rays.size(); ++i) {
-            ++on.total;
-            ++off.total;
-            on.hits += expected[i].hit();
-            off.mismatches += !test::same_first_hit(without[i], expected[i]);
-            if (test::same_first_hit(with[i], expected[i])) continue;
-            ++on.mismatches;
-            if (printed++ < 3)
-                std::printf("mismatch: tree seed %llu, %s (walk vs oracle)\n%s\n", (unsigned long long)seed,
-                            test::describe(rays[i], with[i], expected[i]).c_str(), test::to_csg_text(tree).c_str());
-        }
-    }
-    std::printf("%llu rays (%llu hit): walk %llu mismatches, %llu steps; traced %llu mismatches, %llu steps\n",
-                (unsigned long long)on.total, (unsigned long long)on.hits, (unsigned long long)on.mismatches,
-                (unsigned long long)on.iterations, (unsigned long long)off.mismatches, (unsigned long long)off.iterations);
-    EXPECT_GE(1.0 - double(on.mismatches) / double(on.total), 0.9999);
-    EXPECT_LE(on.mismatches, off.mismatches);
-    EXPECT_EQ(on.aborted, 0u);
-    EXPECT_GT(on.hits, on.total / 5);
-    EXPECT_LT(on.iterations, off.iterations);
+    test::LeverCase c;
+    c.lever_name = "walk";
+    c.first_seed = first_seed;
+    c.trees = test::property_cases(70);
+    c.optimized = optimized;
+    c.random_tmin = random_tmin;
+    c.min_hits_divisor = 5;
+    test::expect_lever_matches_oracle(c, test::chain::chain_tree,
+                                      [](uint64_t seed, const Box& b) { return chain_rays(seed * 7919 + 11, b, 200); });
 }
 
 TEST(CoverWalk, ChainsOfOverlappingUnionsMatchOracle) { run(false, false, 1); }
@@ -114,9 +67,9 @@ TEST(CoverWalk, ChainsSideBySideInOneUnionMatchOracle) {
     }
     OracleRenderer oracle(scene);
     std::vector<RayHit> expected = test::trace_with(oracle, rays);
-    Tally on, off;
-    std::vector<RayHit> with = trace(scene, rays, true, on);
-    std::vector<RayHit> without = trace(scene, rays, false, off);
+    test::LeverTally on, off;
+    std::vector<RayHit> with = test::trace_with_lever(scene, rays, true, on);
+    std::vector<RayHit> without = test::trace_with_lever(scene, rays, false, off);
     for (size_t i = 0; i < rays.size(); ++i) {
         on.mismatches += !test::same_first_hit(with[i], expected[i]);
         off.mismatches += !test::same_first_hit(without[i], expected[i]);
