@@ -23,6 +23,7 @@ Status read_csg(const std::string& path, const LoadOptions& o, Tree& out, Diagno
     csg.subtrees.openscad = o.openscad;
     csg.subtrees.mesh_boolean = ground_truth::mesh_boolean;
     csg.subtrees.disk_cache_dir = o.subtree_cache_dir;
+    csg.subtrees.progress = true;
     return openscad::read_csg_file(path, out, &diagnostics, csg);
 }
 
@@ -35,6 +36,7 @@ Status read_scad(const std::string& path, const LoadOptions& o, Tree& out, Diagn
     scad.limits = o.limits;
     scad.mesh_boolean = ground_truth::mesh_boolean;
     scad.disk_cache_dir = o.subtree_cache_dir;
+    scad.progress = true;
     return openscad::read_scad_file(path, out, &diagnostics, scad);
 }
 

@@ -63,6 +63,7 @@ Status read_scad_file(const std::string& path, Tree& out, Diagnostics* warnings,
     sub.openscad = options;
     sub.mesh_boolean = options.mesh_boolean;
     sub.disk_cache_dir = options.disk_cache_dir;
+    sub.progress = options.progress;
     return parse_csg(data, path + " (exported .csg)", out, warnings, csg_options);
 }
 

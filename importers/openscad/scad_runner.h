@@ -21,6 +21,7 @@ struct ScadOptions : OpenScadProgram {
     SubtreeEvaluationStats* subtree_stats = nullptr;  // how the subtrees were evaluated, when given
     MeshBoolean mesh_boolean;  // SubtreeEvaluationOptions::mesh_boolean
     std::string disk_cache_dir;  // SubtreeEvaluationOptions::disk_cache_dir
+    bool progress = false;       // SubtreeEvaluationOptions::progress
     std::vector<OverlayTree>* overlays = nullptr;  // CsgReadOptions::overlays
 };
 

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <condition_variable>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -356,6 +358,39 @@ SubtreeEvaluation::SubtreeEvaluation(SubtreeEvaluationOptions options, std::stri
 
 SubtreeEvaluation::~SubtreeEvaluation() = default;
 
+namespace {
+
+// Calls say(seconds) every second from its own thread while it lives, from the first second on.
+class ProgressLines {
+public:
+    template <class Say>
+    ProgressLines(bool on, Say say) {
+        if (!on) return;
+        thread_ = std::thread([this, say] {
+            const auto start = std::chrono::steady_clock::now();
+            std::unique_lock<std::mutex> lock(mutex_);
+            while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; }))
+                say(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        });
+    }
+    ~ProgressLines() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stop_ = true;
+        }
+        cv_.notify_all();
+        if (thread_.joinable()) thread_.join();
+    }
+
+private:
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool stop_ = false;
+    std::thread thread_;
+};
+
+}  // namespace
+
 Status SubtreeEvaluation::prepare(const std::vector<PendingSubtree>& subtrees, bool has_3d_primitives) {
     const auto start = std::chrono::steady_clock::now();
     // A model of 2D objects only is refused before anything is evaluated.
@@ -401,17 +436,23 @@ Status SubtreeEvaluation::prepare(const std::vector<PendingSubtree>& subtrees, b
     }
     unsigned threads = impl_->options.threads ? impl_->options.threads : std::max(1u, std::thread::hardware_concurrency());
     threads = unsigned(std::min<size_t>(threads, tasks.size()));
-    std::atomic<size_t> next{0};
+    std::atomic<size_t> next{0}, finished{0};
     auto work = [&] {
-        for (size_t t; (t = next++) < tasks.size();)
+        for (size_t t; (t = next++) < tasks.size(); ++finished)
             tasks[t].status = impl_->evaluate_now(tasks[t].keyed, tasks[t].where, tasks[t].result);
     };
-    if (threads <= 1) {
-        work();
-    } else {
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-        for (std::thread& t : pool) t.join();
+    {
+        ProgressLines progress(impl_->options.progress && !tasks.empty(), [&](double seconds) {
+            std::fprintf(stderr, "csgray: evaluating %zu subtree(s) of %s: %zu done, %.1f s\n", tasks.size(),
+                         impl_->display_file.c_str(), size_t(finished), seconds);
+        });
+        if (threads <= 1) {
+            work();
+        } else {
+            std::vector<std::thread> pool;
+            for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+            for (std::thread& t : pool) t.join();
+        }
     }
     stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // The first error in file order is the load's error; every success is cached.

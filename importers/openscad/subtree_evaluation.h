@@ -28,6 +28,9 @@ struct SubtreeEvaluationOptions {
     // Results kept between processes (subtree_disk_cache.h); empty: memory only. Whatever took
     // openscad or more than kDiskCacheMinSeconds to evaluate is stored.
     std::string disk_cache_dir;
+    // A line on stderr every second once the evaluation has taken over one (a model's text()
+    // or minkowski() can take seconds before anything else is said).
+    bool progress = false;
 };
 inline constexpr double kDiskCacheMinSeconds = 0.02;
 
