@@ -27,12 +27,8 @@ TEST(GpuClassifyLever, MatchesCpuOnHeavyOverlap) {
     CSGRAY_SKIP_WITHOUT_GPU();
     std::vector<Box> bounds;
     FlatScene scene = optimizer::optimize(test::side_by_side(24, test::overlap::overlap_tree, bounds));
-    std::vector<Ray> rays;
-    for (size_t k = 0; k < bounds.size(); ++k) {
-        std::vector<Ray> some = test::overlap::rays_for(k * 31 + 5, bounds[k], 400);
-        for (Ray& r : some) r.origin = r.origin + Vec3{12.0 * double(k), 0, 0};
-        rays.insert(rays.end(), some.begin(), some.end());
-    }
+    std::vector<Ray> rays = test::side_by_side_rays(
+        bounds, [](size_t k, const Box& b) { return test::overlap::rays_for(k * 31 + 5, b, 400); });
     std::vector<RayHit> cpu = test::trace_kernel(scene, rays);
     std::vector<RayHit> gpu = test::gpu_hits(scene, rays);
     test::GpuCpuAgreement count;

@@ -19,6 +19,7 @@
 #include "gpu_test_support.h"
 #include "optimizer/optimize.h"
 #include "property/chain_trees.h"
+#include "property/side_by_side.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -28,12 +29,8 @@ void check_chains(bool optimized) {
     std::vector<Box> bounds;
     Tree tree = test::chain::side_by_side(20, bounds);
     FlatScene scene = optimized ? optimizer::optimize(tree) : flatten(tree);
-    std::vector<Ray> rays;
-    for (size_t k = 0; k < bounds.size(); ++k) {
-        std::vector<Ray> some = test::overlap::rays_for(k * 37 + 3, bounds[k], 300);
-        for (Ray& r : some) r.origin = r.origin + Vec3{12.0 * double(k), 0, 0};
-        rays.insert(rays.end(), some.begin(), some.end());
-    }
+    std::vector<Ray> rays = test::side_by_side_rays(
+        bounds, [](size_t k, const Box& b) { return test::overlap::rays_for(k * 37 + 3, b, 300); });
     std::vector<RayHit> cpu = test::trace_kernel(scene, rays);
     std::vector<RayHit> gpu = test::gpu_hits(scene, rays);
     test::GpuCpuAgreement count;

@@ -16,6 +16,7 @@
 #include "oracle/oracle_renderer.h"
 #include "property/chain_trees.h"
 #include "property/lever_vs_oracle.h"
+#include "property/side_by_side.h"
 #include "test_helpers.h"
 
 namespace csgray {
@@ -59,12 +60,8 @@ TEST(CoverWalk, ChainsSideBySideInOneUnionMatchOracle) {
     std::vector<Box> bounds;
     Tree tree = test::chain::side_by_side(20, bounds);
     FlatScene scene = flatten(tree);
-    std::vector<Ray> rays;
-    for (size_t k = 0; k < bounds.size(); ++k) {
-        std::vector<Ray> some = test::overlap::rays_for(k * 37 + 3, bounds[k], 120);
-        for (Ray& r : some) r.origin = r.origin + Vec3{12.0 * double(k), 0, 0};
-        rays.insert(rays.end(), some.begin(), some.end());
-    }
+    std::vector<Ray> rays = test::side_by_side_rays(
+        bounds, [](size_t k, const Box& b) { return test::overlap::rays_for(k * 37 + 3, b, 120); });
     OracleRenderer oracle(scene);
     std::vector<RayHit> expected = test::trace_with(oracle, rays);
     test::LeverTally on, off;

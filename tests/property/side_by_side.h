@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/flatten.h"
+#include "core/renderer.h"
 #include "core/tree.h"
 
 namespace csgray::test {
@@ -33,6 +34,19 @@ Tree side_by_side(int count, MakeTree make_tree, std::vector<Box>& bounds) {
     }
     all.root = all.add_operation(NodeKind::Union, roots);
     return all;
+}
+
+// Rays for each tree of side_by_side, made for its unshifted bounds by make_rays(k, bounds[k])
+// and moved along with the tree.
+template <class MakeRays>
+std::vector<Ray> side_by_side_rays(const std::vector<Box>& bounds, MakeRays make_rays) {
+    std::vector<Ray> rays;
+    for (size_t k = 0; k < bounds.size(); ++k) {
+        std::vector<Ray> some = make_rays(k, bounds[k]);
+        for (Ray& r : some) r.origin = r.origin + Vec3{12.0 * double(k), 0, 0};
+        rays.insert(rays.end(), some.begin(), some.end());
+    }
+    return rays;
 }
 
 }  // namespace csgray::test
