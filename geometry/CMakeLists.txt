@@ -30,6 +30,7 @@ add_library(csgray_geometry STATIC
   svg_reader.cpp
   amf_reader.cpp
   threemf_reader.cpp
+  zip_entry.cpp
   xml_document.cpp
 )
 find_package(Qhull REQUIRED CONFIG)

@@ -9,6 +9,7 @@
 #include "core/read_file.h"
 #include "geometry/strict_number.h"
 #include "geometry/xml_document.h"
+#include "geometry/zip_entry.h"
 
 namespace csgray::geometry {
 
@@ -24,10 +25,8 @@ struct Object {
 }  // namespace
 
 Status parse_amf(std::string_view text, const std::string& display_name, const Limits& limits,
-                 std::vector<TriangleMesh>& out, bool& zipped, Diagnostics* warnings) {
+                 std::vector<TriangleMesh>& out, Diagnostics* warnings) {
     out.clear();
-    zipped = text.size() >= 4 && text.substr(0, 4) == std::string_view("PK\3\4", 4);
-    if (zipped) return Status::success();
     if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "AMF file too large");
     XmlError err;
     const XmlReader owned = open_xml_reader(text, display_name, &err);
@@ -134,13 +133,45 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
     return Status::success();
 }
 
-Status read_amf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out, bool& zipped,
+Status read_amf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out,
                      Diagnostics* warnings) {
     out.clear();
-    zipped = false;
     std::string data;
     if (Status st = read_file_within(limits, path, data, "AMF file"); !st.ok) return st;
-    return parse_amf(data, path, limits, out, zipped, warnings);
+    int zip_error = 0;
+    const ZipArchive zip = open_zip_archive(data, zip_error);
+    // libzip opens an empty file as an empty archive; it is no zipped AMF (the XML reader says why).
+    if (zip && zip_get_num_entries(zip.get(), 0) > 0) {
+        // AmfImporterZIP's entry: the file's own name, split at the last '/' or '\\' as there.
+        const size_t slash = path.find_last_of("/\\");
+        const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+        std::string xml, entry = name;
+        bool found = false;
+        if (Status st = read_zip_entry(zip.get(), name, ZIP_FL_NODIR, path, "zipped AMF", limits, xml, found); !st.ok)
+            return st;
+        if (!found) {
+            const zip_int64_t entries = zip_get_num_entries(zip.get(), 0);
+            if (entries != 1)
+                return Status::error({path}, "the zipped AMF has no entry named '" + name + "' and " +
+                                                 std::to_string(entries) + " entries, so none is read (OpenSCAD imports nothing)");
+            const char* only = zip_get_name(zip.get(), 0, ZIP_FL_ENC_GUESS);
+            entry = only ? only : "";
+            if (warnings)
+                warnings->push_back(Diagnostic::warning({path}, "the zipped AMF has no entry named '" + name +
+                                                                    "'; its single entry '" + entry + "' is read, as OpenSCAD does"));
+            if (Status st = read_zip_entry_at(zip.get(), 0, path, "zipped AMF", limits, xml); !st.ok) return st;
+        }
+        return parse_amf(xml, path + ":" + entry, limits, out, warnings);
+    }
+    // OpenSCAD reads a file libzip refuses as plain XML, which such a file is not: say what it is.
+    if (data.size() >= 4 && data.compare(0, 4, std::string("PK\3\4", 4)) == 0 && !zip) {
+        zip_error_t e;
+        zip_error_init_with_code(&e, zip_error);
+        const std::string why = zip_error_strerror(&e);
+        zip_error_fini(&e);
+        return Status::error({path}, "a zipped AMF libzip cannot open: " + why);
+    }
+    return parse_amf(data, path, limits, out, warnings);
 }
 
 }  // namespace csgray::geometry

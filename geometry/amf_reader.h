@@ -19,12 +19,18 @@ namespace csgray::geometry {
 // with a warning naming `display_name` and its line, the objects completed before it kept; malformed
 // XML (OpenSCAD warns and keeps whatever libxml2 handed over before the error, which depends on its
 // read-ahead) and a triangle index out of range (undefined behaviour in OpenSCAD) are errors naming
-// the line. Like OpenSCAD's, the reader follows element paths from
-// start and end tags, so an empty element (<x/>, which has no end tag) spoils the paths after it. `zipped` is set, and nothing read, when the data is a ZIP archive (compressed AMF,
-// which the caller leaves to openscad).
+// the line. Like OpenSCAD's, the reader follows element paths from start and end tags, so an empty
+// element (<x/>, which has no end tag) spoils the paths after it.
 Status parse_amf(std::string_view text, const std::string& display_name, const Limits& limits,
-                 std::vector<TriangleMesh>& out, bool& zipped, Diagnostics* warnings = nullptr);
-Status read_amf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out, bool& zipped,
+                 std::vector<TriangleMesh>& out, Diagnostics* warnings = nullptr);
+
+// The AMF file at `path`, plain or zipped as import_amf.cc's AmfImporterZIP reads it: a file libzip
+// opens as an archive is read from its entry named as the file (directories in the archive
+// ignored, case kept), else, with OpenSCAD's warning, from its only entry; the entry's text is then
+// read as above, named "path:entry" in errors. A zip with neither (OpenSCAD: "Can't open import
+// file", nothing imported) and a file starting as a zip that libzip cannot open are errors naming
+// the file, as an unreadable file is.
+Status read_amf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out,
                      Diagnostics* warnings = nullptr);
 
 }  // namespace csgray::geometry

@@ -635,10 +635,8 @@ double alignment_offset(Align a, double page_mm, double scale, double viewbox) {
 }  // namespace
 
 Status parse_svg(std::string_view text, const std::string& display_name, const SvgOptions& options, Polygon2d& out,
-                 std::string& unsupported, Diagnostics* warnings) {
-    (void)warnings;
+                 Diagnostics* warnings) {
     out = Polygon2d{};
-    unsupported.clear();
     if (text.size() > size_t(std::numeric_limits<int>::max())) return Status::error({display_name}, "SVG file too large");
     XmlError err;
     XmlReader owned = open_xml_reader(text, display_name, &err);
@@ -646,8 +644,10 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     xmlTextReader* const reader = owned.get();
 
     std::vector<Shape> shapes;
-    // The open containers: each one's transform= and whether it has a parent (libsvg's chain
-    // stops below the outermost).
+    // libsvg's stack of open containers, each with its transform= (libsvg's chain stops below the
+    // outermost). As there, an <svg> is pushed and never popped, and the end of a <g>, <text> or
+    // <tspan> pops whatever is on top: after a nested <svg>, its siblings are its children, and the
+    // end of its parent pops it, leaving that parent open.
     struct Open {
         std::string name, transform;
     };
@@ -655,7 +655,7 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     bool in_defs = false;
     uint64_t points = 0;
     int ret = 0;
-    while ((ret = xmlTextReaderRead(reader)) == 1 && unsupported.empty()) {
+    while ((ret = xmlTextReaderRead(reader)) == 1) {
         const int type = xmlTextReaderNodeType(reader);
         const xmlChar* raw = xmlTextReaderConstName(reader);
         const std::string name = raw ? reinterpret_cast<const char*>(raw) : "--";
@@ -669,8 +669,6 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                                   std::end(known);
             if (!in_defs && is_shape) {
                 std::map<std::string, std::string> a = attributes(reader);
-                if (name == "svg" && !shapes.empty()) unsupported = "a nested <svg>";
-                if (!unsupported.empty()) break;
                 Shape sh;
                 std::string bad_stroke;
                 const Stroke stroke = [&](std::vector<Path>& list, const Path& p) {
@@ -680,6 +678,8 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 };
                 auto num = [&](const char* k) { return parse_double(a[k]); };
                 if (name == "svg") {
+                    // svgpage reads only these (not x, y, transform): a nested <svg> is a page
+                    // whose size and viewBox import_svg then takes for every shape.
                     sh.page = true;
                     sh.width = parse_length(a["width"]);
                     sh.height = parse_length(a["height"]);
@@ -744,7 +744,6 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                     for (size_t k = stack.size(); k-- > 1;)
                         for (const M3& m : transform_matrices(stack[k].transform)) matrices.push_back(m);
                 }
-                if (!unsupported.empty()) break;
                 for (Path& p : sh.paths) {
                     points += p.size();
                     for (P3& v : p) {
@@ -757,7 +756,9 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                     return lim;
                 }
                 shapes.push_back(std::move(sh));
-                if (name == "svg" || name == "g" || name == "text" || name == "tspan") stack.push_back({name, a["transform"]});
+                // svgpage::set_attrs keeps no transform=, so an <svg> on the chain adds none.
+                if (name == "svg") stack.push_back({name, ""});
+                else if (name == "g" || name == "text" || name == "tspan") stack.push_back({name, a["transform"]});
             }
             end = empty;
         }
@@ -768,13 +769,15 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
         }
     }
     owned.reset();
-    if (!unsupported.empty()) return Status::success();
     if (ret != 0 || !err.message.empty())
         return Status::error({display_name, err.line, 0, {}},
                              "malformed SVG: " + (err.message.empty() ? std::string("XML error") : err.message));
 
     // import_svg: the page's size and viewBox give the scale and alignment; points are flipped
-    // to y up from the page's height.
+    // to y up from the page's height. Each <svg>, nested ones too, sets the page anew in document
+    // order (its height always; scale and viewBox only with a valid viewBox, alignment only when
+    // not "none"): the last one's values place every shape, while the centre's bounding box takes
+    // each shape at the scale of the page before it.
     double width_mm = 0, height_mm = 0, sx = 1, sy = 1, ax = 0, ay = 0, vbx = 0, vby = 0;
     double minx = std::numeric_limits<double>::infinity(), miny = minx, maxx = -minx, maxy = -minx;
     for (const Shape& sh : shapes) {
@@ -818,12 +821,11 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     return Status::success();
 }
 
-Status read_svg_file(const std::string& path, const SvgOptions& options, Polygon2d& out, std::string& unsupported,
-                     Diagnostics* warnings) {
+Status read_svg_file(const std::string& path, const SvgOptions& options, Polygon2d& out, Diagnostics* warnings) {
     out = Polygon2d{};
     std::string data;
     if (Status st = read_file_within(options.limits, path, data, "SVG file"); !st.ok) return st;
-    return parse_svg(data, path, options, out, unsupported, warnings);
+    return parse_svg(data, path, options, out, warnings);
 }
 
 }  // namespace csgray::geometry

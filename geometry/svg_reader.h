@@ -10,10 +10,9 @@
 // attribute or the style); <text>/<tspan> make nothing; transform= matrix, translate, scale,
 // rotate, skewX, skewY (OpenSCAD's degree trigonometry), from the element up to (not including)
 // the root. Each shape is one polygon; they are
-// unioned (non-zero) after each is sanitized, as ClipperUtils::apply does.
-//
-// What this does not read it reports as `unsupported` (the caller hands the import to openscad): a
-// nested <svg> (its own viewport).
+// unioned (non-zero) after each is sanitized, as ClipperUtils::apply does. A nested <svg> is read
+// as libsvg reads it (not as a browser would): its x, y and transform= are ignored, its width,
+// height and viewBox become the page for every shape, and it stays open to its end's parent.
 #pragma once
 #include <string>
 #include <string_view>
@@ -30,14 +29,13 @@ struct SvgOptions {
     Limits limits;
 };
 
-// The unioned outlines of the SVG text, sanitized. `unsupported` non-empty: what the file uses
-// that this does not read (`out` is then empty). Malformed XML is an error naming the line (OpenSCAD
-// logs an error and makes nothing).
+// The unioned outlines of the SVG text, sanitized. Malformed XML is an error naming the line
+// (OpenSCAD logs an error and makes nothing).
 Status parse_svg(std::string_view text, const std::string& display_name, const SvgOptions& options, Polygon2d& out,
-                 std::string& unsupported, Diagnostics* warnings = nullptr);
+                 Diagnostics* warnings = nullptr);
 
 // parse_svg of a file; a file that cannot be read is an error.
-Status read_svg_file(const std::string& path, const SvgOptions& options, Polygon2d& out, std::string& unsupported,
+Status read_svg_file(const std::string& path, const SvgOptions& options, Polygon2d& out,
                      Diagnostics* warnings = nullptr);
 
 }  // namespace csgray::geometry

@@ -1,16 +1,16 @@
 #include "geometry/threemf_reader.h"
 
 #include <libxml/xmlreader.h>
-#include <zip.h>
 
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <memory>
 #include <unordered_map>
 
+#include "core/read_file.h"
 #include "geometry/xml_document.h"
+#include "geometry/zip_entry.h"
 
 namespace csgray::geometry {
 
@@ -28,31 +28,6 @@ bool to_number(const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end == s.c_str() + s.size() && std::isfinite(out);
-}
-
-// One entry of the zip, bounded by the limits (a lying size or a bomb is refused).
-Status read_entry(zip_t* z, const std::string& name, const std::string& path, const Limits& limits, std::string& out,
-                  bool& found) {
-    found = false;
-    zip_stat_t st;
-    zip_stat_init(&st);
-    if (zip_stat(z, name.c_str(), ZIP_FL_NOCASE, &st) != 0) return Status::success();
-    found = true;
-    if (!(st.valid & ZIP_STAT_SIZE)) return Status::error({path}, "3MF entry " + name + " has no size");
-    if (Status lim = check_zip_entry_bytes(limits, st.size, {path}); !lim.ok) return lim;
-    zip_file_t* f = zip_fopen_index(z, st.index, 0);
-    if (!f) return Status::error({path}, "cannot read 3MF entry " + name);
-    out.assign(size_t(st.size) + 1, '\0');
-    zip_int64_t got = 0;
-    while (uint64_t(got) < st.size + 1) {
-        const zip_int64_t r = zip_fread(f, out.data() + got, st.size + 1 - uint64_t(got));
-        if (r <= 0) break;
-        got += r;
-    }
-    zip_fclose(f);
-    if (uint64_t(got) != st.size) return Status::error({path}, "3MF entry " + name + " is not the size it declares");
-    out.resize(size_t(got));
-    return Status::success();
 }
 
 }  // namespace
@@ -135,12 +110,14 @@ Status parse_3mf_model(std::string_view xml, const std::string& display_name, co
 
 Status read_3mf_file(const std::string& path, const Limits& limits, std::vector<TriangleMesh>& out) {
     out.clear();
+    std::string package;
+    if (Status st = read_file_within(limits, path, package, "3MF file"); !st.ok) return st;
     int error = 0;
-    std::unique_ptr<zip_t, int (*)(zip_t*)> z(zip_open(path.c_str(), ZIP_RDONLY, &error), zip_close);
+    const ZipArchive z = open_zip_archive(package, error);
     if (!z) return Status::error({path}, "cannot open 3MF package (not a zip archive, or unreadable)");
     std::string model_name = "3D/3dmodel.model", rels;
     bool found = false;
-    if (Status st = read_entry(z.get(), "_rels/.rels", path, limits, rels, found); !st.ok) return st;
+    if (Status st = read_zip_entry(z.get(), "_rels/.rels", ZIP_FL_NOCASE, path, "3MF", limits, rels, found); !st.ok) return st;
     if (found) {
         const XmlReader owned = open_xml_reader(rels, path + ":_rels/.rels", nullptr);
         xmlTextReader* const r = owned.get();
@@ -158,7 +135,7 @@ Status read_3mf_file(const std::string& path, const Limits& limits, std::vector<
         }
     }
     std::string xml;
-    if (Status st = read_entry(z.get(), model_name, path, limits, xml, found); !st.ok) return st;
+    if (Status st = read_zip_entry(z.get(), model_name, ZIP_FL_NOCASE, path, "3MF", limits, xml, found); !st.ok) return st;
     if (!found) return Status::error({path}, "the 3MF package has no model part " + model_name);
     return parse_3mf_model(xml, path + ":" + model_name, limits, out);
 }

@@ -774,13 +774,11 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
         return import_dxf(i, s, a, resolve(file));
     } else if (ext == ".amf" || ext == ".3mf") {
         std::vector<TriangleMesh> objects;
-        bool zipped = false;
         Diagnostics local;
         st = ext == ".3mf" ? geometry::read_3mf_file(resolve(file), diag_.limits, objects)
-                           : geometry::read_amf_file(resolve(file), diag_.limits, objects, zipped, &local);
+                           : geometry::read_amf_file(resolve(file), diag_.limits, objects, &local);
         for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
         if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
-        if (zipped) return unsupported(s, "import of a zipped .amf");
         results_[i] = Geometry{};
         for (TriangleMesh& m : objects) {  // several objects: their union, as parts
             if (Status lim = count_triangles(s, m.triangles.size()); !lim.ok) return lim;
@@ -795,12 +793,10 @@ Status Evaluator::import_file(uint32_t i, const Statement& s) {
         o.center = a.flag("center");
         o.limits = diag_.limits;
         Polygon2d poly;
-        std::string why;
         Diagnostics local;
-        st = geometry::read_svg_file(resolve(file), o, poly, why, &local);
+        st = geometry::read_svg_file(resolve(file), o, poly, &local);
         for (Diagnostic& d : local) diag_.warn(d.where.file.empty() ? diag_.at(s) : d.where, std::move(d.message));
         if (!st.ok) return Status::error(diag_.at(s), "import: " + st.to_string());
-        if (!why.empty()) return unsupported(s, "import of .svg: " + why);
         set_polygon(i, std::move(poly));
         return Status::success();
     } else {

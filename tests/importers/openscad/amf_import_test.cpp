@@ -1,7 +1,8 @@
 // import() of an AMF evaluated inside csgray (geometry/amf_reader.h), judged against the real
-// openscad 2021.01: openscad's own AMF export of a model, and hand-written AMFs of several objects
-// and of the quirks its reader has, give the vertices of openscad's STL of the same import; a
-// model importing one loads with no openscad run beyond the .csg export.
+// openscad 2021.01: openscad's own AMF export of a model, plain and zipped as its AmfImporterZIP
+// reads it, and hand-written AMFs of several objects and of the quirks its reader has, give the
+// vertices of openscad's STL of the same import; a model importing one loads with no openscad run
+// beyond the .csg export.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "exporters/freecad/zip_archive.h"
 #include "geometry/amf_reader.h"
 #include "geometry/threemf_reader.h"
 #include "importers/openscad/scad_runner.h"
@@ -51,11 +53,9 @@ void expect_openscads_vertices(const test::TempDir& dir, const std::string& path
                                size_t objects, bool warns = false) {
     SCOPED_TRACE(name);
     std::vector<TriangleMesh> ours;
-    bool zipped = true;
     Diagnostics warnings;
-    const Status st = geometry::read_amf_file(path, {}, ours, zipped, &warnings);
+    const Status st = geometry::read_amf_file(path, {}, ours, &warnings);
     ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_FALSE(zipped);
     EXPECT_EQ(ours.size(), objects);
     EXPECT_EQ(!warnings.empty(), warns) << (warnings.empty() ? "" : warnings[0].to_string());
     const TriangleMesh theirs = scad::openscad_mesh(dir, "import(\"" + path + "\");", name);
@@ -90,38 +90,32 @@ TEST(AmfImport, ObjectsAndQuirksAsOpenscad) {
     EXPECT_NE(test::run_command("openscad -o " + dir.file("meta.stl") + " " + dir.file("meta.scad") + " 2>&1", &log), 0);
     EXPECT_NE(log.find("empty"), std::string::npos) << log;
     std::vector<TriangleMesh> ours;
-    bool zipped = false;
-    EXPECT_TRUE(geometry::read_amf_file(dir.file("meta.amf"), {}, ours, zipped).ok);
+    EXPECT_TRUE(geometry::read_amf_file(dir.file("meta.amf"), {}, ours).ok);
     EXPECT_TRUE(ours.empty());
 }
 
 // Truncated XML: openscad warns and (for a small file) imports nothing; csgray names the line.
 TEST(AmfReader, TruncatedXmlIsAnErrorNamingTheLine) {
     std::vector<TriangleMesh> out;
-    bool zipped = false;
     const std::string whole = amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 5, 0, 0, 6, 1, 1));
-    const Status st = geometry::parse_amf(whole.substr(0, whole.find("<object id=\"1\"") + 60), "cut.amf", {}, out, zipped);
+    const Status st = geometry::parse_amf(whole.substr(0, whole.find("<object id=\"1\"") + 60), "cut.amf", {}, out);
     EXPECT_FALSE(st.ok);
     EXPECT_EQ(st.where.file, "cut.amf");
     EXPECT_GT(st.where.line, 0);
     EXPECT_TRUE(out.empty());
 }
 
-TEST(AmfReader, BadIndexIsAnErrorAndZipIsLeftToOpenscad) {
+TEST(AmfReader, BadIndexIsAnErrorNamingTheLine) {
     std::vector<TriangleMesh> out;
-    bool zipped = false;
     std::string bad = box_object(0, 0, 0, 0, 1, 1, 1);
     bad.replace(bad.find("<v1>0</v1>"), 10, "<v1>8</v1>");
-    Status st = geometry::parse_amf(amf(bad), "bad.amf", {}, out, zipped);
+    Status st = geometry::parse_amf(amf(bad), "bad.amf", {}, out);
     EXPECT_FALSE(st.ok);
     EXPECT_EQ(st.where.file, "bad.amf");
     EXPECT_GT(st.where.line, 0);
     EXPECT_TRUE(out.empty());
-    st = geometry::parse_amf(std::string("PK\3\4rest", 8), "z.amf", {}, out, zipped);
-    EXPECT_TRUE(st.ok);
-    EXPECT_TRUE(zipped);
     // An empty element has no end tag: as in OpenSCAD, the paths after it match nothing.
-    st = geometry::parse_amf(amf("<metadata type=\"name\"/>" + box_object(0, 0, 0, 0, 1, 1, 1)), "m.amf", {}, out, zipped);
+    st = geometry::parse_amf(amf("<metadata type=\"name\"/>" + box_object(0, 0, 0, 0, 1, 1, 1)), "m.amf", {}, out);
     EXPECT_TRUE(st.ok);
     EXPECT_TRUE(out.empty());
 }
@@ -132,6 +126,98 @@ TEST(AmfImport, ModelLoadsWithoutOpenscadSubprocesses) {
     test::write_file(dir.file("two.amf"), amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 1, 1, 1, 6, 2, 2)));
     const std::string path = dir.file("m.scad");
     test::write_file(path, "hull() import(\"two.amf\");\ntranslate([10, 0, 0]) import(\"two.amf\");\n");
+    ScadOptions options;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    Tree t;
+    const Status st = read_scad_file(path, t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.in_process, 2u);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
+}
+
+// A zip of `entries` (deflated, as libzip writes them) at `path`.
+void write_zip(const std::string& path, const std::vector<exporters::freecad::ArchiveEntry>& entries) {
+    std::string bytes;
+    const Status st = exporters::freecad::zip_archive(entries, bytes);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    test::write_file(path, bytes);
+}
+
+// OpenSCAD's AmfImporterZIP: the entry named as the file, directories in the archive ignored,
+// else (with a warning) a single entry of any name, else nothing (its "Can't open import file"
+// warning, an empty model; csgray: an error naming the file, as for a file it cannot read).
+TEST(AmfImport, ZippedAmfReadsAsOpenscad) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    test::write_file(dir.file("part.scad"),
+                     "difference() { cube([10, 8, 6]); translate([5, 4, -1]) cylinder(r = 2.5, h = 8, $fn = 11); }\n"
+                     "translate([14, 0, 0]) sphere(3, $fn = 7);\n");
+    ASSERT_TRUE(scad::openscad_export(dir.file("part.scad"), dir.file("part.amf")));
+    const std::string exported = test::read_file(dir.file("part.amf"));
+    const std::string two = amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 5, 0, 0, 6, 1, 1));
+    // Named as the file, in a folder of the archive, beside another entry that comes first.
+    write_zip(dir.file("named.amf"), {{"other.amf", two}, {"sub/named.amf", exported}});
+    expect_openscads_vertices(dir, dir.file("named.amf"), "zip_named_entry", 1);
+    // One entry of another name: openscad warns ("Trying to read single entry") and reads it.
+    write_zip(dir.file("single.amf"), {{"Whatever.AMF", two}});
+    expect_openscads_vertices(dir, dir.file("single.amf"), "zip_single_entry", 2, true);
+    std::string log;
+    test::write_file(dir.file("single.scad"), "import(\"" + dir.file("single.amf") + "\");\n");
+    EXPECT_EQ(test::run_command("openscad -o " + dir.file("single.stl") + " " + dir.file("single.scad") + " 2>&1", &log), 0);
+    EXPECT_NE(log.find("Trying to read single entry"), std::string::npos) << log;
+    // Two entries, none named as the file (names compare case-sensitively): openscad imports nothing.
+    write_zip(dir.file("none.amf"), {{"NONE.AMF", exported}, {"b.amf", two}});
+    test::write_file(dir.file("none.scad"), "import(\"" + dir.file("none.amf") + "\");\n");
+    EXPECT_NE(test::run_command("openscad -o " + dir.file("none.stl") + " " + dir.file("none.scad") + " 2>&1", &log), 0);
+    EXPECT_NE(log.find("Can't read file"), std::string::npos) << log;
+    EXPECT_NE(log.find("empty"), std::string::npos) << log;
+    std::vector<TriangleMesh> ours;
+    const Status st = geometry::read_amf_file(dir.file("none.amf"), {}, ours);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, dir.file("none.amf"));
+    EXPECT_TRUE(ours.empty());
+}
+
+// Bad zipped AMFs are errors naming the file (or the entry), never a crash or an empty model.
+TEST(AmfReader, BrokenZipsAreLocatedErrors) {
+    test::TempDir dir;
+    std::string bad = box_object(0, 0, 0, 0, 1, 1, 1);
+    bad.replace(bad.find("<v1>0</v1>"), 10, "<v1>8</v1>");
+    write_zip(dir.file("bad.amf"), {{"bad.amf", "\n" + amf(bad)}});
+    std::vector<TriangleMesh> out;
+    Status st = geometry::read_amf_file(dir.file("bad.amf"), {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, dir.file("bad.amf") + ":bad.amf");
+    EXPECT_GT(st.where.line, 1);
+    // A cut archive (the central directory gone) starts as a zip but is none.
+    std::string whole;
+    const Status zipped = exporters::freecad::zip_archive({{"cut.amf", amf(box_object(0, 0, 0, 0, 1, 1, 1))}}, whole);
+    ASSERT_TRUE(zipped.ok);
+    test::write_file(dir.file("cut.amf"), whole.substr(0, whole.size() / 2));
+    st = geometry::read_amf_file(dir.file("cut.amf"), {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, dir.file("cut.amf"));
+    EXPECT_NE(st.message.find("zip"), std::string::npos) << st.message;
+    // An entry bigger than the zip entry limit is refused before it is inflated.
+    Limits small;
+    small.zip_entry_bytes = 100;
+    write_zip(dir.file("big.amf"), {{"big.amf", amf(box_object(0, 0, 0, 0, 1, 1, 1))}});
+    st = geometry::read_amf_file(dir.file("big.amf"), small, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, dir.file("big.amf"));
+    // An empty file is no zip: the XML reader's error.
+    test::write_file(dir.file("empty.amf"), "");
+    EXPECT_FALSE(geometry::read_amf_file(dir.file("empty.amf"), {}, out).ok);
+}
+
+TEST(AmfImport, ZippedModelLoadsWithoutOpenscadSubprocesses) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    write_zip(dir.file("z.amf"), {{"z.amf", amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 1, 1, 1, 6, 2, 2))}});
+    const std::string path = dir.file("m.scad");
+    test::write_file(path, "hull() import(\"z.amf\");\ntranslate([10, 0, 0]) import(\"z.amf\");\n");
     ScadOptions options;
     SubtreeEvaluationStats stats;
     options.subtree_stats = &stats;
@@ -192,8 +278,7 @@ TEST(AmfReader, ExternalEntitiesAreNeverRead) {
     const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE amf [\n<!ENTITY n SYSTEM \"" + number +
                             "\">\n<!ENTITY f SYSTEM \"" + fifo + "\">\n]>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n";
     std::vector<TriangleMesh> out;
-    bool zipped = false;
-    const Status st = geometry::parse_amf(doc, "ent.amf", {}, out, zipped);
+    const Status st = geometry::parse_amf(doc, "ent.amf", {}, out);
     EXPECT_TRUE(st.ok) << st.to_string();
     for (const Vec3& v : all_vertices(out)) EXPECT_NE(v.x, 7.5);
 }
@@ -206,8 +291,7 @@ TEST(AmfReader, NonFiniteCoordinatesAreLocatedErrors) {
         std::string body = box_object(0, 0, 0, 0, 1, 1, 1);
         body.replace(body.find("<z>1.000000</z>"), 15, std::string("<z>") + bad + "</z>");
         std::vector<TriangleMesh> out;
-        bool zipped = false;
-        const Status st = geometry::parse_amf(amf(body), "nan.amf", {}, out, zipped);
+        const Status st = geometry::parse_amf(amf(body), "nan.amf", {}, out);
         EXPECT_FALSE(st.ok);
         EXPECT_EQ(st.where.file, "nan.amf");
         EXPECT_EQ(st.where.line, 3);

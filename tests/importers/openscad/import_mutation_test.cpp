@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "exporters/freecad/zip_archive.h"
 #include "geometry/amf_reader.h"
 #include "geometry/dxf_reader.h"
 #include "geometry/svg_reader.h"
@@ -68,13 +69,14 @@ TEST(ImportReaders, MutatedDxfSvgAmf3mfNeverCrash) {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100mm\" height=\"80mm\" viewBox=\"0 0 100 80\">"
         "<g transform=\"translate(5,5) rotate(10)\"><rect x=\"1\" y=\"2\" width=\"30\" height=\"20\" rx=\"4\"/>"
         "<path d=\"M10,10 C20,0 30,20 40,10 S60,0 70,10 Q80,20 90,10 T95,30 A10,5 20 1,0 60,60 Z M5,70 L20,75\" "
-        "stroke-width=\"2\"/></g><polyline points=\"1,1 5,9 9,1\"/><circle cx=\"50\" cy=\"50\" r=\"9\"/></svg>";
+        "stroke-width=\"2\"/></g><polyline points=\"1,1 5,9 9,1\"/><circle cx=\"50\" cy=\"50\" r=\"9\"/>"
+        "<g transform=\"scale(2)\"><svg width=\"20mm\" height=\"10mm\" viewBox=\"0 0 4 2\"><rect width=\"1\" height=\"1\"/>"
+        "</svg><ellipse cx=\"3\" cy=\"3\" rx=\"2\" ry=\"1\"/></g><rect x=\"5\" y=\"5\" width=\"2\" height=\"2\"/></svg>";
     survive(svg, "m.svg", 2, [](const std::string& t, const Limits& l) {
         geometry::SvgOptions o;
         o.limits = l;
         geometry::Polygon2d p;
-        std::string why;
-        return geometry::parse_svg(t, "m.svg", o, p, why);
+        return geometry::parse_svg(t, "m.svg", o, p);
     });
     std::string amf = "<?xml version=\"1.0\"?><amf><object id=\"0\"><mesh><vertices>";
     for (int c = 0; c < 8; ++c)
@@ -87,8 +89,7 @@ TEST(ImportReaders, MutatedDxfSvgAmf3mfNeverCrash) {
     amf += "</volume></mesh></object></amf>";
     survive(amf, "m.amf", 3, [](const std::string& t, const Limits& l) {
         std::vector<TriangleMesh> out;
-        bool zipped = false;
-        return geometry::parse_amf(t, "m.amf", l, out, zipped);
+        return geometry::parse_amf(t, "m.amf", l, out);
     });
     std::string model = "<?xml version=\"1.0\"?><model xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">"
                         "<resources><object id=\"1\" type=\"model\"><mesh><vertices>";
@@ -104,6 +105,39 @@ TEST(ImportReaders, MutatedDxfSvgAmf3mfNeverCrash) {
         std::vector<TriangleMesh> out;
         return geometry::parse_3mf_model(t, "m.model", l, out);
     });
+}
+
+// A zipped AMF (OpenSCAD's AmfImporterZIP) mutated as bytes: the archive's headers, sizes, CRC and
+// deflated data damaged, cut or doubled; each read comes back, an error naming the file or its
+// entry ("path:entry").
+TEST(ImportReaders, MutatedZippedAmfNeverCrashes) {
+    std::string amf = "<?xml version=\"1.0\"?><amf><object id=\"0\"><mesh><vertices>";
+    for (int c = 0; c < 8; ++c)
+        amf += "<vertex><coordinates><x>" + std::to_string(c & 1) + "</x><y>" + std::to_string((c >> 1) & 1) + "</y><z>" +
+               std::to_string((c >> 2) & 1) + "</z></coordinates></vertex>";
+    amf += "</vertices><volume>";
+    for (int k = 0; k < 12; ++k)
+        amf += "<triangle><v1>" + std::to_string(k % 8) + "</v1><v2>" + std::to_string((k + 1) % 8) + "</v2><v3>" +
+               std::to_string((k + 3) % 8) + "</v3></triangle>";
+    amf += "</volume></mesh></object></amf>";
+    std::string zip;
+    ASSERT_TRUE(exporters::freecad::zip_archive({{"z.amf", amf}, {"notes.txt", "x"}}, zip).ok);
+    test::TempDir dir;
+    const std::string path = dir.file("z.amf");
+    std::mt19937 rng(5);
+    Limits limits;
+    limits.mesh_triangles = 200000;
+    int errors = 0;
+    for (int i = 0; i < 300; ++i) {
+        test::write_file(path, mutate(zip, rng));
+        std::vector<TriangleMesh> out;
+        const Status st = geometry::read_amf_file(path, limits, out);
+        if (st.ok) continue;
+        ++errors;
+        EXPECT_EQ(st.where.file.rfind(path, 0), 0u) << st.to_string();
+        EXPECT_TRUE(out.empty());
+    }
+    EXPECT_GT(errors, 0);  // the mutations do reach the zip layer's errors
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // import() of an SVG evaluated inside csgray (geometry/svg_reader.h), judged against the real
 // openscad 2021.01: hand-written SVGs of each element, path command, transform and page unit it
 // reads, strokes included, have the points of openscad's linear_extrude of the same import (its
-// binary STL); what the reader leaves to openscad (a nested <svg>) is reported as such, and a model
-// importing a supported SVG loads with no openscad run beyond the .csg export.
+// binary STL), nested <svg>s included (libsvg's reading of them, which no browser shares); a model
+// importing an SVG loads with no openscad run beyond the .csg export.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -87,6 +87,34 @@ std::vector<SvgCase> svg_cases() {
               "<path d=\"M60,10 L90,10 M60,20 L90,25 L60,30 Z\"/>"
               "<text x=\"5\" y=\"95\">label<tspan dx=\"2\">more</tspan></text>"),
          ""},
+        // A nested <svg>: its x, y and transform= ignored, its size and viewBox the page of every
+        // shape (scale 2 here), and it stays on libsvg's stack: the rect after it is its child,
+        // and the end of the <g> pops it, so the rotated rect after the <g> still gets its translate.
+        {"nested_svg_page_and_stack",
+         page("width=\"100mm\" height=\"80mm\" viewBox=\"0 0 100 80\"",
+              "<rect x=\"10\" y=\"10\" width=\"20\" height=\"10\"/>\n<g transform=\"translate(5,3)\">\n"
+              "<svg x=\"40\" y=\"20\" width=\"50mm\" height=\"30mm\" viewBox=\"0 0 25 15\" transform=\"translate(7,7)\">"
+              "<rect x=\"1\" y=\"1\" width=\"5\" height=\"5\"/></svg>\n<rect x=\"60\" y=\"50\" width=\"8\" height=\"8\"/>\n"
+              "</g>\n<rect x=\"70\" y=\"5\" width=\"6\" height=\"6\" transform=\"rotate(10)\"/>"),
+         ""},
+        // Without a viewBox a nested page changes only the height (the root's scale stays); with
+        // center the bounding box takes each shape at the scale of the page before it.
+        {"nested_svg_without_viewbox_centred",
+         page("width=\"60mm\" height=\"60mm\" viewBox=\"0 0 30 30\"",
+              "<circle cx=\"10\" cy=\"10\" r=\"4\"/><svg width=\"200px\" height=\"150px\"><g transform=\"scale(1.5)\">"
+              "<polygon points=\"1,1 9,2 4,8\"/></g><svg viewBox=\"0 0 10 10\" width=\"40mm\" height=\"20mm\" "
+              "preserveAspectRatio=\"xMaxYMax slice\"><rect x=\"2\" y=\"3\" width=\"4\" height=\"2\"/></svg></svg>"
+              "<ellipse cx=\"20\" cy=\"25\" rx=\"6\" ry=\"2\"/>"),
+         "center = true", 72, true},
+        // preserveAspectRatio="none" on the last page keeps the alignment an earlier page set;
+        // strokes and paths inside nested pages.
+        {"nested_svg_aspect_none_keeps_alignment",
+         page("width=\"50mm\" height=\"100mm\" viewBox=\"0 0 100 100\"",
+              "<svg width=\"80mm\" height=\"40mm\" viewBox=\"-5 -5 50 50\"><path d=\"M0,0 L30,0 L15,20 Z\"/>"
+              "<line x1=\"0\" y1=\"30\" x2=\"40\" y2=\"35\" stroke-width=\"3\"/></svg>"
+              "<svg width=\"70mm\" height=\"30mm\" viewBox=\"0 0 35 20\" preserveAspectRatio=\"none\">"
+              "<rect x=\"20\" y=\"10\" width=\"10\" height=\"5\" rx=\"2\"/></svg>"),
+         ""},
     };
 }
 
@@ -110,10 +138,8 @@ TEST_P(SvgShapeTest, OutlinesHaveOpenscadsPoints) {
     o.dpi = c.dpi;
     o.center = c.center;
     geometry::Polygon2d p;
-    std::string unsupported;
-    const Status st = geometry::read_svg_file(path, o, p, unsupported);
+    const Status st = geometry::read_svg_file(path, o, p);
     ASSERT_TRUE(st.ok) << st.to_string();
-    ASSERT_TRUE(unsupported.empty()) << unsupported;
     const std::vector<Vec3> ours = extrude_points(p);
     const std::string scad = "linear_extrude(height = 1) import(file = \"" + path + "\"" + (c.args.empty() ? "" : ", " + c.args) + ");";
     const std::vector<Vec3> theirs = scad::openscad_mesh(dir, scad, c.name).vertices;
@@ -124,23 +150,17 @@ TEST_P(SvgShapeTest, OutlinesHaveOpenscadsPoints) {
 INSTANTIATE_TEST_SUITE_P(Elements, SvgShapeTest, testing::ValuesIn(svg_cases()),
                          [](const testing::TestParamInfo<SvgCase>& info) { return std::string(info.param.name); });
 
-// A nested <svg> (its own viewport) is left to openscad; malformed XML names its line.
-TEST(SvgReader, NestedSvgIsLeftToOpenscadAndBadXmlIsAnError) {
+// Malformed XML names its line; an unreadable file and an unstrokable line are errors.
+TEST(SvgReader, BadXmlIsAnErrorNamingTheLine) {
     geometry::Polygon2d p;
-    std::string why;
-    Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "<svg><rect width=\"1\" height=\"1\"/></svg>"),
-                                    "s.svg", {}, p, why);
-    EXPECT_TRUE(st.ok) << st.to_string();
-    EXPECT_NE(why.find("nested"), std::string::npos) << why;
-    EXPECT_TRUE(p.empty());
-    st = geometry::parse_svg("<svg>\n<rect width=\"1\" height=\"1\">\n</svg>\n", "bad.svg", {}, p, why);
+    Status st = geometry::parse_svg("<svg>\n<rect width=\"1\" height=\"1\">\n</svg>\n", "bad.svg", {}, p);
     EXPECT_FALSE(st.ok);
     EXPECT_EQ(st.where.file, "bad.svg");
     EXPECT_EQ(st.where.line, 3);
-    EXPECT_FALSE(geometry::read_svg_file("/nonexistent/x.svg", {}, p, why).ok);
+    EXPECT_FALSE(geometry::read_svg_file("/nonexistent/x.svg", {}, p).ok);
     // A stroke beyond Clipper's integer range is refused, not converted with undefined behaviour.
     st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "<line x1=\"0\" y1=\"0\" x2=\"1e300\" y2=\"0\"/>"),
-                             "far.svg", {}, p, why);
+                             "far.svg", {}, p);
     EXPECT_FALSE(st.ok);
 }
 
@@ -160,8 +180,7 @@ TEST(SvgReader, ExternalEntitiesAreNeverRead) {
                             "\">\n<!ENTITY f SYSTEM \"" + fifo +
                             "\">\n]>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10mm\" height=\"10mm\">\n&x;\n&f;\n</svg>\n";
     geometry::Polygon2d p;
-    std::string why;
-    const Status st = geometry::parse_svg(doc, "ent.svg", {}, p, why);
+    const Status st = geometry::parse_svg(doc, "ent.svg", {}, p);
     EXPECT_TRUE(st.ok) << st.to_string();
     EXPECT_TRUE(p.empty());
 }
@@ -181,8 +200,7 @@ TEST(SvgReader, AbsurdStrokeWidthsAreLocatedErrors) {
     for (const std::string& c : cases) {
         SCOPED_TRACE(c.substr(0, 60));
         geometry::Polygon2d p;
-        std::string why;
-        const Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "\n" + c), "wide.svg", {}, p, why);
+        const Status st = geometry::parse_svg(page("width=\"10mm\" height=\"10mm\"", "\n" + c), "wide.svg", {}, p);
         EXPECT_FALSE(st.ok);
         EXPECT_EQ(st.where.file, "wide.svg");
         EXPECT_EQ(st.where.line, 4);
@@ -191,18 +209,16 @@ TEST(SvgReader, AbsurdStrokeWidthsAreLocatedErrors) {
     }
     // The same zigzag with an ordinary width strokes.
     geometry::Polygon2d p;
-    std::string why;
     const Status st = geometry::parse_svg(
         page("width=\"10mm\" height=\"10mm\"",
              "<polyline points=\"" + zigzag + "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>"),
-        "fine.svg", {}, p, why);
+        "fine.svg", {}, p);
     EXPECT_TRUE(st.ok) << st.to_string();
     EXPECT_FALSE(p.empty());
 }
 
-// The whole path: an import of a supported SVG is evaluated in-process, one with a nested <svg>
-// goes to openscad (counted), and the model loads either way.
-TEST(SvgImport, SupportedSvgLoadsWithoutOpenscadSubprocesses) {
+// The whole path: an import of an SVG, one with a nested <svg> too, is evaluated in-process.
+TEST(SvgImport, SvgLoadsWithoutOpenscadSubprocesses) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
     test::write_file(dir.file("a.svg"), svg_cases()[0].svg);
@@ -223,8 +239,9 @@ TEST(SvgImport, SupportedSvgLoadsWithoutOpenscadSubprocesses) {
     Tree t2;
     st = read_scad_file(path, t2, nullptr, options);
     ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats2.by_openscad, 1u);
-    EXPECT_NE(stats2.first_fallback.find("svg"), std::string::npos) << stats2.first_fallback;
+    EXPECT_EQ(stats2.in_process, 1u);
+    EXPECT_EQ(stats2.by_openscad, 0u) << stats2.first_fallback;
+    EXPECT_EQ(stats2.openscad_runs, 0u);
 }
 
 }  // namespace
