@@ -644,14 +644,17 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     xmlTextReader* const reader = owned.get();
 
     std::vector<Shape> shapes;
-    // libsvg's stack of open containers, each with its transform= (libsvg's chain stops below the
-    // outermost). As there, an <svg> is pushed and never popped, and the end of a <g>, <text> or
-    // <tspan> pops whatever is on top: after a nested <svg>, its siblings are its children, and the
-    // end of its parent pops it, leaving that parent open.
+    // libsvg's stack of open containers, each with its transform='s matrices (libsvg's chain stops
+    // below the outermost). As there, an <svg> is pushed and never popped, and the end of a <g>,
+    // <text> or <tspan> pops whatever is on top: after a nested <svg>, its siblings are its
+    // children, and the end of its parent pops it, leaving that parent open. `transformed` lists
+    // the entries with matrices, in stack order, so a shape under thousands of never-popped
+    // <svg/>s walks only the ones that transform it.
     struct Open {
-        std::string name, transform;
+        std::vector<M3> matrices;
     };
     std::vector<Open> stack;
+    std::vector<size_t> transformed;
     bool in_defs = false;
     uint64_t points = 0;
     int ret = 0;
@@ -741,8 +744,8 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 std::vector<M3> matrices;
                 if (!stack.empty()) {
                     for (const M3& m : transform_matrices(a["transform"])) matrices.push_back(m);
-                    for (size_t k = stack.size(); k-- > 1;)
-                        for (const M3& m : transform_matrices(stack[k].transform)) matrices.push_back(m);
+                    for (size_t j = transformed.size(); j-- > 0 && transformed[j] > 0;)
+                        for (const M3& m : stack[transformed[j]].matrices) matrices.push_back(m);
                 }
                 for (Path& p : sh.paths) {
                     points += p.size();
@@ -757,15 +760,22 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
                 }
                 shapes.push_back(std::move(sh));
                 // svgpage::set_attrs keeps no transform=, so an <svg> on the chain adds none.
-                if (name == "svg") stack.push_back({name, ""});
-                else if (name == "g" || name == "text" || name == "tspan") stack.push_back({name, a["transform"]});
+                if (name == "svg") {
+                    stack.push_back({});
+                } else if (name == "g" || name == "text" || name == "tspan") {
+                    stack.push_back({transform_matrices(a["transform"])});
+                    if (!stack.back().matrices.empty()) transformed.push_back(stack.size() - 1);
+                }
             }
             end = empty;
         }
         if (end) {
             if (name == "defs") in_defs = false;
             if (in_defs) continue;
-            if ((name == "g" || name == "text" || name == "tspan") && !stack.empty()) stack.pop_back();
+            if ((name == "g" || name == "text" || name == "tspan") && !stack.empty()) {
+                if (!transformed.empty() && transformed.back() == stack.size() - 1) transformed.pop_back();
+                stack.pop_back();
+            }
         }
     }
     owned.reset();
@@ -777,7 +787,7 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
     // to y up from the page's height. Each <svg>, nested ones too, sets the page anew in document
     // order (its height always; scale and viewBox only with a valid viewBox, alignment only when
     // not "none"): the last one's values place every shape, while the centre's bounding box takes
-    // each shape at the scale of the page before it.
+    // each shape at the scale current when it comes (the last page before it).
     double width_mm = 0, height_mm = 0, sx = 1, sy = 1, ax = 0, ay = 0, vbx = 0, vby = 0;
     double minx = std::numeric_limits<double>::infinity(), miny = minx, maxx = -minx, maxy = -minx;
     for (const Shape& sh : shapes) {
