@@ -14,6 +14,7 @@
 #include "exporters/freecad/zip_archive.h"
 #include "geometry/amf_reader.h"
 #include "geometry/threemf_reader.h"
+#include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
@@ -225,6 +226,23 @@ TEST(AmfImport, ZippedModelLoadsWithoutOpenscadSubprocesses) {
     const Status st = read_scad_file(path, t, nullptr, options);
     ASSERT_TRUE(st.ok) << st.to_string();
     EXPECT_EQ(stats.in_process, 2u);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
+}
+
+// .csg input takes the same in-process evaluation (no openscad involved at all: no export either).
+TEST(AmfImport, ZippedAmfInCsgInputIsEvaluatedInProcess) {
+    test::TempDir dir;
+    write_zip(dir.file("z.amf"), {{"z.amf", amf(box_object(0, 0, 0, 0, 2, 3, 4))}});
+    test::write_file(dir.file("m.csg"), "hull() {\n\timport(file = \"z.amf\", layer = \"\", origin = [0, 0], scale = 1, "
+                                        "convexity = 1, $fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n}\n");
+    CsgReadOptions options;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    Tree t;
+    const Status st = read_csg_file(dir.file("m.csg"), t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.in_process, 1u);
     EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
     EXPECT_EQ(stats.openscad_runs, 0u);
 }

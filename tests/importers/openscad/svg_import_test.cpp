@@ -14,6 +14,7 @@
 #include "geometry/clipper_2d.h"
 #include "geometry/extrude.h"
 #include "geometry/svg_reader.h"
+#include "importers/openscad/csg_reader.h"
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
@@ -242,6 +243,24 @@ TEST(SvgImport, SvgLoadsWithoutOpenscadSubprocesses) {
     EXPECT_EQ(stats2.in_process, 1u);
     EXPECT_EQ(stats2.by_openscad, 0u) << stats2.first_fallback;
     EXPECT_EQ(stats2.openscad_runs, 0u);
+}
+
+// .csg input takes the same in-process evaluation (no openscad involved at all: no export either).
+TEST(SvgImport, NestedSvgInCsgInputIsEvaluatedInProcess) {
+    test::TempDir dir;
+    test::write_file(dir.file("b.svg"), page("width=\"10mm\" height=\"10mm\"", "<svg><rect width=\"1\" height=\"1\"/></svg>"));
+    test::write_file(dir.file("m.csg"), "linear_extrude(height = 2, center = false, convexity = 1, scale = [1, 1], $fn = 0, "
+                                        "$fa = 12, $fs = 2) {\n\timport(file = \"b.svg\", layer = \"\", origin = [0, 0], "
+                                        "scale = 1, convexity = 1, $fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n}\n");
+    CsgReadOptions options;
+    SubtreeEvaluationStats stats;
+    options.subtree_stats = &stats;
+    Tree t;
+    const Status st = read_csg_file(dir.file("m.csg"), t, nullptr, options);
+    ASSERT_TRUE(st.ok) << st.to_string();
+    EXPECT_EQ(stats.in_process, 1u);
+    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
+    EXPECT_EQ(stats.openscad_runs, 0u);
 }
 
 }  // namespace
