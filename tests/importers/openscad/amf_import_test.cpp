@@ -211,6 +211,15 @@ TEST(AmfReader, BrokenZipsAreLocatedErrors) {
     // An empty file is no zip: the XML reader's error.
     test::write_file(dir.file("empty.amf"), "");
     EXPECT_FALSE(geometry::read_amf_file(dir.file("empty.amf"), {}, out).ok);
+    // A FIFO nobody writes to is refused, not waited on by libzip (the test finishing shows it).
+    ASSERT_EQ(mkfifo(dir.file("fifo.amf").c_str(), 0600), 0);
+    st = geometry::read_amf_file(dir.file("fifo.amf"), {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, dir.file("fifo.amf"));
+    ASSERT_EQ(mkfifo(dir.file("fifo.3mf").c_str(), 0600), 0);
+    st = geometry::read_3mf_file(dir.file("fifo.3mf"), {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, dir.file("fifo.3mf"));
 }
 
 TEST(AmfImport, ZippedModelLoadsWithoutOpenscadSubprocesses) {
