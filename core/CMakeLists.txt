@@ -29,6 +29,7 @@ add_library(csgray_core STATIC
   box_bvh.cpp
   mesh_bvh.cpp
   object_level.cpp
+  progress_line.cpp
   render_frame.cpp
   translucent_layers.cpp
   surface_color.cpp

@@ -1,13 +1,11 @@
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
-#include <mutex>
-#include <thread>
 #include <cstdlib>
 #include <cstring>
 
 #include "core/content_digest.h"
+#include "core/progress_line.h"
 #include "ground_truth/exact_mesh.h"
 #include "ground_truth/ground_truth.h"
 #include "ground_truth/mesh_cache.h"
@@ -235,65 +233,39 @@ struct Frame {
     bool frame_root = false;    // its subtree is evaluated in `active` rotation's frame
 };
 
-// A line on stderr every second from its own thread, so that no phase is silent, however long a
-// single corefinement takes.
-class Heartbeat {
-public:
+// What the progress line (core/progress_line.h) says while a tree is evaluated: the booleans done
+// and the faces of the latest result (atomics: the evaluation counts them, the line's thread
+// reads them), then the rounding and checking of the result (set under the line's lock).
+struct BooleanProgress {
+    explicit BooleanProgress(uint64_t total) : total(total) {}
+    const uint64_t total;
     std::atomic<uint64_t> done{0};
     std::atomic<size_t> faces{0};
-    std::atomic<int> phase{0};  // 0 tessellating and booleans, 1 rounding and checking the result
+    bool checking = false;
+    size_t check_triangles = 0;
+    std::chrono::steady_clock::time_point check_start;
+    // The line's thread only: when `done` last moved.
+    uint64_t last_done = 0;
+    std::chrono::steady_clock::time_point last_change = std::chrono::steady_clock::now();
 
-    Heartbeat(bool on, uint64_t total) : total_(total), start_(std::chrono::steady_clock::now()) {
-        if (on) thread_ = std::thread([this] { run(); });
-    }
-    ~Heartbeat() {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            stop_ = true;
+    std::string line(double t) {
+        const auto now = std::chrono::steady_clock::now();
+        if (checking) {
+            // Rounding and the box-intersection sweep: about 2 s per 10^4 triangles on the 2
+            // loaded cores this was measured on (example024: 67042 in 14 s).
+            return format_text("csgray: CGAL: rounding and checking %zu triangles, %.1f s (%.1f s total, about %.0f s expected)",
+                               check_triangles, std::chrono::duration<double>(now - check_start).count(), t,
+                               std::max(1.0, double(check_triangles) * 2e-4));
         }
-        cv_.notify_all();
-        if (thread_.joinable()) thread_.join();
+        const uint64_t d = done;
+        if (d != last_done) last_done = d, last_change = now;
+        const double running = std::chrono::duration<double>(now - last_change).count();
+        // By operands, a rough guide: the last booleans of a tree are often the largest, so a
+        // boolean running long is said as such.
+        const std::string eta = running > 2 ? format_text(", this boolean running for %.0f s", running) : progress_estimate(t, d, total);
+        return format_text("csgray: CGAL: booleans %llu/%llu, %zu faces, %.1f s%s", (unsigned long long)d, (unsigned long long)total,
+                           size_t(faces), t, eta.c_str());
     }
-    void enter_check(size_t triangles) {
-        check_triangles_ = triangles;
-        check_start_ = std::chrono::steady_clock::now();
-        phase = 1;
-    }
-
-private:
-    void run() {
-        std::unique_lock<std::mutex> lock(mutex_);
-        while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
-            const auto now = std::chrono::steady_clock::now();
-            const double t = std::chrono::duration<double>(now - start_).count();
-            if (phase == 0) {
-                const uint64_t d = done;
-                if (d != last_done_) last_done_ = d, last_change_ = now;
-                const double running = std::chrono::duration<double>(now - last_change_).count();
-                char eta[96] = "";
-                // By operands, a rough guide: the last booleans of a tree are often the largest,
-                // so a boolean running long is said as such.
-                if (running > 2) std::snprintf(eta, sizeof eta, ", this boolean running for %.0f s", running);
-                else if (d > 0 && d < total_) std::snprintf(eta, sizeof eta, ", about %.0f s left", t / double(d) * double(total_ - d));
-                std::fprintf(stderr, "csgray: CGAL: booleans %llu/%llu, %zu faces, %.1f s%s\n", (unsigned long long)d,
-                             (unsigned long long)total_, size_t(faces), t, eta);
-            } else {
-                // Rounding and the box-intersection sweep: about 2 s per 10^4 triangles on the 2
-                // loaded cores this was measured on (example024: 67042 in 14 s).
-                std::fprintf(stderr, "csgray: CGAL: rounding and checking %zu triangles, %.1f s (%.1f s total, about %.0f s expected)\n",
-                             check_triangles_, std::chrono::duration<double>(now - check_start_).count(), t,
-                             std::max(1.0, double(check_triangles_) * 2e-4));
-            }
-        }
-    }
-    uint64_t total_;
-    uint64_t last_done_ = 0;
-    std::chrono::steady_clock::time_point start_, check_start_, last_change_ = std::chrono::steady_clock::now();
-    size_t check_triangles_ = 0;
-    std::mutex mutex_;
-    std::condition_variable cv_;
-    bool stop_ = false;
-    std::thread thread_;
 };
 
 Levers levers_from_environment(Levers l) {
@@ -403,7 +375,8 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     };
     const uint64_t total = count_booleans(tree, lv.spread_differences, lv.flatten_unions, same_frame);
     const auto start = std::chrono::steady_clock::now();
-    Heartbeat beat(o.progress && total > 0, total);
+    BooleanProgress progress(total);
+    ProgressLine line(o.progress && total > 0, [&](double t) { return progress.line(t); });
     const std::vector<Vec3> directions = separation_directions(tree);
     std::vector<Vec3> corners;
     auto extent_of_mesh = [&](const ExactMesh& m) {
@@ -512,7 +485,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         };
         const bool first = parent.next_child == 1;
         if (pn.kind == NodeKind::Union && lv.separate) {
-            if (!first) beat.done++;
+            if (!first) progress.done++;
             if (!produced.empty()) {
                 Part part{std::move(produced), {}};
                 part.extent = extent_of_mesh(part.mesh);
@@ -528,7 +501,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                         note_nef();
                         part.mesh = std::move(other);
                         part.extent = extent_of_mesh(part.mesh);
-                        beat.faces = part.mesh.face_count();
+                        progress.faces = part.mesh.face_count();
                         merged = true;
                         break;
                     }
@@ -556,12 +529,12 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
                 note_nef();
                 parent.extent_valid = false;
             }
-            beat.done++;
-            beat.faces = parent.result.face_count();
+            progress.done++;
+            progress.faces = parent.result.face_count();
         }
         // Nothing the remaining operands do can revive an empty intersection or difference.
         if (parent.result.empty() && pn.kind != NodeKind::Union) {
-            beat.done += parent.operands.size() - parent.next_child;
+            progress.done += parent.operands.size() - parent.next_child;
             parent.next_child = parent.operands.size();
         }
     }
@@ -576,7 +549,11 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
         return Status::error(first_nef, "the result is not a 2-manifold: solids touch along an edge or at a vertex and no later "
                                         "operation covers it (first at the operand here); a triangle mesh cannot hold it");
     const auto booleans_done = std::chrono::steady_clock::now();
-    beat.enter_check(final_mesh.face_count());
+    line.update([&] {
+        progress.checking = true;
+        progress.check_triangles = final_mesh.face_count();
+        progress.check_start = std::chrono::steady_clock::now();
+    });
     final_mesh.to_triangles(out.mesh, out.face_leaf);
     size_t folded = 0;
     if (Status st = check_rounded_mesh(out.mesh, folded); !st.ok) return st;
@@ -593,7 +570,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     const auto end = std::chrono::steady_clock::now();
     if (o.progress && total > 0)
         std::fprintf(stderr, "csgray: CGAL: %llu booleans, %zu triangles, %.1f s (of which checking and rounding the result %.1f s)\n",
-                     (unsigned long long)beat.done.load(), out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),
+                     (unsigned long long)progress.done.load(), out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),
                      std::chrono::duration<double>(end - booleans_done).count());
     if (!cache_file.empty()) {
         out.cache_file = cache_file;

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <thread>
 
+#include "core/progress_line.h"
 #include "importers/freecad/brep_cache.h"
 #include "importers/freecad/brep_worker.h"
 
@@ -45,7 +47,6 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
     BrepPoolStats local;
     local.shapes = n;
     const auto start = BrepClock::now();
-    auto last_report = start;
     const size_t workers = size_t(brep_worker_count(options));
 
     // Longest first (the BRep's size stands for its cost), so the slowest shape does not start
@@ -72,6 +73,31 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
     std::vector<Running> running;
     size_t next = 0, done = 0;
     bool expired = false;
+
+    // What the progress line names: the one running longest is the one a user waiting wants to
+    // know about. Copied under the line's lock, since the pool's own state changes as it runs.
+    struct Shown {
+        size_t done = 0, running = 0;
+        std::string longest;
+        BrepClock::time_point since;
+    } shown;
+    ProgressLine line(options.progress, [&](double seconds) {
+        if (shown.running == 0) return std::string();
+        return format_text("csgray: OpenCASCADE: %zu/%zu shapes of %s, %zu running (longest: %s, %.0f s), %.1f s of %s",
+                           shown.done, n, what.c_str(), shown.running, shown.longest.c_str(), seconds_since(shown.since),
+                           seconds, budget.c_str());
+    });
+    auto show = [&] {
+        line.update([&] {
+            shown.done = done;
+            shown.running = running.size();
+            if (running.empty()) return;
+            const Running& oldest = *std::min_element(running.begin(), running.end(),
+                                                      [](const Running& a, const Running& b) { return a.started < b.started; });
+            shown.longest = jobs[oldest.job].where.object;
+            shown.since = oldest.started;
+        });
+    };
 
     auto finish = [&](size_t j, Status st) {
         results[j].status = std::move(st);
@@ -109,6 +135,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
             running.push_back(std::move(r));
             local.peak_workers = std::max(local.peak_workers, running.size());
         }
+        show();
         if (running.empty()) continue;
 
         if (expired) {
@@ -125,7 +152,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
         std::vector<pollfd> fds(running.size());
         for (size_t k = 0; k < running.size(); ++k) fds[k] = {running[k].worker.fd, POLLIN, 0};
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - BrepClock::now()).count();
-        const int wait_ms = int(std::clamp<long long>(left, 0, 1000));  // wake at least each second for progress
+        const int wait_ms = int(std::clamp<long long>(left, 0, std::numeric_limits<int>::max()));
         int ready = poll(fds.data(), nfds_t(fds.size()), wait_ms);
         if (ready < 0 && errno != EINTR) {
             // Not expected; fall back to reading each pipe in turn (blocking) rather than spin.
@@ -161,17 +188,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
         }
         running = std::move(still);
 
-        const auto now = BrepClock::now();
-        if (options.progress && now - start > std::chrono::seconds(1) && now - last_report >= std::chrono::seconds(1) &&
-            !running.empty()) {
-            last_report = now;
-            // The one running longest is the one a user waiting wants to know about.
-            const Running& oldest = *std::min_element(running.begin(), running.end(),
-                                                      [](const Running& a, const Running& b) { return a.started < b.started; });
-            std::fprintf(stderr, "csgray: OpenCASCADE: %zu/%zu shapes of %s, %zu running (longest: %s, %.0f s), %.1f s of %s\n",
-                         done, n, what.c_str(), running.size(), jobs[oldest.job].where.object.c_str(),
-                         seconds_since(oldest.started), seconds_since(start), budget.c_str());
-        }
+        show();
     }
     for (const BrepResult& r : results) local.triangles += r.mesh.triangles.size();
     if (options.progress && seconds_since(start) > 1.0)

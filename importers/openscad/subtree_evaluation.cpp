@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include <unordered_map>
 
 #include "core/path_argument.h"
+#include "core/progress_line.h"
 #include "core/scratch_dir.h"
 #include "importers/openscad/csg_arguments.h"
 #include "importers/openscad/openscad_run.h"
@@ -358,39 +358,6 @@ SubtreeEvaluation::SubtreeEvaluation(SubtreeEvaluationOptions options, std::stri
 
 SubtreeEvaluation::~SubtreeEvaluation() = default;
 
-namespace {
-
-// Calls say(seconds) every second from its own thread while it lives, from the first second on.
-class ProgressLines {
-public:
-    template <class Say>
-    ProgressLines(bool on, Say say) {
-        if (!on) return;
-        thread_ = std::thread([this, say] {
-            const auto start = std::chrono::steady_clock::now();
-            std::unique_lock<std::mutex> lock(mutex_);
-            while (!cv_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; }))
-                say(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        });
-    }
-    ~ProgressLines() {
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            stop_ = true;
-        }
-        cv_.notify_all();
-        if (thread_.joinable()) thread_.join();
-    }
-
-private:
-    std::mutex mutex_;
-    std::condition_variable cv_;
-    bool stop_ = false;
-    std::thread thread_;
-};
-
-}  // namespace
-
 Status SubtreeEvaluation::prepare(const std::vector<PendingSubtree>& subtrees, bool has_3d_primitives) {
     const auto start = std::chrono::steady_clock::now();
     // A model of 2D objects only is refused before anything is evaluated.
@@ -442,9 +409,10 @@ Status SubtreeEvaluation::prepare(const std::vector<PendingSubtree>& subtrees, b
             tasks[t].status = impl_->evaluate_now(tasks[t].keyed, tasks[t].where, tasks[t].result);
     };
     {
-        ProgressLines progress(impl_->options.progress && !tasks.empty(), [&](double seconds) {
-            std::fprintf(stderr, "csgray: evaluating %zu subtree(s) of %s: %zu done, %.1f s\n", tasks.size(),
-                         impl_->display_file.c_str(), size_t(finished), seconds);
+        ProgressLine line(impl_->options.progress && !tasks.empty(), [&](double seconds) {
+            const size_t done = finished;
+            return format_text("csgray: evaluating %zu subtree(s) of %s: %zu done, %.1f s%s", tasks.size(),
+                               impl_->display_file.c_str(), done, seconds, progress_estimate(seconds, done, tasks.size()).c_str());
         });
         if (threads <= 1) {
             work();
