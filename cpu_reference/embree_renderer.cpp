@@ -8,8 +8,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <stdexcept>
 
 #include "core/kernel.h"
@@ -27,9 +25,8 @@ struct GeometryData {
     const std::vector<EmbreeRenderer::Placement>* placements = nullptr;  // null: all identity
 };
 
-// One ray of a query: the double-precision ray the kernel traces and its best hit so far.
-// Embree may regroup and reorder a packet's or stream's rays before it calls back, so the
-// callback finds a ray's lane by the ray's id (the lane's index), never by its slot in the call.
+// One ray of a query: the double-precision ray the kernel traces and its best hit so far, found
+// by the callback through the float ray's id (the lane's index).
 struct Lane {
     kernel::vec3 origin, dir;
     double tmin = 0;
@@ -71,7 +68,7 @@ void csg_intersect(const RTCIntersectFunctionNArguments* args) {
     const EmbreeRenderer::Placement* place =
         data->placements && !(*data->placements)[args->primID].identity ? &(*data->placements)[args->primID] : nullptr;
     const uint32_t root = (*data->roots)[args->primID];
-    // The kernel is scalar: one ray of the packet after the other.
+    // Embree calls back with N rays (one, from rtcIntersect1); the kernel is scalar.
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i]) continue;
         Lane& lane = ctx->lanes[RTCRayN_id(rays, args->N, i)];
@@ -126,20 +123,6 @@ bool inside_box(const kernel::CsgNode& n, Vec3 p) {
            p.y <= n.box_max.y && p.z <= n.box_max.z;
 }
 
-// How trace() hands rays to Embree. Single: rtcIntersect1 per ray (the default: see
-// bench/README, "Issue 22 point 2: levers", for what the others measured). Stream:
-// rtcIntersect1M over a run of rays flagged coherent, which Embree cuts into SIMD packets.
-// Packet: rtcIntersect8 on eight consecutive rays (neighbouring pixels of one row).
-// CSGRAY_EMBREE_QUERY=single|stream|packet picks one, for measuring and for the tests.
-enum class Query { Single, Stream, Packet };
-
-Query query_from_environment() {
-    const char* v = std::getenv("CSGRAY_EMBREE_QUERY");
-    if (v && std::strcmp(v, "stream") == 0) return Query::Stream;
-    if (v && std::strcmp(v, "packet") == 0) return Query::Packet;
-    return Query::Single;
-}
-
 }  // namespace
 
 struct EmbreeRenderer::Impl {
@@ -147,7 +130,6 @@ struct EmbreeRenderer::Impl {
     GeometryData whole_data, outside_data;
     RTCScene whole = nullptr, outside = nullptr;
     tbb::enumerable_thread_specific<std::unique_ptr<kernel::TraceContext>> contexts;
-    Query query = query_from_environment();  // read per renderer, so a test can set it
 };
 
 EmbreeRenderer::EmbreeRenderer(const FlatScene& scene, RendererOptions options)
@@ -221,7 +203,7 @@ EmbreeRenderer::~EmbreeRenderer() {
 
 namespace {
 
-constexpr size_t kRun = 64;  // rays per Embree call in stream mode, per lane array otherwise
+constexpr size_t kRun = 64;  // rays per lane array
 
 void set_float_ray(RTCRay& out, const Ray& r, unsigned id) {
     out.org_x = float(r.origin.x), out.org_y = float(r.origin.y), out.org_z = float(r.origin.z);
@@ -243,7 +225,6 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
         uint64_t aborted = 0;
     };
     tbb::enumerable_thread_specific<Local> locals;
-    const Query query = impl_->query;
     auto body = [&](const tbb::blocked_range<size_t>& range) {
         if (scene_.empty()) {
             for (size_t i = range.begin(); i != range.end(); ++i) hits[i] = RayHit{};
@@ -253,8 +234,6 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
         if (!context) context = std::make_unique<kernel::TraceContext>(scene_);
         Local& local = locals.local();
         Lane lanes[kRun];
-        alignas(64) RTCRayHit singles[kRun];
-        RTCScene scene_of[kRun];
         for (size_t first = range.begin(); first < range.end(); first += kRun) {
             const size_t n = std::min(kRun, range.end() - first);
             CallContext ctx;
@@ -262,7 +241,6 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
             ctx.view = &context->view();
             ctx.max_iterations = options_.max_iterations;
             ctx.lanes = lanes;
-            bool one_scene = true;
             for (size_t k = 0; k < n; ++k) {
                 const Ray& r = rays[first + k];
                 lanes[k].origin = to_kernel(r.origin);
@@ -274,34 +252,14 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
                 // Once objects have moved, nodes[0] (the scene as loaded) is stale: the objects are the
                 // scene. That stays exact for rays starting inside an object unless objects overlap there.
                 Vec3 start_point = r.origin + r.direction * r.tmin;
-                scene_of[k] = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
-                one_scene &= scene_of[k] == scene_of[0];
-                set_float_ray(singles[k].ray, r, unsigned(k));
-                singles[k].hit = RTCHit{};  // no field left for Embree to read uninitialised
-                singles[k].hit.geomID = singles[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            }
-            if (query == Query::Stream && one_scene) {
-                ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-                rtcIntersect1M(scene_of[0], &ctx.base, singles, unsigned(n), sizeof(RTCRayHit));
-            } else if (query == Query::Packet && one_scene) {
-                ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-                for (size_t k0 = 0; k0 < n; k0 += 8) {
-                    alignas(32) RTCRayHit8 packet{};
-                    alignas(32) int valid[8];
-                    for (size_t j = 0; j < 8; ++j) {
-                        const size_t k = std::min(k0 + j, n - 1);  // a short tail repeats a lane, masked off
-                        valid[j] = k0 + j < n ? -1 : 0;
-                        const RTCRay& r = singles[k].ray;
-                        packet.ray.org_x[j] = r.org_x, packet.ray.org_y[j] = r.org_y, packet.ray.org_z[j] = r.org_z;
-                        packet.ray.dir_x[j] = r.dir_x, packet.ray.dir_y[j] = r.dir_y, packet.ray.dir_z[j] = r.dir_z;
-                        packet.ray.tnear[j] = r.tnear, packet.ray.tfar[j] = r.tfar, packet.ray.time[j] = 0;
-                        packet.ray.mask[j] = r.mask, packet.ray.id[j] = r.id, packet.ray.flags[j] = 0;
-                        packet.hit.geomID[j] = packet.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
-                    }
-                    rtcIntersect8(valid, scene_of[0], &ctx.base, &packet);
-                }
-            } else {
-                for (size_t k = 0; k < n; ++k) rtcIntersect1(scene_of[k], &ctx.base, &singles[k]);
+                RTCScene scene = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
+                RTCRayHit single;
+                set_float_ray(single.ray, r, unsigned(k));
+                single.hit = RTCHit{};  // no field left for Embree to read uninitialised
+                single.hit.geomID = single.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                // One ray a call: packets and streams were measured and did not pay (bench/README,
+                // "Issue 22 point 2: levers").
+                rtcIntersect1(scene, &ctx.base, &single);
             }
             local.max_depth = std::max(local.max_depth, ctx.max_depth);
             local.max_steps = std::max(local.max_steps, ctx.max_steps);
