@@ -19,11 +19,8 @@ struct View {
     bool ortho;
 
     View(const Camera& c, int width, int height) : cam(c), w(width), h(height) {
-        f = normalize(c.target - c.eye);
-        r = normalize(cross(f, c.up));
-        u = cross(r, f);
-        th = std::tan(c.fov_degrees * kPi / 360.0);
-        a = double(w) / double(h);
+        const CameraBasis b = c.basis(w, h);
+        f = b.f, r = b.r, u = b.u, th = b.th, a = b.a;
         d = c.distance();
         ortho = c.projection == Projection::Orthographic;
     }

@@ -6,12 +6,18 @@
 
 namespace csgray {
 
+CameraBasis Camera::basis(int width, int height) const {
+    CameraBasis b;
+    b.f = normalize(target - eye);
+    b.r = normalize(cross(b.f, up));
+    b.u = cross(b.r, b.f);
+    b.th = std::tan(fov_degrees * kPi / 360.0);
+    b.a = double(width) / double(height);
+    return b;
+}
+
 Ray Camera::primary_ray(int px, int py, int width, int height) const {
-    Vec3 f = normalize(target - eye);
-    Vec3 r = normalize(cross(f, up));
-    Vec3 u = cross(r, f);
-    double th = std::tan(fov_degrees * kPi / 360.0);
-    double a = double(width) / double(height);
+    const auto [f, r, u, th, a] = basis(width, height);
     double x = (2.0 * (px + 0.5) / width - 1.0) * th * a;
     double y = (1.0 - 2.0 * (py + 0.5) / height) * th;
     if (projection == Projection::Orthographic) {

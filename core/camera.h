@@ -17,6 +17,15 @@ namespace csgray {
 
 enum class Projection { Perspective, Orthographic };
 
+// The view's frame and extents as the convention above defines them: what every ray maker and
+// projection starts from (primary_ray, PrimaryRays, the GPU's view shader, the axes overlay), so
+// all of them compute the same bits.
+struct CameraBasis {
+    Vec3 f, r, u;   // forward, right, up: orthonormal
+    double th = 0;  // tan(fov/2)
+    double a = 0;   // W/H
+};
+
 struct Camera {
     Vec3 eye{0, -10, 0};
     Vec3 target{0, 0, 0};
@@ -25,6 +34,7 @@ struct Camera {
     Projection projection = Projection::Perspective;
 
     Ray primary_ray(int px, int py, int width, int height) const;
+    CameraBasis basis(int width = 1, int height = 1) const;
     // Rejects eye == target, an up parallel to the view and fov outside (0, 180).
     Status validate() const;
 

@@ -52,10 +52,8 @@ Rgb8 preview_shade(const kernel::vec4& color, Vec3 normal, Vec3 light) {
 }
 
 Vec3 preview_light(const Camera& camera) {
-    Vec3 f = normalize(camera.target - camera.eye);
-    Vec3 r = normalize(cross(f, camera.up));
-    Vec3 u = cross(r, f);
-    return normalize(u - r - f);
+    const CameraBasis b = camera.basis();
+    return normalize(b.u - b.r - b.f);
 }
 
 kernel::vec4 surface_base_color(const Look& look, const kernel::CsgPrimitive& p) {
@@ -74,11 +72,8 @@ Rgb8 background_row(const Look& look, int y, int h) {
 PrimaryRays::PrimaryRays(const Camera& camera, int width, int height)
     : ortho_(camera.projection == Projection::Orthographic), eye_(camera.eye) {
     // Camera::primary_ray's expressions, split where they stop depending on the pixel.
-    f_ = normalize(camera.target - camera.eye);
-    Vec3 r = normalize(cross(f_, camera.up));
-    Vec3 u = cross(r, f_);
-    double th = std::tan(camera.fov_degrees * kPi / 360.0);
-    double a = double(width) / double(height);
+    const auto [f, r, u, th, a] = camera.basis(width, height);
+    f_ = f;
     distance_ = camera.distance();
     backoff_f_ = camera.ortho_backoff() * f_;
     xr_.resize(size_t(std::max(width, 0)));

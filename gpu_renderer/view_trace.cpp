@@ -37,11 +37,8 @@ Status ViewTracer::set_objects(const ObjectLevel& level, const GlLimits& limits)
 
 void ViewTracer::dispatch(const GlProgram& program, ViewOutput output, const Camera& camera, int width, int height,
                           const Look& look, int32_t highlight_id, const GlBuffer& out) const {
-    Vec3 f = normalize(camera.target - camera.eye);
-    Vec3 r = normalize(cross(f, camera.up));
-    Vec3 u = cross(r, f);
-    double th = std::tan(camera.fov_degrees * 3.14159265358979323846 / 360.0);
-    double a = double(width) / double(height);
+    // The shader's rays are Camera::primary_ray's (core/camera.h), in float: f + x (th a r) + y (th u).
+    const auto [f, r, u, th, a] = camera.basis(width, height);
     scene_.bind();
     out.bind(6);
     glUseProgram(program.id());  // uniforms below go to the bound program
