@@ -117,17 +117,12 @@ Status parse_amf(std::string_view text, const std::string& display_name, const L
             }
         }
     }
-    if (!result.ok) {
-        out.clear();
-        return result;
-    }
     // OpenSCAD warns ("Failed to parse file") and keeps what libxml2 had handed over before the
     // error, which depends on how much of the file its reader parsed ahead (a small truncated file
     // gives nothing); an error is the one answer that does not depend on that.
-    if (ret != 0 || !err.message.empty()) {
+    if (Status st = xml_read_end(std::move(result), ret, err, display_name, "AMF"); !st.ok) {
         out.clear();
-        return Status::error({display_name, err.line, 0, {}},
-                             "malformed AMF: " + (err.message.empty() ? std::string("XML error") : err.message));
+        return st;
     }
     // OpenSCAD's PolySets are what the objects hold; an object without triangles adds nothing.
     std::erase_if(out, [](const TriangleMesh& m) { return m.triangles.empty(); });

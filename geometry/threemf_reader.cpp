@@ -121,14 +121,9 @@ Status parse_3mf_model(std::string_view xml, const std::string& display_name, co
             if (!mesh.triangles.empty()) out.push_back(std::move(mesh));
         }
     }
-    if (!result.ok) {
+    if (Status st = xml_read_end(std::move(result), ret, err, display_name, "3MF model"); !st.ok) {
         out.clear();
-        return result;
-    }
-    if (ret != 0 || !err.message.empty()) {
-        out.clear();
-        return Status::error({display_name, err.line, 0, {}},
-                             "malformed 3MF model: " + (err.message.empty() ? std::string("XML error") : err.message));
+        return st;
     }
     return Status::success();
 }

@@ -47,4 +47,12 @@ int xml_node_line(xmlTextReader* reader) {
     return line > 0 && line < 2147483647L ? int(line) : xmlTextReaderGetParserLineNumber(reader);
 }
 
+Status xml_read_end(Status result, int ret, const XmlError& err, const std::string& display_name, const std::string& what) {
+    if (!result.ok) return result;
+    if (ret != 0 || !err.message.empty())
+        return Status::error({display_name, err.line, 0, {}},
+                             "malformed " + what + ": " + (err.message.empty() ? std::string("XML error") : err.message));
+    return Status::success();
+}
+
 }  // namespace csgray::geometry

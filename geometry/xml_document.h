@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/status.h"
+
 namespace csgray::geometry {
 
 struct XmlError {
@@ -28,5 +30,10 @@ XmlReader open_xml_reader(std::string_view text, const std::string& display_name
 // The line of the node the reader is on (the parser's own line runs ahead of it, up to the end of
 // the buffer it has read), else the parser's.
 int xml_node_line(xmlTextReader* reader);
+
+// How a read loop ended, as the reader's Status: `result` (the loop's own error) if it failed,
+// else "malformed WHAT: <libxml2's first error>" at its line when the last xmlTextReaderRead
+// returned an error (`ret` != 0) or libxml2 reported one, else success.
+Status xml_read_end(Status result, int ret, const XmlError& err, const std::string& display_name, const std::string& what);
 
 }  // namespace csgray::geometry

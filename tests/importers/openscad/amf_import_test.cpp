@@ -266,4 +266,17 @@ TEST(ThreeMfReader, ObjectsIndicesAndFloats) {
     EXPECT_FALSE(geometry::read_3mf_file("/nonexistent/x.3mf", {}, out).ok);
 }
 
+TEST(ThreeMfReader, TruncatedXmlIsAnErrorNamingTheLine) {
+    // Cut inside the second line's vertex list: libxml2's error at the end, on line 2, no mesh.
+    const std::string cut = "<?xml version=\"1.0\"?>\n<model unit=\"millimeter\"><resources><object id=\"1\"><mesh><vertices>"
+                            "<vertex x=\"1\" y=\"0\" z=\"0\"/>";
+    std::vector<TriangleMesh> out(1);
+    const Status st = geometry::parse_3mf_model(cut, "cut.model", {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "cut.model");
+    EXPECT_EQ(st.where.line, 2);
+    EXPECT_EQ(st.message.rfind("malformed 3MF model: ", 0), 0u) << st.message;
+    EXPECT_TRUE(out.empty());
+}
+
 }  // namespace
