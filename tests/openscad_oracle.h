@@ -167,4 +167,48 @@ inline ::testing::AssertionResult closed_and_oriented(const TriangleMesh& m) {
     return ::testing::AssertionSuccess();
 }
 
+// Parallel rays over the model's bounds from one direction, as a width x width grid: the pixels
+// on which a model's depths are compared with those of openscad's mesh.
+inline std::vector<Ray> grid_rays(const Box& bounds, Vec3 dir, int width) {
+    dir = dir / length(dir);
+    Vec3 u = cross(dir, std::fabs(dir.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0});
+    u = u / length(u);
+    const Vec3 v = cross(u, dir);
+    const double size = bounds.diagonal();
+    const Vec3 c = bounds.center() - dir * size;
+    std::vector<Ray> rays;
+    for (int y = 0; y < width; ++y)
+        for (int x = 0; x < width; ++x) {
+            const double s = ((x + 0.5) / width - 0.5) * size, t = ((y + 0.5) / width - 0.5) * size;
+            rays.push_back({c + u * s + v * t, dir, 0});
+        }
+    return rays;
+}
+
+// Calls each(k) for every facet-interior pixel k of a width x width grid of hits, and returns how
+// many there are: the pixel and its 8 neighbours hit one primitive with one normal. At silhouettes
+// and facet edges a float-rounded corner of openscad's STL may move the hit. The normals may differ
+// by 1e-5: a many-planed facet solid is traced as a mesh, whose triangles of one facet get normals
+// from float corners (1e-7 apart); neighbour facets of a 100-segment circle are 3.6 degrees apart.
+template <class Each>
+int for_each_facet_interior_pixel(const std::vector<RayHit>& hits, int width, Each&& each) {
+    int count = 0;
+    for (int y = 1; y + 1 < width; ++y)
+        for (int x = 1; x + 1 < width; ++x) {
+            const size_t k = size_t(y) * size_t(width) + size_t(x);
+            const RayHit& h = hits[k];
+            if (!h.hit()) continue;
+            bool interior = true;
+            for (int dy = -1; dy <= 1 && interior; ++dy)
+                for (int dx = -1; dx <= 1 && interior; ++dx) {
+                    const RayHit& n = hits[size_t(y + dy) * size_t(width) + size_t(x + dx)];
+                    interior = n.hit() && n.primitive == h.primitive && length(n.normal - h.normal) < 1e-5;
+                }
+            if (!interior) continue;
+            ++count;
+            each(k);
+        }
+    return count;
+}
+
 }  // namespace csgray::test::scad

@@ -193,23 +193,6 @@ TEST_P(DxfExampleLayerTest, OutlinesHaveOpenscadsPoints) {
 INSTANTIATE_TEST_SUITE_P(ShippedDxfs, DxfExampleLayerTest, testing::ValuesIn(kExampleLayers),
                          [](const testing::TestParamInfo<ExampleLayer>& info) { return std::string(info.param.name); });
 
-// A square grid of parallel rays over the bounds, looking along `dir`.
-std::vector<Ray> grid_rays(const Box& bounds, Vec3 dir, int width) {
-    dir = dir / length(dir);
-    Vec3 u = cross(dir, std::fabs(dir.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0});
-    u = u / length(u);
-    const Vec3 v = cross(u, dir);
-    const double size = bounds.diagonal();
-    const Vec3 c = bounds.center() - dir * size;
-    std::vector<Ray> rays;
-    for (int y = 0; y < width; ++y)
-        for (int x = 0; x < width; ++x) {
-            const double a = ((x + 0.5) / width - 0.5) * size, b = ((y + 0.5) / width - 0.5) * size;
-            rays.push_back({c + u * a + v * b, dir, 0});
-        }
-    return rays;
-}
-
 // The model read as the pipeline reads it, faceted, with CGAL for 3D booleans below mesh nodes:
 // no openscad process beyond the .csg export, and every facet-interior pixel (it and its 8
 // neighbours hit one primitive with one normal; at facet edges a float corner of openscad's STL
@@ -240,25 +223,14 @@ void expect_in_process_and_openscads_depths(const std::string& path) {
     const double size = b.bounds.diagonal(), tol = 2e-6 * size;
     const int width = 96;
     for (Vec3 d : {Vec3{-1, -0.7, -0.5}, Vec3{0.3, 1, -0.8}}) {
-        const std::vector<Ray> rays = grid_rays(b.bounds, d, width);
+        const std::vector<Ray> rays = scad::grid_rays(b.bounds, d, width);
         std::vector<RayHit> ha(rays.size());
         for (size_t k = 0; k < rays.size(); ++k) ha[k] = oracle_trace(a, rays[k]);
-        int compared = 0, mismatched = 0;
-        for (int y = 1; y + 1 < width; ++y)
-            for (int x = 1; x + 1 < width; ++x) {
-                const RayHit& h = ha[size_t(y) * width + x];
-                if (!h.hit()) continue;
-                bool interior = true;
-                for (int dy = -1; dy <= 1 && interior; ++dy)
-                    for (int dx = -1; dx <= 1 && interior; ++dx) {
-                        const RayHit& n = ha[size_t(y + dy) * width + x + dx];
-                        interior = n.hit() && n.primitive == h.primitive && length(n.normal - h.normal) < 1e-5;
-                    }
-                if (!interior) continue;
-                ++compared;
-                const RayHit hb = oracle_trace(b, rays[size_t(y) * width + x]);
-                if (!hb.hit() || std::fabs(hb.t - h.t) > tol) ++mismatched;
-            }
+        int mismatched = 0;
+        const int compared = scad::for_each_facet_interior_pixel(ha, width, [&](size_t k) {
+            const RayHit hb = oracle_trace(b, rays[k]);
+            if (!hb.hit() || std::fabs(hb.t - ha[k].t) > tol) ++mismatched;
+        });
         EXPECT_GT(compared, 100);
         EXPECT_EQ(mismatched, 0) << "of " << compared;
     }

@@ -123,28 +123,10 @@ TEST(FacetedFidelity, SmoothIsTheDefaultAndCubesStay) {
     }
 }
 
-// Parallel rays over the model's bounds from one direction, as a width x width grid.
-std::vector<Ray> grid_rays(const Box& bounds, Vec3 dir, int width) {
-    dir = dir / length(dir);
-    Vec3 u = cross(dir, std::fabs(dir.z) < 0.9 ? Vec3{0, 0, 1} : Vec3{1, 0, 0});
-    u = u / length(u);
-    const Vec3 v = cross(u, dir);
-    const double size = bounds.diagonal();
-    const Vec3 c = bounds.center() - dir * size;
-    std::vector<Ray> rays;
-    for (int y = 0; y < width; ++y)
-        for (int x = 0; x < width; ++x) {
-            double s = ((x + 0.5) / width - 0.5) * size, t = ((y + 0.5) / width - 0.5) * size;
-            rays.push_back({c + u * s + v * t, dir, 0});
-        }
-    return rays;
-}
-
 // Faceted depth against openscad's own mesh of the whole model (binary STL: float corners,
 // about 6e-8 of the coordinates off; depths seen up to 1.9e-7 of the model's size apart, so the
 // tolerance is 2e-6 of it).
-// Only pixels inside one facet count: the pixel and its 8 neighbours hit the same primitive
-// with the same normal; at silhouettes and facet edges a float-rounded corner may move the hit.
+// Only pixels inside one facet count (scad::for_each_facet_interior_pixel).
 // At least `min_compared` facet-interior pixels per direction (default: a 50th of the grid).
 void expect_faceted_depths_match(const std::string& example, int width, bool curved, int min_compared = -1) {
     SCOPED_TRACE(example);
@@ -161,32 +143,18 @@ void expect_faceted_depths_match(const std::string& example, int width, bool cur
     const double size = a.bounds.diagonal();
     const double tol = 2e-6 * size;  // 10x the worst seen (1.9e-7), from float corners at grazing facets
     for (Vec3 dir : {Vec3{-1, -0.7, -0.5}, Vec3{0.3, 1, -0.8}}) {
-        const std::vector<Ray> rays = grid_rays(a.bounds, dir, width);
+        const std::vector<Ray> rays = scad::grid_rays(a.bounds, dir, width);
         std::vector<RayHit> ha(rays.size());
         for (size_t i = 0; i < rays.size(); ++i) ha[i] = oracle_trace(a, rays[i]);
-        int compared = 0, mismatched = 0, smooth_mismatched = 0;
+        int mismatched = 0, smooth_mismatched = 0;
         double worst = 0;
-        for (int y = 1; y + 1 < width; ++y)
-            for (int x = 1; x + 1 < width; ++x) {
-                const RayHit& h = ha[size_t(y) * width + x];
-                if (!h.hit()) continue;
-                // Same facet: a many-planed facet solid is traced as a mesh, whose triangles of
-                // one facet get normals from float corners (1e-7 apart); neighbour facets of a
-                // 100-segment circle are 3.6 degrees apart.
-                bool interior = true;
-                for (int dy = -1; dy <= 1 && interior; ++dy)
-                    for (int dx = -1; dx <= 1 && interior; ++dx) {
-                        const RayHit& n = ha[size_t(y + dy) * width + x + dx];
-                        interior = n.hit() && n.primitive == h.primitive && length(n.normal - h.normal) < 1e-5;
-                    }
-                if (!interior) continue;
-                ++compared;
-                const Ray& r = rays[size_t(y) * width + x];
-                RayHit hb = oracle_trace(b, r), hc = oracle_trace(c, r);
-                if (!hb.hit() || std::fabs(hb.t - h.t) > tol) ++mismatched;
-                if (hb.hit()) worst = std::max(worst, std::fabs(hb.t - h.t) / size);
-                if (!hc.hit() || std::fabs(hc.t - hb.t) > tol) ++smooth_mismatched;
-            }
+        const int compared = scad::for_each_facet_interior_pixel(ha, width, [&](size_t k) {
+            const RayHit& h = ha[k];
+            const RayHit hb = oracle_trace(b, rays[k]), hc = oracle_trace(c, rays[k]);
+            if (!hb.hit() || std::fabs(hb.t - h.t) > tol) ++mismatched;
+            if (hb.hit()) worst = std::max(worst, std::fabs(hb.t - h.t) / size);
+            if (!hc.hit() || std::fabs(hc.t - hb.t) > tol) ++smooth_mismatched;
+        });
         std::printf("%s: %d facet-interior pixels of %d compared: faceted %d mismatched (worst |dt| %.1e of the size), "
                     "smooth %d\n",
                     example.c_str(), compared, width * width, mismatched, worst, smooth_mismatched);
@@ -466,7 +434,7 @@ TEST_P(InProcessBooleanTest, TracesToOpenscadsMeshWithoutOpenscadSubprocesses) {
     const double tol = 2e-6 * a.bounds.diagonal();
     int compared = 0, mismatched = 0;
     for (Vec3 direction : {Vec3{-1, -0.7, -0.5}, Vec3{0.3, 1, -0.8}}) {
-        const std::vector<Ray> rays = grid_rays(b.bounds, direction, 96);
+        const std::vector<Ray> rays = scad::grid_rays(b.bounds, direction, 96);
         for (const Ray& r : rays) {
             RayHit ha = oracle_trace(a, r), hb = oracle_trace(b, r);
             if (ha.hit() != hb.hit()) {
