@@ -19,7 +19,8 @@ namespace {
 
 // A 10 mm cube's corners; faces in openscad's order (clockwise seen from outside).
 const char* kCorners = "[[0,0,0],[10,0,0],[10,10,0],[0,10,0],[0,0,10],[10,0,10],[10,10,10],[0,10,10]]";
-const char* kCubeFaces = "[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3]]";
+// The cube without its top face ([7,6,5,4]): open, 4 border edges.
+const char* kOpenCubeFaces = "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]";
 
 std::string polyhedron(const std::string& points, const std::string& faces) {
     return "polyhedron(points=" + points + ", faces=" + faces + ");";
@@ -31,23 +32,27 @@ struct Export {
     TriangleMesh mesh;
 };
 
-// openscad's export of `scad` (written as dir/name.scad) and its log.
-Export openscad_run(const test::TempDir& dir, const std::string& scad, const std::string& name) {
+// `command` run, its log, and the STL `out` it wrote when it succeeded.
+Export run_export(const std::string& command, const std::string& out) {
     Export r;
+    r.rc = test::run_command(command + " 2>&1", &r.log);
+    if (r.rc == 0) {
+        EXPECT_TRUE(openscad::read_stl_file(out, r.mesh).ok) << r.log;
+    }
+    return r;
+}
+
+// openscad's export of `scad` (written as dir/name.scad).
+Export openscad_run(const test::TempDir& dir, const std::string& scad, const std::string& name) {
     const std::string in = dir.file(name + ".scad"), out = dir.file(name + "_openscad.stl");
     test::write_file(in, scad + "\n");
-    r.rc = test::run_command("openscad --export-format binstl -o " + out + " " + in + " 2>&1", &r.log);
-    if (r.rc == 0) EXPECT_TRUE(openscad::read_stl_file(out, r.mesh).ok) << r.log;
-    return r;
+    return run_export("openscad --export-format binstl -o " + out + " " + in, out);
 }
 
 // csgray's exact mesh of the same file (written by openscad_run first).
 Export csgray_run(const test::TempDir& dir, const std::string& name) {
-    Export r;
     const std::string in = dir.file(name + ".scad"), out = dir.file(name + "_csgray.stl");
-    r.rc = test::run_command(test::csgray_binary() + " convert --no-cache " + in + " " + out + " 2>&1", &r.log);
-    if (r.rc == 0) EXPECT_TRUE(openscad::read_stl_file(out, r.mesh).ok) << r.log;
-    return r;
+    return run_export(test::csgray_binary() + " convert --no-cache " + in + " " + out, out);
 }
 
 bool has(const std::string& log, const std::string& text) { return log.find(text) != std::string::npos; }
@@ -78,19 +83,30 @@ void expect_same_volume(const Export& csgray, const Export& openscad) {
     EXPECT_NEAR(ours, theirs, 1e-6 * std::max(1.0, std::fabs(theirs))) << csgray.log << "\n--- openscad:\n" << openscad.log;
 }
 
+// Both programs on `scad` (written as dir/name.scad): openscad's export must succeed with
+// `volume`, csgray's with the same volume; their runs, for the checks of what each said.
+struct Both {
+    Export openscad, csgray;
+};
+Both run_both(const test::TempDir& dir, const std::string& scad, const std::string& name, double volume) {
+    Both b;
+    b.openscad = openscad_run(dir, scad, name);
+    EXPECT_EQ(b.openscad.rc, 0) << b.openscad.log;
+    EXPECT_NEAR(test::scad::volume(b.openscad.mesh), volume, 1e-6) << b.openscad.log;
+    b.csgray = csgray_run(dir, name);
+    EXPECT_EQ(b.csgray.rc, 0) << b.csgray.log;
+    expect_same_volume(b.csgray, b.openscad);
+    return b;
+}
+
 TEST(MeshRepair, OpenPolyhedronBesideACubeIsLeftOutAsOpenscadDoes) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
     // The cube without its top face, beside a cube: openscad refuses the open one and goes on.
     const std::string scad = "cube(10);\ntranslate([20,0,0]) " +
-                             polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]");
-    const Export o = openscad_run(dir, scad, "open");
-    ASSERT_EQ(o.rc, 0) << o.log;
+                             polyhedron(kCorners, kOpenCubeFaces);
+    const auto [o, c] = run_both(dir, scad, "open", 1000);
     EXPECT_TRUE(has(o.log, "The given mesh is not closed! Unable to convert to CGAL_Nef_Polyhedron.")) << o.log;
-    EXPECT_NEAR(test::scad::volume(o.mesh), 1000, 1e-6);
-    const Export c = csgray_run(dir, "open");
-    ASSERT_EQ(c.rc, 0) << c.log;
-    expect_same_volume(c, o);
     EXPECT_TRUE(located(c.log, "the mesh is not closed (4 border edges): left out of the result, as OpenSCAD's render leaves it out",
                         dir.file("open.scad"), true));
 }
@@ -99,7 +115,7 @@ TEST(MeshRepair, OpenPolyhedronAsTheWholeModelIsAnErrorWhereOpenscadExportsItOpe
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
     // No boolean: openscad never converts it to a Nef polyhedron and writes its 5 faces as they are.
-    const Export o = openscad_run(dir, polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]"), "alone");
+    const Export o = openscad_run(dir, polyhedron(kCorners, kOpenCubeFaces), "alone");
     ASSERT_EQ(o.rc, 0) << o.log;
     EXPECT_FALSE(has(o.log, "not closed")) << o.log;
     EXPECT_EQ(o.mesh.triangles.size(), 10u);
@@ -114,7 +130,7 @@ TEST(MeshRepair, CachedMeshRepeatsTheRepairWarning) {
     test::TempDir dir;
     const std::string in = dir.file("cached.scad");
     test::write_file(in, "cube(10);\ntranslate([20,0,0]) " +
-                             polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]") + "\n");
+                             polyhedron(kCorners, kOpenCubeFaces) + "\n");
     const std::string cmd = "CSGRAY_CACHE_DIR=" + dir.file("cache") + " " + test::csgray_binary() + " convert " + in + " ";
     std::string first, second;
     ASSERT_EQ(test::run_command(cmd + dir.file("a.stl") + " 2>&1", &first), 0) << first;
@@ -129,14 +145,9 @@ TEST(MeshRepair, CachedMeshRepeatsTheRepairWarning) {
 TEST(MeshRepair, OpenPolyhedronAsMinuendEmptiesTheDifferenceAsOpenscadDoes) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
-    const std::string scad = "difference() { " + polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]") +
+    const std::string scad = "difference() { " + polyhedron(kCorners, kOpenCubeFaces) +
                              " translate([5,5,5]) cube(10); }\ncube(5);";
-    const Export o = openscad_run(dir, scad, "minuend");
-    ASSERT_EQ(o.rc, 0) << o.log;
-    EXPECT_NEAR(test::scad::volume(o.mesh), 125, 1e-6);  // only cube(5) is left
-    const Export c = csgray_run(dir, "minuend");
-    ASSERT_EQ(c.rc, 0) << c.log;
-    expect_same_volume(c, o);
+    const Export c = run_both(dir, scad, "minuend", 125).csgray;  // only cube(5) is left
     EXPECT_TRUE(located(c.log, "left out of the result", dir.file("minuend.scad"), true));
 }
 
@@ -147,13 +158,8 @@ TEST(MeshRepair, FaceWoundAgainstItsNeighboursLeavesThePolyhedronOutAsOpenscadDo
     // open, and the object is left out; the cube beside it stays.
     const std::string scad = "difference() { " + polyhedron(kCorners, "[[3,2,1,0],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3]]") +
                              " translate([5,5,5]) cube(10); }\ntranslate([30,0,0]) cube(5);";
-    const Export o = openscad_run(dir, scad, "wound");
-    ASSERT_EQ(o.rc, 0) << o.log;
+    const auto [o, c] = run_both(dir, scad, "wound", 125);
     EXPECT_TRUE(has(o.log, "The given mesh is not closed!")) << o.log;
-    EXPECT_NEAR(test::scad::volume(o.mesh), 125, 1e-6);
-    const Export c = csgray_run(dir, "wound");
-    ASSERT_EQ(c.rc, 0) << c.log;
-    expect_same_volume(c, o);
     EXPECT_TRUE(located(c.log, "skipped (each would make the surface non-manifold", dir.file("wound.scad"), true));
     EXPECT_TRUE(has(line_with(c.log, "skipped (each would"), "left out of the result")) << c.log;
 }
@@ -181,13 +187,8 @@ TEST(MeshRepair, EdgeSharingPolyhedronAndOpenImportAreLeftOutAsOpenscadDoes) {
     for (const auto& [name, scad, volume] :
          {std::tuple<std::string, std::string, double>{"edge_pair", edge_pair, 125}, {"open_import", open_import, 1000}}) {
         SCOPED_TRACE(name);
-        const Export o = openscad_run(dir, scad, name);
-        ASSERT_EQ(o.rc, 0) << o.log;
+        const auto [o, c] = run_both(dir, scad, name, volume);
         EXPECT_TRUE(has(o.log, "The given mesh is not closed! Unable to convert to CGAL_Nef_Polyhedron.")) << o.log;
-        EXPECT_NEAR(test::scad::volume(o.mesh), volume, 1e-6);
-        const Export c = csgray_run(dir, name);
-        ASSERT_EQ(c.rc, 0) << c.log;
-        expect_same_volume(c, o);
         EXPECT_TRUE(located(c.log, "left out of the result, as OpenSCAD's render leaves it out", dir.file(name + ".scad"), true));
     }
 }
@@ -197,12 +198,7 @@ TEST(MeshRepair, EveryFaceInwardIsTheSameSolidAsInOpenscad) {
     test::TempDir dir;
     const std::string scad = "difference() { " + polyhedron(kCorners, "[[3,2,1,0],[0,1,5,4],[4,5,6,7],[1,2,6,5],[2,3,7,6],[3,0,4,7]]") +
                              " translate([5,5,5]) cube(10); }";
-    const Export o = openscad_run(dir, scad, "inward");
-    ASSERT_EQ(o.rc, 0) << o.log;
-    EXPECT_NEAR(test::scad::volume(o.mesh), 875, 1e-6);
-    const Export c = csgray_run(dir, "inward");
-    ASSERT_EQ(c.rc, 0) << c.log;
-    expect_same_volume(c, o);
+    run_both(dir, scad, "inward", 875);
 }
 
 TEST(MeshRepair, DuplicateAndZeroAreaFacesAreSkippedAsOpenscadDoes) {
@@ -218,13 +214,8 @@ TEST(MeshRepair, DuplicateAndZeroAreaFacesAreSkippedAsOpenscadDoes) {
                                   " translate([5,5,5]) cube(10); }";
     for (const auto& [name, scad] : {std::pair<std::string, std::string>{"degenerate", degenerate}, {"duplicate", duplicate}}) {
         SCOPED_TRACE(name);
-        const Export o = openscad_run(dir, scad, name);
-        ASSERT_EQ(o.rc, 0) << o.log;
+        const auto [o, c] = run_both(dir, scad, name, 875);
         EXPECT_FALSE(has(o.log, "ERROR")) << o.log;
-        EXPECT_NEAR(test::scad::volume(o.mesh), 875, 1e-6);
-        const Export c = csgray_run(dir, name);
-        ASSERT_EQ(c.rc, 0) << c.log;
-        expect_same_volume(c, o);
         EXPECT_TRUE(located(c.log, "1 triangle skipped (each would make the surface non-manifold", dir.file(std::string(name) + ".scad"), true));
         EXPECT_TRUE(has(line_with(c.log, "1 triangle skipped"), "the rest is closed and is used")) << c.log;
     }
@@ -262,7 +253,7 @@ TEST(MeshRepair, CompareAgreesWithOpenscadOnRepairedModels) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
     const std::string models[] = {
-        "cube(10);\ntranslate([20,0,0]) " + polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[5,6,2,1],[6,7,3,2],[7,4,0,3]]"),
+        "cube(10);\ntranslate([20,0,0]) " + polyhedron(kCorners, kOpenCubeFaces),
         "difference() { " + polyhedron(kCorners, "[[0,1,2,3],[4,5,1,0],[7,6,5,4],[5,6,2,1],[6,7,3,2],[7,4,0,3],[0,1,1],[4,5,6,6]]") +
             " translate([5,5,5]) cube(10); }",
     };

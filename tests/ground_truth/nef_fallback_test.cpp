@@ -43,34 +43,31 @@ Tree edge_touching(NodeKind outer, const Affine& third) {
     return t;
 }
 
-TEST(NefFallback, EdgeTouchingUnionCoveredLaterIsAClosedMesh) {
-    // C = [0.5,1.5]^2 x [0,1] covers the edge: 1 + 1 + 1 - 0.25 - 0.25.
-    const Tree t = edge_touching(NodeKind::Union, box({0.5, 0.5, 0}, {1, 1, 1}));
+// `t` evaluates to a closed mesh of `volume` (as reported and as summed from its triangles) after
+// a boolean done with Nef polyhedra warned at leaf1; faces keep their leaves through the Nef
+// polyhedron, so every leaf shows on the surface.
+void expect_closed_after_nef(const Tree& t, bool flatten, double volume) {
     ground_truth::EvaluatedMesh m;
-    const Status st = ground_truth::evaluate(t, plain(false), m);
+    const Status st = ground_truth::evaluate(t, plain(flatten), m);
     ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_NEAR(m.volume, 2.5, 1e-12);
-    EXPECT_NEAR(test::mesh_volume(m.mesh), 2.5, 1e-12);
+    EXPECT_NEAR(m.volume, volume, 1e-12);
+    EXPECT_NEAR(test::mesh_volume(m.mesh), volume, 1e-12);
     EXPECT_TRUE(test::closed_and_oriented(m.mesh));
     EXPECT_TRUE(warns_nef(m, "leaf1")) << (m.warnings.empty() ? "no warning" : m.warnings[0].message);
-    // Faces keep their leaves through the Nef polyhedron: every leaf shows on the surface.
     ASSERT_EQ(m.face_leaf.size(), m.mesh.triangles.size());
     const std::set<int32_t> leaves(m.face_leaf.begin(), m.face_leaf.end());
     EXPECT_EQ(leaves, (std::set<int32_t>{0, 1, 2}));
 }
 
+TEST(NefFallback, EdgeTouchingUnionCoveredLaterIsAClosedMesh) {
+    // C = [0.5,1.5]^2 x [0,1] covers the edge: 1 + 1 + 1 - 0.25 - 0.25.
+    expect_closed_after_nef(edge_touching(NodeKind::Union, box({0.5, 0.5, 0}, {1, 1, 1})), false, 2.5);
+}
+
 TEST(NefFallback, DifferenceOfANefOperandComesBackAsAMesh) {
-    // (A + B) - C, C through the whole height: the cut removes the shared edge, 2 - 0.25 - 0.25.
-    const Tree t = edge_touching(NodeKind::Difference, box({0.5, 0.5, -0.5}, {1, 1, 2}));
-    ground_truth::EvaluatedMesh m;
-    const Status st = ground_truth::evaluate(t, plain(true), m);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_NEAR(m.volume, 1.5, 1e-12);
-    EXPECT_NEAR(test::mesh_volume(m.mesh), 1.5, 1e-12);
-    EXPECT_TRUE(test::closed_and_oriented(m.mesh));
-    EXPECT_TRUE(warns_nef(m, "leaf1"));
-    const std::set<int32_t> leaves(m.face_leaf.begin(), m.face_leaf.end());
-    EXPECT_EQ(leaves, (std::set<int32_t>{0, 1, 2}));  // C's faces line the cut
+    // (A + B) - C, C through the whole height: the cut removes the shared edge, 2 - 0.25 - 0.25;
+    // C's faces line the cut.
+    expect_closed_after_nef(edge_touching(NodeKind::Difference, box({0.5, 0.5, -0.5}, {1, 1, 2})), true, 1.5);
 }
 
 TEST(NefFallback, FlattenedUnionMeetsTheCoveringOperandFirst) {

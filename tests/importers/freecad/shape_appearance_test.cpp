@@ -73,15 +73,23 @@ void expect_color(const Color& c, uint32_t packed, float alpha) {
     EXPECT_FLOAT_EQ(c.a, alpha);
 }
 
+// A document of one Part::Box "Box" whose view provider holds `properties`, with `data` as its
+// ShapeAppearance entry, read into `tree`: it must load with the one primitive.
+::testing::AssertionResult read_box(const test::TempDir& dir, const std::string& properties, const std::string& data, Tree& tree,
+                                    Diagnostics* warnings = nullptr) {
+    const Status st = import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})},
+                                   {"GuiDocument.xml", gui_document("Box", properties)},
+                                   {"ShapeAppearance", data}},
+                             &tree, warnings);
+    if (!st.ok) return ::testing::AssertionFailure() << st.to_string();
+    if (tree.primitives.size() != 1) return ::testing::AssertionFailure() << tree.primitives.size() << " primitives";
+    return ::testing::AssertionSuccess();
+}
+
 TEST(FreecadAppearance, OneMaterialColoursTheWholeShapeWithItsTransparency) {
     test::TempDir dir;
     Tree tree;
-    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})},
-                             {"GuiDocument.xml", gui_document("Box", appearance_property())},
-                             {"ShapeAppearance", material_list({{0x3366ccffu, 0.25f}})}},
-                       &tree);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    ASSERT_EQ(tree.primitives.size(), 1u);
+    ASSERT_TRUE(read_box(dir, appearance_property(), material_list({{0x3366ccffu, 0.25f}}), tree));
     ASSERT_TRUE(tree.primitives[0].has_color);
     expect_color(tree.primitives[0].color, 0x3366ccffu, 0.75f);  // the packed alpha is not FreeCAD 1.0's opacity
 }
@@ -93,24 +101,14 @@ TEST(FreecadAppearance, WinsOverAShapeColorInTheSameViewProvider) {
         "<Property name=\"ShapeColor\" type=\"App::PropertyColor\"><PropertyColor value=\"4278190080\"/></Property>" +
         appearance_property();
     Tree tree;
-    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})},
-                             {"GuiDocument.xml", gui_document("Box", props)},
-                             {"ShapeAppearance", material_list({{0x10ff20ffu, 0.f}})}},
-                       &tree);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    ASSERT_EQ(tree.primitives.size(), 1u);
+    ASSERT_TRUE(read_box(dir, props, material_list({{0x10ff20ffu, 0.f}}), tree));
     expect_color(tree.primitives[0].color, 0x10ff20ffu, 1.f);
 }
 
 TEST(FreecadAppearance, DevelopmentBuildFilesWithoutVersionAreRead) {
     test::TempDir dir;
     Tree tree;
-    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})},
-                             {"GuiDocument.xml", gui_document("Box", appearance_property(false))},
-                             {"ShapeAppearance", material_list({{0xff8000ffu, 0.5f}}, false, -1)}},
-                       &tree);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    ASSERT_EQ(tree.primitives.size(), 1u);
+    ASSERT_TRUE(read_box(dir, appearance_property(false), material_list({{0xff8000ffu, 0.5f}}, false, -1), tree));
     expect_color(tree.primitives[0].color, 0xff8000ffu, 0.5f);
 }
 
@@ -120,12 +118,7 @@ TEST(FreecadAppearance, ShortDataWarnsAndKeepsFreecadsDefaultGrey) {
     data.resize(data.size() - 10);  // the second material cut short
     Tree tree;
     Diagnostics warnings;
-    Status st = import(dir, {{"Document.xml", document({{"Part::Box", "Box", box_properties()}})},
-                             {"GuiDocument.xml", gui_document("Box", appearance_property())},
-                             {"ShapeAppearance", data}},
-                       &tree, &warnings);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    ASSERT_EQ(tree.primitives.size(), 1u);
+    ASSERT_TRUE(read_box(dir, appearance_property(), data, tree, &warnings));
     expect_color(tree.primitives[0].color, 0xccccccffu, 1.f);  // FreeCAD's default 0.8 grey
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].message.find("ShapeAppearance"), std::string::npos) << warnings[0].message;

@@ -3,9 +3,6 @@
 // and of the quirks its reader has, give the vertices of openscad's STL of the same import; a
 // model importing one loads with no openscad run beyond the .csg export.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-
-#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -15,6 +12,7 @@
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
+#include "xml_entity_targets.h"
 
 using namespace csgray;
 using namespace csgray::openscad;
@@ -178,19 +176,13 @@ TEST(ThreeMfImport, OpenscadsOwnExportReadsBack) {
 // shows it).
 TEST(AmfReader, ExternalEntitiesAreNeverRead) {
     test::TempDir dir;
-    const std::string number = dir.file("number"), fifo = dir.file("fifo");
-    {
-        std::FILE* f = std::fopen(number.c_str(), "w");
-        ASSERT_NE(f, nullptr);
-        std::fputs("7.5", f);
-        std::fclose(f);
-    }
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    test::EntityTargets to;
+    ASSERT_TRUE(test::make_entity_targets(dir, "7.5", to));
     std::string body = box_object(0, 0, 0, 0, 1, 1, 1);
     body.replace(body.find("<x>1.000000</x>"), 15, "<x>&n;</x>");
     body.replace(body.find("<y>1.000000</y>"), 15, "<y>&f;</y>");
-    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE amf [\n<!ENTITY n SYSTEM \"" + number +
-                            "\">\n<!ENTITY f SYSTEM \"" + fifo + "\">\n]>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n";
+    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE amf [\n<!ENTITY n SYSTEM \"" + to.file +
+                            "\">\n<!ENTITY f SYSTEM \"" + to.fifo + "\">\n]>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n";
     std::vector<TriangleMesh> out;
     bool zipped = false;
     const Status st = geometry::parse_amf(doc, "ent.amf", {}, out, zipped);

@@ -4,9 +4,6 @@
 // binary STL); what the reader leaves to openscad (a nested <svg>) is reported as such, and a model
 // importing a supported SVG loads with no openscad run beyond the .csg export.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-
-#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -17,6 +14,7 @@
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
+#include "xml_entity_targets.h"
 
 using namespace csgray;
 using namespace csgray::openscad;
@@ -148,16 +146,10 @@ TEST(SvgReader, NestedSvgIsLeftToOpenscadAndBadXmlIsAnError) {
 // and one naming a FIFO nobody writes to does not block (the test finishing shows it).
 TEST(SvgReader, ExternalEntitiesAreNeverRead) {
     test::TempDir dir;
-    const std::string shape = dir.file("shape.xml"), fifo = dir.file("fifo");
-    {
-        std::FILE* f = std::fopen(shape.c_str(), "w");
-        ASSERT_NE(f, nullptr);
-        std::fputs("<rect x=\"0\" y=\"0\" width=\"5\" height=\"5\"/>", f);
-        std::fclose(f);
-    }
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
-    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg [\n<!ENTITY x SYSTEM \"" + shape +
-                            "\">\n<!ENTITY f SYSTEM \"" + fifo +
+    test::EntityTargets to;
+    ASSERT_TRUE(test::make_entity_targets(dir, "<rect x=\"0\" y=\"0\" width=\"5\" height=\"5\"/>", to));
+    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg [\n<!ENTITY x SYSTEM \"" + to.file +
+                            "\">\n<!ENTITY f SYSTEM \"" + to.fifo +
                             "\">\n]>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10mm\" height=\"10mm\">\n&x;\n&f;\n</svg>\n";
     geometry::Polygon2d p;
     std::string why;
