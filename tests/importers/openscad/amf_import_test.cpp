@@ -4,9 +4,6 @@
 // vertices of openscad's STL of the same import; a model importing one loads with no openscad run
 // beyond the .csg export.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-
-#include <cstdio>
 
 #include <string>
 #include <vector>
@@ -18,6 +15,7 @@
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
+#include "xml_entity_targets.h"
 
 using namespace csgray;
 using namespace csgray::openscad;
@@ -291,19 +289,13 @@ TEST(ThreeMfImport, OpenscadsOwnExportReadsBack) {
 // shows it).
 TEST(AmfReader, ExternalEntitiesAreNeverRead) {
     test::TempDir dir;
-    const std::string number = dir.file("number"), fifo = dir.file("fifo");
-    {
-        std::FILE* f = std::fopen(number.c_str(), "w");
-        ASSERT_NE(f, nullptr);
-        std::fputs("7.5", f);
-        std::fclose(f);
-    }
-    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    test::EntityTargets to;
+    ASSERT_TRUE(test::make_entity_targets(dir, "7.5", to));
     std::string body = box_object(0, 0, 0, 0, 1, 1, 1);
     body.replace(body.find("<x>1.000000</x>"), 15, "<x>&n;</x>");
     body.replace(body.find("<y>1.000000</y>"), 15, "<y>&f;</y>");
-    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE amf [\n<!ENTITY n SYSTEM \"" + number +
-                            "\">\n<!ENTITY f SYSTEM \"" + fifo + "\">\n]>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n";
+    const std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE amf [\n<!ENTITY n SYSTEM \"" + to.file +
+                            "\">\n<!ENTITY f SYSTEM \"" + to.fifo + "\">\n]>\n<amf unit=\"millimeter\">\n" + body + "\n</amf>\n";
     std::vector<TriangleMesh> out;
     const Status st = geometry::parse_amf(doc, "ent.amf", {}, out);
     EXPECT_TRUE(st.ok) << st.to_string();
@@ -375,6 +367,19 @@ TEST(ThreeMfReader, ObjectsIndicesAndFloats) {
     EXPECT_EQ(st.where.file, "bad.model");
     EXPECT_TRUE(out.empty());
     EXPECT_FALSE(geometry::read_3mf_file("/nonexistent/x.3mf", {}, out).ok);
+}
+
+TEST(ThreeMfReader, TruncatedXmlIsAnErrorNamingTheLine) {
+    // Cut inside the second line's vertex list: libxml2's error at the end, on line 2, no mesh.
+    const std::string cut = "<?xml version=\"1.0\"?>\n<model unit=\"millimeter\"><resources><object id=\"1\"><mesh><vertices>"
+                            "<vertex x=\"1\" y=\"0\" z=\"0\"/>";
+    std::vector<TriangleMesh> out(1);
+    const Status st = geometry::parse_3mf_model(cut, "cut.model", {}, out);
+    EXPECT_FALSE(st.ok);
+    EXPECT_EQ(st.where.file, "cut.model");
+    EXPECT_EQ(st.where.line, 2);
+    EXPECT_EQ(st.message.rfind("malformed 3MF model: ", 0), 0u) << st.message;
+    EXPECT_TRUE(out.empty());
 }
 
 }  // namespace
