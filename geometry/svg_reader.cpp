@@ -779,9 +779,7 @@ Status parse_svg(std::string_view text, const std::string& display_name, const S
         }
     }
     owned.reset();
-    if (ret != 0 || !err.message.empty())
-        return Status::error({display_name, err.line, 0, {}},
-                             "malformed SVG: " + (err.message.empty() ? std::string("XML error") : err.message));
+    if (Status st = xml_read_end(Status::success(), ret, err, display_name, "SVG"); !st.ok) return st;
 
     // import_svg: the page's size and viewBox give the scale and alignment; points are flipped
     // to y up from the page's height. Each <svg>, nested ones too, sets the page anew in document
