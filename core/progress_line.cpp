@@ -10,7 +10,7 @@ ProgressLine::ProgressLine(bool on, std::function<std::string(double seconds)> t
     if (on && text_) thread_ = std::thread([this] { run(); });
 }
 
-ProgressLine::~ProgressLine() {
+void ProgressLine::stop() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;

@@ -19,8 +19,10 @@ public:
     // It runs on the line's own thread, under the lock update() takes. `on` false (stderr is not
     // wanted: the caller's progress option) starts no thread and writes nothing.
     ProgressLine(bool on, std::function<std::string(double seconds)> text);
-    // Stops the thread; no line is written after it returns.
-    ~ProgressLine();
+    // Stops the thread; no line is written after it returns. For a step that prints its own
+    // summary: stop first, so that no progress line can follow the summary.
+    void stop();
+    ~ProgressLine() { stop(); }
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
 

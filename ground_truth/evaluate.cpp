@@ -568,6 +568,7 @@ Status evaluate(const Tree& input, const EvaluateOptions& o, EvaluatedMesh& out)
     out.volume = accurate_volume(out.mesh);
     out.chord_error = chord;
     const auto end = std::chrono::steady_clock::now();
+    line.stop();
     if (o.progress && total > 0)
         std::fprintf(stderr, "csgray: CGAL: %llu booleans, %zu triangles, %.1f s (of which checking and rounding the result %.1f s)\n",
                      (unsigned long long)progress.done.load(), out.mesh.triangles.size(), std::chrono::duration<double>(end - start).count(),

@@ -146,6 +146,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
                                                 " (the deadline for all shapes of this file); the shape is left out"));
             }
             running.clear();
+            show();
             continue;
         }
 
@@ -190,6 +191,7 @@ void read_breps(const std::vector<BrepJob>& jobs, const BrepMeshOptions& options
 
         show();
     }
+    line.stop();
     for (const BrepResult& r : results) local.triangles += r.mesh.triangles.size();
     if (options.progress && seconds_since(start) > 1.0)
         std::fprintf(stderr,

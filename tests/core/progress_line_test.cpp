@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -73,6 +74,40 @@ TEST(ProgressLine, OffWritesNothing) {
     }
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
     EXPECT_EQ(calls, 0);
+}
+
+// A step that prints its own summary stops the line first (the CGAL summary, the BRep pool's):
+// once stop() returns, text() is never called again, however long the owner lives on.
+TEST(ProgressLine, StopIsFinalBeforeTheOwnerGoes) {
+    std::mutex m;
+    std::condition_variable cv;
+    int calls = 0;
+    testing::internal::CaptureStderr();
+    {
+        ProgressLine line(true, [&](double) {
+            std::lock_guard<std::mutex> lock(m);
+            ++calls;
+            cv.notify_all();
+            return std::string("csgray: test: running");
+        });
+        {
+            std::unique_lock<std::mutex> lock(m);
+            ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(30), [&] { return calls >= 1; }));
+        }
+        line.stop();
+        const int at_stop = calls;
+        std::fprintf(stderr, "csgray: test: summary\n");
+        line.stop();  // twice is harmless (the destructor stops again)
+        int seen = 0;
+        line.update([&] { seen = 1; });  // still runs the change, with no thread
+        EXPECT_EQ(seen, 1);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // a line would be due by now
+        EXPECT_EQ(calls, at_stop);
+    }
+    const std::string err = testing::internal::GetCapturedStderr();
+    const std::string summary = "csgray: test: summary\n";
+    ASSERT_GE(err.size(), summary.size());
+    EXPECT_EQ(err.substr(err.size() - summary.size()), summary);  // nothing after the summary
 }
 
 }  // namespace
