@@ -98,7 +98,9 @@ TEST(InputSafety, AModelNamedLikeAnOptionReachesOpenscadAsAFile) {
         EXPECT_EQ(argv.back(), "./" + name) << "the model is the last argument, made a path";
         // Every argument that starts with '-' is one csgray meant as an option.
         for (const std::string& a : argv)
-            if (!a.empty() && a[0] == '-') EXPECT_TRUE(a == "-o" || a == "-D" || a == "--export-format") << a;
+            if (!a.empty() && a[0] == '-') {
+                EXPECT_TRUE(a == "-o" || a == "-D" || a == "--export-format") << a;
+            }
         EXPECT_EQ(read_file(dir.file(name)), kCube) << "the model is unchanged";
         fs::remove(dir.file(name));
     }

@@ -19,7 +19,9 @@ std::string box_brep() {
     std::unique_ptr<freecad::Archive> fixture;
     EXPECT_TRUE(freecad::Archive::open(test::source_path("tests/importers/freecad/fixtures/breps.FCStd"), Limits{}, {}, fixture).ok);
     std::string brep;
-    if (fixture) EXPECT_TRUE(fixture->read("PartShape2.brp", brep).ok);
+    if (fixture) {
+        EXPECT_TRUE(fixture->read("PartShape2.brp", brep).ok);
+    }
     return brep;
 }
 

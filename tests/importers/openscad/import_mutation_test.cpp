@@ -51,7 +51,9 @@ void survive(const std::string& base, const std::string& name, uint32_t seed, Pa
     for (int i = 0; i < 300; ++i) {
         const std::string text = mutate(base, rng);
         const Status st = parse(text, limits);
-        if (!st.ok) EXPECT_EQ(st.where.file, name) << st.to_string();
+        if (!st.ok) {
+            EXPECT_EQ(st.where.file, name) << st.to_string();
+        }
     }
 }
 
