@@ -34,7 +34,10 @@ vec3 csg_safe_inverse(vec3 d) {
                 1.0 / (abs(d.z) > e ? d.z : (d.z >= 0.0 ? e : -e)));
 }
 
-// Where the ray enters the box at or after tmin; CSG_INF when it misses the box there.
+// Where the ray enters the box at or after tmin; CSG_INF when it misses the box there. The C++
+// build has its own copy (glsl_shim.h, CSG_NATIVE_BOX_ENTRY): the same operations in the same
+// order, two axes per SSE2 instruction, so the same bits.
+#ifndef CSG_NATIVE_BOX_ENTRY
 real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
     vec3 a = (csg_xyz(bmin) - o) * inv_d;
     vec3 b = (csg_xyz(bmax) - o) * inv_d;
@@ -44,6 +47,7 @@ real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
     real t_far = min(min(hi.x, hi.y), hi.z);
     return t_near <= t_far ? t_near : CSG_INF;
 }
+#endif
 
 // Does the ray meet the box somewhere in [tmin, tmax]?
 bool csg_box_hit(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin, real tmax) {

@@ -6,6 +6,9 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace csgray::kernel {
 
@@ -48,6 +51,38 @@ struct vec4 {
 struct uvec4 {
     uint x = 0, y = 0, z = 0, w = 0;
 };
+
+#if defined(__SSE2__)
+// csg_primitives.glsl.h's csg_box_entry with x and y in one SSE2 register: subtraction,
+// multiplication, min and max are the same IEEE operations lane by lane (minpd/maxpd return the
+// second operand on ties and NaN, as `a < b ? a : b` does), and the maxima and minima are taken
+// in the shared function's order, so every result has the same bits. About half the
+// instructions of the scalar form, which the compiler does not vectorise itself; the box test is
+// the commonest operation of the automaton and of the covered-stretch walk.
+#define CSG_NATIVE_BOX_ENTRY
+inline real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
+    const __m128d oxy = _mm_set_pd(o.y, o.x);
+    const __m128d ixy = _mm_set_pd(inv_d.y, inv_d.x);
+    const __m128d bxy_min = _mm_cvtps_pd(_mm_loadu_ps(&bmin.x));
+    const __m128d bxy_max = _mm_cvtps_pd(_mm_loadu_ps(&bmax.x));
+    const __m128d a = _mm_mul_pd(_mm_sub_pd(bxy_min, oxy), ixy);
+    const __m128d b = _mm_mul_pd(_mm_sub_pd(bxy_max, oxy), ixy);
+    const __m128d lo = _mm_min_pd(a, b);
+    const __m128d hi = _mm_max_pd(a, b);
+    const real az = (real(bmin.z) - o.z) * inv_d.z;
+    const real bz = (real(bmax.z) - o.z) * inv_d.z;
+    const real lo_z = az < bz ? az : bz;
+    const real hi_z = az > bz ? az : bz;
+    const real lo_x = _mm_cvtsd_f64(lo), lo_y = _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo));
+    const real hi_x = _mm_cvtsd_f64(hi), hi_y = _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi));
+    const real xy_near = lo_x > lo_y ? lo_x : lo_y;
+    const real z_near = lo_z > tmin ? lo_z : tmin;
+    const real t_near = xy_near > z_near ? xy_near : z_near;
+    const real xy_far = hi_x < hi_y ? hi_x : hi_y;
+    const real t_far = xy_far < hi_z ? xy_far : hi_z;
+    return t_near <= t_far ? t_near : 1e30;  // CSG_INF (csg_layout.glsl.h; kernel.cpp checks it)
+}
+#endif
 
 }  // namespace csgray::kernel
 
