@@ -28,6 +28,22 @@
 #define CSG_WALK_OPEN 1u     // nothing covers the start window, and no boundary lies within it
 #define CSG_WALK_COVERED 2u  // a leaf covers the start window; exit_hit is where the coverage ends
 
+// The walk's box test: GLSL (float already) and builds without SSE use the tracer's; the C++
+// build tests in float with an outward margin (glsl_shim.h says why that is exact for the walk).
+#ifndef CSG_NATIVE_WALK_BOXES
+struct CsgWalkRay {
+    vec3 o;
+    vec3 inv_d;
+};
+CsgWalkRay csg_walk_ray(vec3 o, vec3 d, vec3 inv_d, real base, real scale) {
+    CsgWalkRay r;
+    r.o = o;
+    r.inv_d = inv_d;
+    return r;
+}
+real csg_walk_box_entry(CsgWalkRay r, vec4 bmin, vec4 bmax, real tmin) { return csg_box_entry(bmin, bmax, r.o, r.inv_d, tmin); }
+#endif
+
 // Boxes, spheres, cones and convex polyhedra meet a line in one interval.
 bool csg_prim_convex(uint kind) { return kind != CSG_PRIM_MESH && kind != CSG_PRIM_TORUS; }
 
@@ -47,29 +63,37 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
     bool covered = false;         // some leaf contains the whole start window
     bool start_boundary = false;  // some leaf has a crossing within the start window
     real reach = t;               // covered: where the coverage ends so far (exit_hit's t)
+    real wr = w0;                 // the window's half width at the reach, 2 csg_flush_slack(reach)
+    real lo = ta;                 // boxes and leaves wholly before this are no part of the stretch's end
     real second = -CSG_INF;       // the latest exit of a leaf other than the one at the reach
     exit_hit = csg_miss();
+    // Every box below the seeds lies within theirs: the largest coordinate bounds them all.
+    real scale = 0.0;
+    for (uint k = 0u; k < count; k++) {
+        vec3 bl = csg_xyz(CSG_NODE(seeds[k]).box_min);
+        vec3 bh = csg_xyz(CSG_NODE(seeds[k]).box_max);
+        scale = max(scale, max(max(max(abs(bl.x), abs(bl.y)), max(abs(bl.z), abs(bh.x))), max(abs(bh.y), abs(bh.z))));
+    }
+    CsgWalkRay wray = csg_walk_ray(o, d, inv_d, t, scale);
+    // Up to two new items per step, pushed at its end; the seeds first, all entered from ta.
+    uint npush = 0u;
+    real k0 = 0.0, k1 = 0.0;
+    uint i0 = 0u, i1 = 0u;
     uint seed = 0u;
     while (true) {
-        // Up to two new items per step; the seeds go in through the same path, one per step.
-        uint npush = 0u;
-        real k0 = 0.0, k1 = 0.0;
-        uint i0 = 0u, i1 = 0u;
-        real wr = 2.0 * csg_flush_slack(reach, tie);
         if (seed < count) {
-            CsgNode sn = CSG_NODE(seeds[seed]);
-            real e = csg_box_entry(sn.box_min, sn.box_max, o, inv_d, ta);
+            uint sn = seeds[seed];
+            real e = csg_walk_box_entry(wray, CSG_NODE(sn).box_min, CSG_NODE(sn).box_max, ta);
             if (e < CSG_INF) {
                 k0 = e;
-                i0 = (seeds[seed] << 3u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
+                i0 = (sn << 3u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
                 npush = 1u;
             }
             seed += 1u;
         } else {
             real key = 0.0;
             uint item = 0u;
-            bool from_heap = depth == 0u;
-            if (!from_heap) {
+            if (depth > 0u) {
                 depth -= 1u;
                 key = skey[depth];
                 item = sitem[depth];
@@ -103,32 +127,28 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
             uint node = item >> 3u;
             uint kind = item & 3u;
             uint below = item & CSG_WALK_BELOW;
-            // Boxes and leaves wholly behind this are no part of the stretch's end.
-            real lo = covered ? reach - wr : ta;
-            CsgNode nd = CSG_NODE(node);
-            if (kind == CSG_WALK_NODE && nd.info.x != CSG_LEAF) {
-                if (nd.info.x != CSG_UNION) return CSG_WALK_FAIL;
-                CsgNode l = CSG_NODE(nd.info.y);
-                CsgNode r = CSG_NODE(nd.info.z);
-                real el = csg_box_entry(l.box_min, l.box_max, o, inv_d, lo);
-                real er = csg_box_entry(r.box_min, r.box_max, o, inv_d, lo);
+            uvec4 info = CSG_NODE(node).info;
+            if (kind == CSG_WALK_NODE && info.x != CSG_LEAF) {
+                if (info.x != CSG_UNION) return CSG_WALK_FAIL;
+                real el = csg_walk_box_entry(wray, CSG_NODE(info.y).box_min, CSG_NODE(info.y).box_max, lo);
+                real er = csg_walk_box_entry(wray, CSG_NODE(info.z).box_min, CSG_NODE(info.z).box_max, lo);
                 if (el < CSG_INF) {
                     k0 = el;
-                    i0 = (nd.info.y << 3u) | below | CSG_WALK_NODE;
+                    i0 = (info.y << 3u) | below | CSG_WALK_NODE;
                     npush = 1u;
                 }
                 if (er < CSG_INF) {
                     if (npush == 0u) {
                         k0 = er;
-                        i0 = (nd.info.z << 3u) | below | CSG_WALK_NODE;
+                        i0 = (info.z << 3u) | below | CSG_WALK_NODE;
                     } else {
                         k1 = er;
-                        i1 = (nd.info.z << 3u) | below | CSG_WALK_NODE;
+                        i1 = (info.z << 3u) | below | CSG_WALK_NODE;
                     }
                     npush += 1u;
                 }
             } else {
-                uint prim = nd.info.y;
+                uint prim = info.y;
                 // The leaf's next crossing: known (an entry at the key), or found from where its
                 // unknown part starts (the window, or its own last exit).
                 CsgHit h = csg_miss();
@@ -177,6 +197,10 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                     } else {
                         second = max(second, te);
                     }
+                    if (covered) {
+                        wr = 2.0 * csg_flush_slack(reach, tie);
+                        lo = reach - wr;
+                    }
                     if (!csg_prim_convex(CSG_PRIM(prim).info.x)) {
                         k0 = te;
                         i0 = (node << 3u) | below | CSG_WALK_RESUME;
@@ -208,6 +232,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
             hkey[i] = k;
             hitem[i] = it;
         }
+        npush = 0u;
     }
     if (!covered) return start_boundary ? CSG_WALK_FAIL : CSG_WALK_OPEN;
     // Another leaf's exit within the end's window: one flush event with it (csg_decide's).
