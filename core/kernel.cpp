@@ -4,15 +4,13 @@
 #include <cstring>
 
 #include "core/flush_tolerance.h"
+#include "core/kernel_native.h"
 
 // The scene's flush tolerance as the shared kernel reads it (GLSL: a uniform, glsl_buffers.glsl).
 #define CSG_FLUSH_TOLERANCE ctx.flush_tolerance
 #define CSG_CLASSIFY_LEVER ctx.classify_lever
 
 namespace csgray::kernel {
-#ifdef CSG_NATIVE_BOX_ENTRY
-static_assert(CSG_INF == 1e30, "glsl_shim.h's csg_box_entry returns CSG_INF for a miss");
-#endif
 // Internal linkage: the shared functions exist once, behind the wrappers below.
 namespace {
 // The automaton twice: without the covered-stretch walk (its mere call in the loop costs City and

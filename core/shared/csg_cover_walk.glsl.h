@@ -29,7 +29,7 @@
 #define CSG_WALK_COVERED 2u  // a leaf covers the start window; exit_hit is where the coverage ends
 
 // The walk's box test: GLSL (float already) and builds without SSE use the tracer's; the C++
-// build tests in float with an outward margin (glsl_shim.h says why that is exact for the walk).
+// build tests in float with an outward margin (core/kernel_native.h says why that is exact for the walk).
 #ifndef CSG_NATIVE_WALK_BOXES
 struct CsgWalkRay {
     vec3 o;

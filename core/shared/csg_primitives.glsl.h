@@ -35,7 +35,7 @@ vec3 csg_safe_inverse(vec3 d) {
 }
 
 // Where the ray enters the box at or after tmin; CSG_INF when it misses the box there. The C++
-// build has its own copy (glsl_shim.h, CSG_NATIVE_BOX_ENTRY): the same operations in the same
+// build has its own copy (core/kernel_native.h, CSG_NATIVE_BOX_ENTRY): the same operations in the same
 // order, two axes per SSE2 instruction, so the same bits.
 #ifndef CSG_NATIVE_BOX_ENTRY
 real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {

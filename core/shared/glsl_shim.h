@@ -6,9 +6,6 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
-#if defined(__SSE2__)
-#include <emmintrin.h>  // SSE and SSE2
-#endif
 
 namespace csgray::kernel {
 
@@ -51,91 +48,6 @@ struct vec4 {
 struct uvec4 {
     uint x = 0, y = 0, z = 0, w = 0;
 };
-
-#if defined(__SSE2__)
-// csg_primitives.glsl.h's csg_box_entry with x and y in one SSE2 register: subtraction,
-// multiplication, min and max are the same IEEE operations lane by lane (minpd/maxpd return the
-// second operand on ties and NaN, as `a < b ? a : b` does), and the maxima and minima are taken
-// in the shared function's order, so every result has the same bits. About half the
-// instructions of the scalar form, which the compiler does not vectorise itself; the box test is
-// the commonest operation of the automaton and of the covered-stretch walk.
-#define CSG_NATIVE_BOX_ENTRY
-inline real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
-    const __m128d oxy = _mm_set_pd(o.y, o.x);
-    const __m128d ixy = _mm_set_pd(inv_d.y, inv_d.x);
-    const __m128d bxy_min = _mm_cvtps_pd(_mm_loadu_ps(&bmin.x));
-    const __m128d bxy_max = _mm_cvtps_pd(_mm_loadu_ps(&bmax.x));
-    const __m128d a = _mm_mul_pd(_mm_sub_pd(bxy_min, oxy), ixy);
-    const __m128d b = _mm_mul_pd(_mm_sub_pd(bxy_max, oxy), ixy);
-    const __m128d lo = _mm_min_pd(a, b);
-    const __m128d hi = _mm_max_pd(a, b);
-    const real az = (real(bmin.z) - o.z) * inv_d.z;
-    const real bz = (real(bmax.z) - o.z) * inv_d.z;
-    const real lo_z = az < bz ? az : bz;
-    const real hi_z = az > bz ? az : bz;
-    const real lo_x = _mm_cvtsd_f64(lo), lo_y = _mm_cvtsd_f64(_mm_unpackhi_pd(lo, lo));
-    const real hi_x = _mm_cvtsd_f64(hi), hi_y = _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi));
-    const real xy_near = lo_x > lo_y ? lo_x : lo_y;
-    const real z_near = lo_z > tmin ? lo_z : tmin;
-    const real t_near = xy_near > z_near ? xy_near : z_near;
-    const real xy_far = hi_x < hi_y ? hi_x : hi_y;
-    const real t_far = xy_far < hi_z ? xy_far : hi_z;
-    return t_near <= t_far ? t_near : 1e30;  // CSG_INF (csg_layout.glsl.h; kernel.cpp checks it)
-}
-
-// The covered-stretch walk's box test (csg_cover_walk.glsl.h), in float, one box per SSE
-// register: a third of the double test's instructions. The walk's answer depends on a box only
-// through whether the leaves below it can cross the ray after `tmin` and how early (docs/traversal.md,
-// "Walking the covered stretch"), so a test that sees each box a little larger is exact for it:
-// every box is grown by delta in every axis (folded into the origin, below), and delta bounds the
-// float rounding, so the float interval contains the double one.
-// Why that bound holds: t' = fl(fl(b - o') * inv) is the exact t of a plane b~ with
-// |b~ - b| <= |o' - fl(o')| + 3 eps (|b| + |o'|) (each rounding is a relative error of b - o',
-// i.e. a shift of the plane, whatever the direction's size), so delta = 8 eps (R + |o'|), R the
-// largest coordinate of any box below the seeds, covers it twice over. o' is the ray's point at
-// the walk's start (keys are measured from there), so |o'| is of the model's size, not the eye's
-// distance. Ties and order among keys closer than the stored boxes' padding change nothing the
-// walk answers (the same leaves are intersected with the same double arithmetic).
-#define CSG_NATIVE_WALK_BOXES
-struct CsgWalkRay {
-    __m128 o_lo;   // fl(o') + delta: a box's min planes are tested at b - delta
-    __m128 o_hi;   // fl(o') - delta: its max planes at b + delta
-    __m128 inv_d;  // the direction's inverse, w 0
-    real base;     // t of o' on the ray
-};
-inline CsgWalkRay csg_walk_ray(vec3 o, vec3 d, vec3 inv_d, real base, real scale) {
-    const real px = o.x + base * d.x, py = o.y + base * d.y, pz = o.z + base * d.z;
-    const float fx = float(px), fy = float(py), fz = float(pz);
-    const float m = std::fmax(std::fabs(fx), std::fmax(std::fabs(fy), std::fabs(fz)));
-    const float delta = 8.0f * 1.1920929e-7f * (float(scale) + m) * (1.0f + 1e-6f) + 1e-30f;
-    CsgWalkRay r;
-    r.o_lo = _mm_set_ps(0.0f, fz + delta, fy + delta, fx + delta);
-    r.o_hi = _mm_set_ps(0.0f, fz - delta, fy - delta, fx - delta);
-    r.inv_d = _mm_set_ps(0.0f, float(inv_d.z), float(inv_d.y), float(inv_d.x));
-    r.base = base;
-    return r;
-}
-// The entry at or after tmin into the box grown by delta, never later than the double test's
-// entry into the box itself (up to rounding far below the boxes' padding); CSG_INF for a miss.
-inline real csg_walk_box_entry(const CsgWalkRay& r, const vec4& bmin, const vec4& bmax, real tmin) {
-    const __m128 a = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(&bmin.x), r.o_lo), r.inv_d);
-    const __m128 b = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(&bmax.x), r.o_hi), r.inv_d);
-    const __m128 lo = _mm_min_ps(a, b);
-    const __m128 hi = _mm_max_ps(a, b);
-    // Lanes x, y, z (w is 0 * 0): the largest entry and the smallest exit.
-    const __m128 lo_yx = _mm_shuffle_ps(lo, lo, _MM_SHUFFLE(3, 2, 0, 1));
-    const __m128 lo_z = _mm_movehl_ps(lo, lo);
-    const __m128 hi_yx = _mm_shuffle_ps(hi, hi, _MM_SHUFFLE(3, 2, 0, 1));
-    const __m128 hi_z = _mm_movehl_ps(hi, hi);
-    const float near_xyz = _mm_cvtss_f32(_mm_max_ss(_mm_max_ss(lo, lo_yx), lo_z));
-    const float far_xyz = _mm_cvtss_f32(_mm_min_ss(_mm_min_ss(hi, hi_yx), hi_z));
-    // tmin moved earlier by more than its rounding to float, so the interval is never cut short.
-    const float t_rel = float(tmin - r.base);
-    const float t_min = t_rel - std::fabs(t_rel) * 2.5e-7f;
-    const float t_near = near_xyz > t_min ? near_xyz : t_min;
-    return t_near <= far_xyz ? r.base + real(t_near) : 1e30;
-}
-#endif
 
 }  // namespace csgray::kernel
 
