@@ -144,7 +144,10 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                     return csg_miss();
                 }
                 uint swapped = 0u;
-                box_known = false;
+                // A difference's box is its first operand's (Cameron bounds, as flatten and the
+                // optimizer store them), just hit from the same t0: a chain of differences (the
+                // cheese's block minus its groups) tests the one box once, not once per level.
+                box_known = nd.info.x == CSG_DIFFERENCE;
                 if (nd.info.x == CSG_UNION) {
                     CsgNode l = CSG_NODE(nd.info.y);
                     CsgNode r = CSG_NODE(nd.info.z);
