@@ -37,6 +37,38 @@ bool has_chain(const FlatScene& scene) {
     }
     return false;
 }
+// One CsgWalkNode4 per union node, for the covered-stretch walk: two binary levels expanded at
+// once, their boxes tested by one SSE test (core/kernel_native.h). Built per context, only for
+// scenes that walk (a few thousand unions: well under a millisecond).
+void build_walk_nodes(const FlatScene& scene, std::vector<CsgWalkNode4>& wide, std::vector<uint>& wide_of) {
+    const auto& n = scene.nodes;
+    wide_of.assign(n.size(), CSG_NONE);
+    uint count = 0;
+    for (size_t i = 0; i < n.size(); ++i)
+        if (n[i].info.x == CSG_UNION) wide_of[i] = count++;
+    wide.assign(count, CsgWalkNode4{});
+    for (size_t i = 0; i < n.size(); ++i) {
+        if (n[i].info.x != CSG_UNION) continue;
+        CsgWalkNode4& w = wide[wide_of[i]];
+        uint entries[4];
+        uint k = 0;
+        for (uint c : {n[i].info.y, n[i].info.z}) {
+            if (n[c].info.x == CSG_UNION) {
+                entries[k++] = n[c].info.y;
+                entries[k++] = n[c].info.z;
+            } else {
+                entries[k++] = c;
+            }
+        }
+        w.count = k;
+        for (uint j = 0; j < k; ++j) {
+            const CsgNode& e = n[entries[j]];
+            w.child[j] = entries[j];
+            w.min_x[j] = e.box_min.x, w.min_y[j] = e.box_min.y, w.min_z[j] = e.box_min.z;
+            w.max_x[j] = e.box_max.x, w.max_y[j] = e.box_max.y, w.max_z[j] = e.box_max.z;
+        }
+    }
+}
 }  // namespace
 
 // CSGRAY_CLASSIFY_LEVER=0 turns the lever off, to measure it. Read once per process, not once
@@ -62,6 +94,13 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.flush_tolerance = flush_tolerance(scene);
     view_.classify_lever = classify_lever_from_environment();
     view_.cover_walk = has_chain(scene);
+#ifdef CSG_NATIVE_WALK_BOXES
+    if (view_.cover_walk) {
+        build_walk_nodes(scene, walk_nodes_, walk_node_of_);
+        view_.walk_nodes = walk_nodes_.data();
+        view_.walk_node_of = walk_node_of_.data();
+    }
+#endif
 }
 
 CsgHit trace(const CsgSceneView& ctx, vec3 origin, vec3 dir, real tmin, uint root, uint max_iterations,

@@ -14,6 +14,16 @@ namespace csgray::kernel {
 
 namespace csgray::kernel {
 
+// The covered-stretch walk's view of a union (core/kernel_native.h, C++ only): the node's
+// grandchildren (a child that is not a union stands for itself), two to four of them, with their
+// stored boxes by axis so that one SSE instruction works on all four. One per union node.
+struct CsgWalkNode4 {
+    float min_x[4], min_y[4], min_z[4], max_x[4], max_y[4], max_z[4];
+    uint child[4];  // flat node indices
+    uint count;     // children used (the other lanes are never reported hit)
+    uint unused[3];
+};
+
 // What the shared code reads through CSG_CTX_PARAM on the C++ side.
 struct CsgSceneView {
     const CsgNode* nodes = nullptr;
@@ -34,6 +44,10 @@ struct CsgSceneView {
     // only for scenes with a chain of differences that cut unions (TraceContext scans for one), so
     // the others run the loop compiled without it.
     bool cover_walk = true;
+    // With cover_walk: per flat node its CsgWalkNode4 (CSG_NONE but for unions); null: the walk
+    // expands unions one level at a time, as the GLSL build does.
+    const CsgWalkNode4* walk_nodes = nullptr;
+    const uint* walk_node_of = nullptr;
 };
 
 // A per-thread traversal stack sized from the scene's bound.
@@ -45,6 +59,8 @@ public:
 
 private:
     std::vector<CsgFrame> stack_;
+    std::vector<CsgWalkNode4> walk_nodes_;
+    std::vector<uint> walk_node_of_;
     CsgSceneView view_;
 };
 

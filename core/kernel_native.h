@@ -60,6 +60,8 @@ struct CsgWalkRay {
     __m128 o_lo;   // fl(o') + delta: a box's min planes are tested at b - delta
     __m128 o_hi;   // fl(o') - delta: its max planes at b + delta
     __m128 inv_d;  // the direction's inverse, w 0
+    // The same, each axis in all four lanes, for four boxes at once (CsgWalkNode4).
+    __m128 lo_x, lo_y, lo_z, hi_x, hi_y, hi_z, inv_x, inv_y, inv_z;
     real base;     // t of o' on the ray
 };
 inline CsgWalkRay csg_walk_ray(vec3 o, vec3 d, vec3 inv_d, real base, real scale) {
@@ -72,6 +74,9 @@ inline CsgWalkRay csg_walk_ray(vec3 o, vec3 d, vec3 inv_d, real base, real scale
     r.o_lo = _mm_set_ps(0.0f, fz + delta, fy + delta, fx + delta);
     r.o_hi = _mm_set_ps(0.0f, fz - delta, fy - delta, fx - delta);
     r.inv_d = _mm_set_ps(0.0f, float(inv_d.z), float(inv_d.y), float(inv_d.x));
+    r.lo_x = _mm_set1_ps(fx + delta), r.lo_y = _mm_set1_ps(fy + delta), r.lo_z = _mm_set1_ps(fz + delta);
+    r.hi_x = _mm_set1_ps(fx - delta), r.hi_y = _mm_set1_ps(fy - delta), r.hi_z = _mm_set1_ps(fz - delta);
+    r.inv_x = _mm_set1_ps(float(inv_d.x)), r.inv_y = _mm_set1_ps(float(inv_d.y)), r.inv_z = _mm_set1_ps(float(inv_d.z));
     r.base = base;
     return r;
 }
@@ -94,6 +99,26 @@ inline real csg_walk_box_entry(const CsgWalkRay& r, const vec4& bmin, const vec4
     const float t_min = t_rel - std::fabs(t_rel) * 2.5e-7f;
     const float t_near = near_xyz > t_min ? near_xyz : t_min;
     return t_near <= far_xyz ? r.base + real(t_near) : CSG_INF;
+}
+
+// csg_walk_box_entry on the four boxes of a CsgWalkNode4 at once (the same arithmetic lane by
+// lane): a bit per child whose box the ray meets at or after tmin, its entry in keys.
+inline uint csg_walk_box_entry4(const CsgWalkRay& r, const CsgWalkNode4& w, real tmin, real keys[4]) {
+    const __m128 ax = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(w.min_x), r.lo_x), r.inv_x);
+    const __m128 bx = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(w.max_x), r.hi_x), r.inv_x);
+    const __m128 ay = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(w.min_y), r.lo_y), r.inv_y);
+    const __m128 by = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(w.max_y), r.hi_y), r.inv_y);
+    const __m128 az = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(w.min_z), r.lo_z), r.inv_z);
+    const __m128 bz = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(w.max_z), r.hi_z), r.inv_z);
+    const float t_rel = float(tmin - r.base);
+    const __m128 t_min = _mm_set1_ps(t_rel - std::fabs(t_rel) * 2.5e-7f);
+    const __m128 t_near = _mm_max_ps(_mm_max_ps(_mm_min_ps(ax, bx), _mm_min_ps(ay, by)), _mm_max_ps(_mm_min_ps(az, bz), t_min));
+    const __m128 t_far = _mm_min_ps(_mm_min_ps(_mm_max_ps(ax, bx), _mm_max_ps(ay, by)), _mm_max_ps(az, bz));
+    const uint hit = uint(_mm_movemask_ps(_mm_cmple_ps(t_near, t_far))) & ((1u << w.count) - 1u);
+    alignas(16) float near[4];
+    _mm_store_ps(near, t_near);
+    for (uint j = 0; j < 4; ++j) keys[j] = r.base + real(near[j]);
+    return hit;
 }
 
 }  // namespace csgray::kernel

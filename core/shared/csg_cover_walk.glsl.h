@@ -75,18 +75,18 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
         scale = max(scale, max(max(max(abs(bl.x), abs(bl.y)), max(abs(bl.z), abs(bh.x))), max(abs(bh.y), abs(bh.z))));
     }
     CsgWalkRay wray = csg_walk_ray(o, d, inv_d, t, scale);
-    // Up to two new items per step, pushed at its end; the seeds first, all entered from ta.
+    // Up to four new items per step, pushed at its end; the seeds first, all entered from ta.
     uint npush = 0u;
-    real k0 = 0.0, k1 = 0.0;
-    uint i0 = 0u, i1 = 0u;
+    real pk[4];
+    uint pi[4];
     uint seed = 0u;
     while (true) {
         if (seed < count) {
             uint sn = seeds[seed];
             real e = csg_walk_box_entry(wray, CSG_NODE(sn).box_min, CSG_NODE(sn).box_max, ta);
             if (e < CSG_INF) {
-                k0 = e;
-                i0 = (sn << 3u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
+                pk[0] = e;
+                pi[0] = (sn << 3u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
                 npush = 1u;
             }
             seed += 1u;
@@ -130,22 +130,34 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
             uvec4 info = CSG_NODE(node).info;
             if (kind == CSG_WALK_NODE && info.x != CSG_LEAF) {
                 if (info.x != CSG_UNION) return CSG_WALK_FAIL;
-                real el = csg_walk_box_entry(wray, CSG_NODE(info.y).box_min, CSG_NODE(info.y).box_max, lo);
-                real er = csg_walk_box_entry(wray, CSG_NODE(info.z).box_min, CSG_NODE(info.z).box_max, lo);
-                if (el < CSG_INF) {
-                    k0 = el;
-                    i0 = (info.y << 3u) | below | CSG_WALK_NODE;
-                    npush = 1u;
-                }
-                if (er < CSG_INF) {
-                    if (npush == 0u) {
-                        k0 = er;
-                        i0 = (info.z << 3u) | below | CSG_WALK_NODE;
-                    } else {
-                        k1 = er;
-                        i1 = (info.z << 3u) | below | CSG_WALK_NODE;
+#ifdef CSG_NATIVE_WALK_BOXES
+                if (ctx.walk_nodes != nullptr) {
+                    // Two levels at once: the union's grandchildren, four boxes in one test (the
+                    // children's boxes contain theirs, so none is missed by skipping them).
+                    const CsgWalkNode4& w = ctx.walk_nodes[ctx.walk_node_of[node]];
+                    real keys[4];
+                    uint hit = csg_walk_box_entry4(wray, w, lo, keys);
+                    for (uint j = 0u; j < w.count; j++) {
+                        if ((hit & (1u << j)) == 0u) continue;
+                        pk[npush] = keys[j];
+                        pi[npush] = (w.child[j] << 3u) | below | CSG_WALK_NODE;
+                        npush += 1u;
                     }
-                    npush += 1u;
+                } else
+#endif
+                {
+                    real el = csg_walk_box_entry(wray, CSG_NODE(info.y).box_min, CSG_NODE(info.y).box_max, lo);
+                    real er = csg_walk_box_entry(wray, CSG_NODE(info.z).box_min, CSG_NODE(info.z).box_max, lo);
+                    if (el < CSG_INF) {
+                        pk[0] = el;
+                        pi[0] = (info.y << 3u) | below | CSG_WALK_NODE;
+                        npush = 1u;
+                    }
+                    if (er < CSG_INF) {
+                        pk[npush] = er;
+                        pi[npush] = (info.z << 3u) | below | CSG_WALK_NODE;
+                        npush += 1u;
+                    }
                 }
             } else {
                 uint prim = info.y;
@@ -173,8 +185,8 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                         // the first operand's own (judged when it was traced): then it is dropped.
                         if (covered || below == 0u) return CSG_WALK_FAIL;
                     } else {
-                        k0 = tn;
-                        i0 = (node << 3u) | below | CSG_WALK_ENTRY;
+                        pk[0] = tn;
+                        pi[0] = (node << 3u) | below | CSG_WALK_ENTRY;
                         npush = 1u;
                     }
                 }
@@ -202,16 +214,16 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                         lo = reach - wr;
                     }
                     if (!csg_prim_convex(CSG_PRIM(prim).info.x)) {
-                        k0 = te;
-                        i0 = (node << 3u) | below | CSG_WALK_RESUME;
+                        pk[0] = te;
+                        pi[0] = (node << 3u) | below | CSG_WALK_RESUME;
                         npush = 1u;
                     }
                 }
             }
         }
         for (uint p = 0u; p < npush; p++) {
-            real k = p == 0u ? k0 : k1;
-            uint it = p == 0u ? i0 : i1;
+            real k = pk[p];
+            uint it = pi[p];
             if (k <= reach && (it & 3u) != CSG_WALK_ENTRY) {
                 if (depth >= uint(CSG_WALK_HEAP)) return CSG_WALK_FAIL;
                 skey[depth] = k;
