@@ -1,5 +1,7 @@
 #include "core/kernel.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -40,12 +42,17 @@ bool has_chain(const FlatScene& scene) {
 // One CsgWalkNode4 per union node, for the covered-stretch walk: two binary levels expanded at
 // once, their boxes tested by one SSE test (core/kernel_native.h). Built per context, only for
 // scenes that walk (a few thousand unions: well under a millisecond).
-void build_walk_nodes(const FlatScene& scene, std::vector<CsgWalkNode4>& wide, std::vector<uint>& wide_of) {
+// Also the largest coordinate of any node's box (CsgSceneView::walk_scale).
+real build_walk_nodes(const FlatScene& scene, std::vector<CsgWalkNode4>& wide, std::vector<uint>& wide_of) {
     const auto& n = scene.nodes;
     wide_of.assign(n.size(), CSG_NONE);
     uint count = 0;
-    for (size_t i = 0; i < n.size(); ++i)
+    float scale = 0;
+    for (size_t i = 0; i < n.size(); ++i) {
         if (n[i].info.x == CSG_UNION) wide_of[i] = count++;
+        for (float c : {n[i].box_min.x, n[i].box_min.y, n[i].box_min.z, n[i].box_max.x, n[i].box_max.y, n[i].box_max.z})
+            scale = std::max(scale, std::fabs(c));
+    }
     wide.assign(count, CsgWalkNode4{});
     for (size_t i = 0; i < n.size(); ++i) {
         if (n[i].info.x != CSG_UNION) continue;
@@ -68,6 +75,7 @@ void build_walk_nodes(const FlatScene& scene, std::vector<CsgWalkNode4>& wide, s
             w.max_x[j] = e.box_max.x, w.max_y[j] = e.box_max.y, w.max_z[j] = e.box_max.z;
         }
     }
+    return scale;
 }
 }  // namespace
 
@@ -96,7 +104,7 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.cover_walk = has_chain(scene);
 #ifdef CSG_NATIVE_WALK_BOXES
     if (view_.cover_walk) {
-        build_walk_nodes(scene, walk_nodes_, walk_node_of_);
+        view_.walk_scale = build_walk_nodes(scene, walk_nodes_, walk_node_of_);
         view_.walk_nodes = walk_nodes_.data();
         view_.walk_node_of = walk_node_of_.data();
     }

@@ -48,6 +48,8 @@ struct CsgSceneView {
     // expands unions one level at a time, as the GLSL build does.
     const CsgWalkNode4* walk_nodes = nullptr;
     const uint* walk_node_of = nullptr;
+    // With cover_walk: the largest coordinate of any node's box (the C++ walk's float margin).
+    real walk_scale = 0;
 };
 
 // A per-thread traversal stack sized from the scene's bound.

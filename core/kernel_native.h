@@ -51,7 +51,7 @@ inline real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
 // Why that bound holds: t' = fl(fl(b - o') * inv) is the exact t of a plane b~ with
 // |b~ - b| <= |o' - fl(o')| + 3 eps (|b| + |o'|) (each rounding is a relative error of b - o',
 // i.e. a shift of the plane, whatever the direction's size), so delta = 8 eps (R + |o'|), R the
-// largest coordinate of any box below the seeds, covers it twice over. o' is the ray's point at
+// largest coordinate of any node's box (CsgSceneView::walk_scale), covers it twice over. o' is the ray's point at
 // the walk's start (keys are measured from there), so |o'| is of the model's size, not the eye's
 // distance. Ties and order among keys closer than the stored boxes' padding change nothing the
 // walk answers (the same leaves are intersected with the same double arithmetic).
@@ -64,7 +64,8 @@ struct CsgWalkRay {
     __m128 lo_x, lo_y, lo_z, hi_x, hi_y, hi_z, inv_x, inv_y, inv_z;
     real base;     // t of o' on the ray
 };
-inline CsgWalkRay csg_walk_ray(vec3 o, vec3 d, vec3 inv_d, real base, real scale) {
+inline CsgWalkRay csg_walk_ray(const CsgSceneView& ctx, vec3 o, vec3 d, vec3 inv_d, real base) {
+    const real scale = ctx.walk_scale;
     const real px = o.x + base * d.x, py = o.y + base * d.y, pz = o.z + base * d.z;
     const float fx = float(px), fy = float(py), fz = float(pz);
     const float ax = std::fabs(fx), ay = std::fabs(fy), az = std::fabs(fz);
@@ -115,9 +116,10 @@ inline uint csg_walk_box_entry4(const CsgWalkRay& r, const CsgWalkNode4& w, real
     const __m128 t_near = _mm_max_ps(_mm_max_ps(_mm_min_ps(ax, bx), _mm_min_ps(ay, by)), _mm_max_ps(_mm_min_ps(az, bz), t_min));
     const __m128 t_far = _mm_min_ps(_mm_min_ps(_mm_max_ps(ax, bx), _mm_max_ps(ay, by)), _mm_max_ps(az, bz));
     const uint hit = uint(_mm_movemask_ps(_mm_cmple_ps(t_near, t_far))) & ((1u << w.count) - 1u);
-    alignas(16) float near[4];
-    _mm_store_ps(near, t_near);
-    for (uint j = 0; j < 4; ++j) keys[j] = r.base + real(near[j]);
+    // Both halves to double at once; lanes not hit are never read.
+    const __m128d base = _mm_set1_pd(r.base);
+    _mm_storeu_pd(keys, _mm_add_pd(base, _mm_cvtps_pd(t_near)));
+    _mm_storeu_pd(keys + 2, _mm_add_pd(base, _mm_cvtps_pd(_mm_movehl_ps(t_near, t_near))));
     return hit;
 }
 

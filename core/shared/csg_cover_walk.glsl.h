@@ -35,7 +35,7 @@ struct CsgWalkRay {
     vec3 o;
     vec3 inv_d;
 };
-CsgWalkRay csg_walk_ray(vec3 o, vec3 d, vec3 inv_d, real base, real scale) {
+CsgWalkRay csg_walk_ray(CSG_CTX_PARAM vec3 o, vec3 d, vec3 inv_d, real base) {
     CsgWalkRay r;
     r.o = o;
     r.inv_d = inv_d;
@@ -57,6 +57,9 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
     real skey[CSG_WALK_HEAP];
     uint sitem[CSG_WALK_HEAP];
     uint depth = 0u;
+    // Steps counted locally (`steps` is a reference the compiler must reload after every store).
+    uint taken = 0u;
+    uint limit = budget > steps ? budget - steps : 0u;
     real w0 = 2.0 * csg_flush_slack(t, tie);
     real ta = t - w0;
     real tb = t + w0;
@@ -67,14 +70,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
     real lo = ta;                 // boxes and leaves wholly before this are no part of the stretch's end
     real second = -CSG_INF;       // the latest exit of a leaf other than the one at the reach
     exit_hit = csg_miss();
-    // Every box below the seeds lies within theirs: the largest coordinate bounds them all.
-    real scale = 0.0;
-    for (uint k = 0u; k < count; k++) {
-        vec3 bl = csg_xyz(CSG_NODE(seeds[k]).box_min);
-        vec3 bh = csg_xyz(CSG_NODE(seeds[k]).box_max);
-        scale = max(scale, max(max(max(abs(bl.x), abs(bl.y)), max(abs(bl.z), abs(bh.x))), max(abs(bh.y), abs(bh.z))));
-    }
-    CsgWalkRay wray = csg_walk_ray(o, d, inv_d, t, scale);
+    CsgWalkRay wray = csg_walk_ray(CSG_CTX_ARG o, d, inv_d, t);
     // Up to four new items per step, pushed at its end; the seeds first, all entered from ta.
     uint npush = 0u;
     real pk[4];
@@ -122,23 +118,22 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                     hitem[i] = li;
                 }
             }
-            if (steps >= budget) return CSG_WALK_FAIL;
-            steps += 1u;
+            if (taken >= limit) { steps += taken; return CSG_WALK_FAIL; }
+            taken += 1u;
             uint node = item >> 3u;
             uint kind = item & 3u;
             uint below = item & CSG_WALK_BELOW;
             uvec4 info = CSG_NODE(node).info;
             if (kind == CSG_WALK_NODE && info.x != CSG_LEAF) {
-                if (info.x != CSG_UNION) return CSG_WALK_FAIL;
+                if (info.x != CSG_UNION) { steps += taken; return CSG_WALK_FAIL; }
 #ifdef CSG_NATIVE_WALK_BOXES
                 if (ctx.walk_nodes != nullptr) {
                     // Two levels at once: the union's grandchildren, four boxes in one test (the
                     // children's boxes contain theirs, so none is missed by skipping them).
                     const CsgWalkNode4& w = ctx.walk_nodes[ctx.walk_node_of[node]];
                     real keys[4];
-                    uint hit = csg_walk_box_entry4(wray, w, lo, keys);
-                    for (uint j = 0u; j < w.count; j++) {
-                        if ((hit & (1u << j)) == 0u) continue;
+                    for (uint hit = csg_walk_box_entry4(wray, w, lo, keys); hit != 0u; hit &= hit - 1u) {
+                        uint j = uint(__builtin_ctz(hit));
                         pk[npush] = keys[j];
                         pi[npush] = (w.child[j] << 3u) | below | CSG_WALK_NODE;
                         npush += 1u;
@@ -175,7 +170,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                     if (covered && tn <= reach) {
                         // Entered within the covered stretch: it covers on to its exit.
                         h = csg_intersect_primitive(CSG_CTX_ARG prim, o, d, tn);
-                        if (h.leaf == CSG_NONE || h.enter != 0u) return CSG_WALK_FAIL;  // a touch
+                        if (h.leaf == CSG_NONE || h.enter != 0u) { steps += taken; return CSG_WALK_FAIL; }  // a touch
                         entering = false;
                     } else if (kind == CSG_WALK_ENTRY) {
                         // The heap's first item, beyond the reach: nothing else can extend it, so
@@ -183,7 +178,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                         // leaf containing the start (key ta) came first, so nothing will cover it,
                         // and an entry within the start window is a boundary there, unless it is
                         // the first operand's own (judged when it was traced): then it is dropped.
-                        if (covered || below == 0u) return CSG_WALK_FAIL;
+                        if (covered || below == 0u) { steps += taken; return CSG_WALK_FAIL; }
                     } else {
                         pk[0] = tn;
                         pi[0] = (node << 3u) | below | CSG_WALK_ENTRY;
@@ -225,13 +220,13 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
             real k = pk[p];
             uint it = pi[p];
             if (k <= reach && (it & 3u) != CSG_WALK_ENTRY) {
-                if (depth >= uint(CSG_WALK_HEAP)) return CSG_WALK_FAIL;
+                if (depth >= uint(CSG_WALK_HEAP)) { steps += taken; return CSG_WALK_FAIL; }
                 skey[depth] = k;
                 sitem[depth] = it;
                 depth += 1u;
                 continue;
             }
-            if (size >= uint(CSG_WALK_HEAP)) return CSG_WALK_FAIL;
+            if (size >= uint(CSG_WALK_HEAP)) { steps += taken; return CSG_WALK_FAIL; }
             uint i = size;
             size += 1u;
             while (i > 0u) {
@@ -246,8 +241,8 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
         }
         npush = 0u;
     }
-    if (!covered) return start_boundary ? CSG_WALK_FAIL : CSG_WALK_OPEN;
+    if (!covered) { steps += taken; return start_boundary ? CSG_WALK_FAIL : CSG_WALK_OPEN; }
     // Another leaf's exit within the end's window: one flush event with it (csg_decide's).
-    if (second >= reach - 2.0 * csg_flush_slack(reach, tie)) return CSG_WALK_FAIL;
-    return CSG_WALK_COVERED;
+    if (second >= reach - 2.0 * csg_flush_slack(reach, tie)) { steps += taken; return CSG_WALK_FAIL; }
+    { steps += taken; return CSG_WALK_COVERED; }
 }
