@@ -4,8 +4,8 @@
 //
 // Why a walk and not hops: a point query from the union's root per hop visits every box around
 // each exit again, and the last hop must visit all of them to prove no other leaf covers it. Here
-// the union's boxes sit in one min-heap keyed by where the ray enters them (leaves, once
-// intersected, by their entry), and the covered reach only grows: every leaf along the covered
+// the union's boxes wait keyed by where the ray enters them (leaves, once intersected, by their
+// entry) and are taken nearest first, and the covered reach only grows: every leaf along the covered
 // stretch is intersected once (twice when entered ahead of the reach: entry, then exit), every
 // box once, and the walk stops at the first key beyond the reach, where nothing can extend it.
 //
@@ -14,11 +14,11 @@
 // event stays csg_decide's) wherever a boundary that could be one flush event with the answer lies
 // within such a window: a leaf's entry just beyond the reach, another leaf's exit just before it,
 // or a crossing within the start window when nothing covers the start. It fails too on an operation
-// below a seed that is not a union, a full heap, or the iteration budget.
+// below a seed that is not a union, a full list of waiting items, or the iteration budget.
 
 #define CSG_WALK_HEAP 64
 #define CSG_WALK_SEEDS 16
-// Heap items: node index << 3 | CSG_WALK_BELOW | kind.
+// Items: node index << 3 | CSG_WALK_BELOW | kind.
 #define CSG_WALK_BELOW 4u   // under a seed at or after `own`: its crossings in the start window are judged
 #define CSG_WALK_NODE 0u    // a node whose box the ray meets from the key on (a leaf not yet intersected)
 #define CSG_WALK_ENTRY 1u   // a leaf the ray enters at the key
@@ -49,8 +49,8 @@ bool csg_prim_convex(uint kind) { return kind != CSG_PRIM_MESH && kind != CSG_PR
 
 uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint own, vec3 o, vec3 d, vec3 inv_d, real t,
                     real tie, uint budget, CSG_INOUT(uint) steps, CSG_INOUT(CsgHit) exit_hit) {
-    // Items ahead of the reach wait in the heap, in order; items at or behind it must all be
-    // looked at anyway, in any order, so they go on a plain stack (no heap work for them).
+    // Items ahead of the reach wait (hkey, hitem: unsorted, the nearest taken first); items at or
+    // behind it must all be looked at anyway, in any order, so they go on a plain stack.
     real hkey[CSG_WALK_HEAP];
     uint hitem[CSG_WALK_HEAP];
     uint size = 0u;
@@ -95,28 +95,20 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                 item = sitem[depth];
             } else {
                 if (size == 0u) break;
-                key = hkey[0];
+                // The nearest waiting item. Most of them are never reached (the walk stops
+                // first), so they wait unsorted and the nearest is found when it is needed: a
+                // scan of a dozen keys, where a heap paid for every item's sifting up.
+                uint best = 0u;
+                for (uint q = 1u; q < size; q++)
+                    if (hkey[q] < hkey[best]) best = q;
+                key = hkey[best];
                 // Every key left is at least this one: nothing more can extend the reach (or,
                 // not covered, lie within the start window).
                 if (key > reach + wr) break;
-                item = hitem[0];
+                item = hitem[best];
                 size -= 1u;
-                if (size > 0u) {
-                    real lk = hkey[size];
-                    uint li = hitem[size];
-                    uint i = 0u;
-                    while (true) {
-                        uint c = 2u * i + 1u;
-                        if (c >= size) break;
-                        if (c + 1u < size && hkey[c + 1u] < hkey[c]) c += 1u;
-                        if (hkey[c] >= lk) break;
-                        hkey[i] = hkey[c];
-                        hitem[i] = hitem[c];
-                        i = c;
-                    }
-                    hkey[i] = lk;
-                    hitem[i] = li;
-                }
+                hkey[best] = hkey[size];
+                hitem[best] = hitem[size];
             }
             if (taken >= limit) { steps += taken; return CSG_WALK_FAIL; }
             taken += 1u;
@@ -173,7 +165,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                         if (h.leaf == CSG_NONE || h.enter != 0u) { steps += taken; return CSG_WALK_FAIL; }  // a touch
                         entering = false;
                     } else if (kind == CSG_WALK_ENTRY) {
-                        // The heap's first item, beyond the reach: nothing else can extend it, so
+                        // The nearest waiting item, beyond the reach: nothing else can extend it, so
                         // an entry this close is one flush event with its end. Not covered: every
                         // leaf containing the start (key ta) came first, so nothing will cover it,
                         // and an entry within the start window is a boundary there, unless it is
@@ -227,17 +219,9 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                 continue;
             }
             if (size >= uint(CSG_WALK_HEAP)) { steps += taken; return CSG_WALK_FAIL; }
-            uint i = size;
+            hkey[size] = k;
+            hitem[size] = it;
             size += 1u;
-            while (i > 0u) {
-                uint parent = (i - 1u) / 2u;
-                if (hkey[parent] <= k) break;
-                hkey[i] = hkey[parent];
-                hitem[i] = hitem[parent];
-                i = parent;
-            }
-            hkey[i] = k;
-            hitem[i] = it;
         }
         npush = 0u;
     }

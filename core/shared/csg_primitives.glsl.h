@@ -106,7 +106,11 @@ CsgHit csg_intersect_sphere(vec3 o, vec3 d, real tmin, uint leaf) {
     real t1 = q != 0.0 ? c / q : t0;
     real tn = min(t0, t1);
     real tf = max(t0, t1);
-    return csg_interval_hit(tn, o + tn * d, tf, o + tf * d, tmin, leaf);
+    // csg_interval_hit's choice, with only the chosen crossing's normal computed.
+    if (tn > tf) return csg_miss();
+    if (tn > tmin && tn < CSG_INF) return csg_hit(tn, o + tn * d, leaf, 1u);
+    if (tf > tmin && tf < CSG_INF) return csg_hit(tf, o + tf * d, leaf, 0u);
+    return csg_miss();
 }
 
 // Frustum 0 <= z <= 1 with radius r(z) = r0 + (r1 - r0) z: the z slab intersected with the
