@@ -154,14 +154,17 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                 bool entering = kind == CSG_WALK_ENTRY;
                 real tn = key;
                 if (!entering) {
-                    h = csg_intersect_primitive(CSG_CTX_ARG prim, o, d, kind == CSG_WALK_RESUME ? key : lo);
+                    h = CSG_PRIM(prim).info.x == CSG_PRIM_SPHERE
+                            ? csg_intersect_sphere_primitive(CSG_CTX_ARG prim, o, d, lo)
+                            : csg_intersect_primitive(CSG_CTX_ARG prim, o, d, kind == CSG_WALK_RESUME ? key : lo);
                     entering = h.leaf != CSG_NONE && h.enter != 0u;
                     tn = h.t;
                 }
                 if (entering) {
                     if (covered && tn <= reach) {
                         // Entered within the covered stretch: it covers on to its exit.
-                        h = csg_intersect_primitive(CSG_CTX_ARG prim, o, d, tn);
+                        h = CSG_PRIM(prim).info.x == CSG_PRIM_SPHERE ? csg_intersect_sphere_primitive(CSG_CTX_ARG prim, o, d, tn)
+                                                                      : csg_intersect_primitive(CSG_CTX_ARG prim, o, d, tn);
                         if (h.leaf == CSG_NONE || h.enter != 0u) { steps += taken; return CSG_WALK_FAIL; }  // a touch
                         entering = false;
                     } else if (kind == CSG_WALK_ENTRY) {

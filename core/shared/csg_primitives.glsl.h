@@ -431,6 +431,23 @@ CsgHit csg_intersect_mesh(CSG_CTX_PARAM vec3 o, vec3 d, uint bvh_root, real tmin
     return best;
 }
 
+// A sphere leaf alone: csg_intersect_primitive's arithmetic for that kind, small enough to be
+// inlined where spheres are the common leaf (the covered-stretch walk through the cheese's holes)
+// instead of a call into the dispatcher of every kind, with its large frame.
+CsgHit csg_intersect_sphere_primitive(CSG_CTX_PARAM uint index, vec3 wo, vec3 wd, real tmin) {
+    vec4 m0 = CSG_PRIM(index).world_to_local[0];
+    vec4 m1 = CSG_PRIM(index).world_to_local[1];
+    vec4 m2 = CSG_PRIM(index).world_to_local[2];
+    vec3 r0 = csg_xyz(m0);
+    vec3 r1 = csg_xyz(m1);
+    vec3 r2 = csg_xyz(m2);
+    vec3 o = vec3(dot(r0, wo) + real(m0.w), dot(r1, wo) + real(m1.w), dot(r2, wo) + real(m2.w));
+    vec3 d = vec3(dot(r0, wd), dot(r1, wd), dot(r2, wd));
+    CsgHit h = csg_intersect_sphere(o, d, tmin, index);
+    if (h.leaf != CSG_NONE) h.n = h.n.x * r0 + h.n.y * r1 + h.n.z * r2;
+    return h;
+}
+
 CsgHit csg_intersect_primitive(CSG_CTX_PARAM uint index, vec3 wo, vec3 wd, real tmin) {
     CsgPrimitive p = CSG_PRIM(index);
     vec3 r0 = csg_xyz(p.world_to_local[0]);
