@@ -120,14 +120,15 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
     bool descend = true;
     bool box_known = false;
     CsgHit result = csg_miss();
-    stats.iterations = 0u;
-    stats.max_depth = 0u;
+    // Counted locally and stored on return (`stats` is a reference: every step would store it).
+    uint iterations = 0u;
+    uint max_depth = 0u;
     stats.aborted = 0u;
     while (true) {
-        stats.iterations += 1u;
-        if (stats.iterations > max_iterations) {
+        iterations += 1u;
+        if (iterations > max_iterations) {
             stats.aborted = 1u;
-            return csg_miss();
+            { stats.iterations = iterations; stats.max_depth = max_depth; return csg_miss(); }
         }
         if (descend) {
             CsgNode nd = CSG_NODE(node);
@@ -141,7 +142,7 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
             } else {
                 if (sp >= uint(CSG_STACK_CAPACITY)) {
                     stats.aborted = 1u;
-                    return csg_miss();
+                    { stats.iterations = iterations; stats.max_depth = max_depth; return csg_miss(); }
                 }
                 uint swapped = 0u;
                 // A difference's box is its first operand's (Cameron bounds, as flatten and the
@@ -160,7 +161,7 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 stack[sp].state = CSG_WAIT_FIRST | swapped;
                 stack[sp].tmin = t0;
                 sp += 1u;
-                stats.max_depth = max(stats.max_depth, sp);
+                max_depth = max(max_depth, sp);
                 node = swapped != 0u ? nd.info.z : nd.info.y;
                 continue;
             }
@@ -169,7 +170,11 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
         }
 
         // `result` is the hit of the child the top frame waits for.
-        if (sp == 0u) return result;
+        if (sp == 0u) {
+            stats.iterations = iterations;
+            stats.max_depth = max_depth;
+            return result;
+        }
         uint top = sp - 1u;
         uint frame_node = stack[top].node;
         uvec4 info = CSG_NODE(frame_node).info;
@@ -219,11 +224,11 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 // walk for the whole chain instead of a membership query per level.
                 uint bottom = top;
                 uint walk_steps = 0u;
-                uint walk_budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
+                uint walk_budget = max_iterations > iterations ? max_iterations - iterations : 0u;
                 CsgHit end_hit = result;
                 uint walk = csg_chain_cover(CSG_CTX_ARG top, frame_node, op, first_child, second_child, o, d, inv_d, tie,
                                             walk_budget, walk_steps, end_hit, bottom);
-                stats.iterations += walk_steps;
+                iterations += walk_steps;
                 if (walk == CSG_CHAIN_RESTART) {
                     node = stack[bottom].node;
                     sp = bottom;
@@ -247,7 +252,7 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                 real w = 2.0 * csg_flush_slack(result.t, tie);
                 uint steps = 0u;
                 uint m = csg_membership(CSG_CTX_ARG second_child, o, d, inv_d, result.t - w, result.t + w, steps);
-                stats.iterations += steps;
+                iterations += steps;
                 if (m != CSG_UNDECIDED) {
                     bool in_first = result.enter != 0u, in_second = m == CSG_IN;
                     if (csg_member(op, in_first, in_second) != csg_member(op, !in_first, in_second)) {
@@ -259,11 +264,11 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                         // its own coverage ends (the covered-stretch walk over the union itself).
                         uint bottom = top;
                         uint walk_steps = 0u;
-                        uint walk_budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
+                        uint walk_budget = max_iterations > iterations ? max_iterations - iterations : 0u;
                         CsgHit end_hit = result;
                         uint walk = csg_chain_cover(CSG_CTX_ARG top, frame_node, op, first_child, second_child, o, d, inv_d,
                                                     tie, walk_budget, walk_steps, end_hit, bottom);
-                        stats.iterations += walk_steps;
+                        iterations += walk_steps;
                         if (walk == CSG_CHAIN_UNION_EXIT) {
                             result = end_hit;
                             sp = top;
@@ -275,16 +280,16 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
                     stack[top].saved = result;
                     stack[top].state = CSG_WAIT_SECOND | swapped;
                     CsgHit exit_hit = csg_miss();
-                    uint budget = max_iterations > stats.iterations ? max_iterations - stats.iterations : 0u;
+                    uint budget = max_iterations > iterations ? max_iterations - iterations : 0u;
                     steps = 0u;
                     if (in_second && CSG_NODE(second_child).info.x == CSG_UNION &&
                         csg_union_exit(CSG_CTX_ARG second_child, o, d, inv_d, result.t, tie, budget, steps, exit_hit)) {
                         // Inside a union of leaves: its next crossing is its exit, found by hopping.
-                        stats.iterations += steps;
+                        iterations += steps;
                         result = exit_hit;
                         continue;
                     }
-                    stats.iterations += steps;
+                    iterations += steps;
                     node = second_child;
                     t0 = result.t;
                     descend = true;
@@ -330,5 +335,5 @@ CsgHit csg_trace(CSG_CTX_PARAM vec3 o, vec3 d, real tmin, uint root, uint max_it
             sp = top;
         }
     }
-    return csg_miss();
+    { stats.iterations = iterations; stats.max_depth = max_depth; return csg_miss(); }
 }
