@@ -70,7 +70,11 @@ real build_walk_nodes(const FlatScene& scene, std::vector<CsgWalkNode4>& wide, s
         w.count = k;
         for (uint j = 0; j < k; ++j) {
             const CsgNode& e = n[entries[j]];
-            w.child[j] = entries[j];
+            // Ready-made walk items (csg_cover_walk.glsl.h's encoding): what the walk does with the
+            // child needs no node record read when it is popped.
+            if (e.info.x == CSG_UNION) w.child[j] = (wide_of[entries[j]] << 4u) | CSG_WALK_WIDE;
+            else if (e.info.x == CSG_LEAF && scene.primitives[e.info.y].info.x == CSG_PRIM_SPHERE) w.child[j] = (e.info.y << 4u) | CSG_WALK_SPHERE;
+            else w.child[j] = (entries[j] << 4u) | CSG_WALK_NODE;
             w.min_x[j] = e.box_min.x, w.min_y[j] = e.box_min.y, w.min_z[j] = e.box_min.z;
             w.max_x[j] = e.box_max.x, w.max_y[j] = e.box_max.y, w.max_z[j] = e.box_max.z;
         }

@@ -19,7 +19,7 @@ namespace csgray::kernel {
 // stored boxes by axis so that one SSE instruction works on all four. One per union node.
 struct CsgWalkNode4 {
     float min_x[4], min_y[4], min_z[4], max_x[4], max_y[4], max_z[4];
-    uint child[4];  // flat node indices
+    uint child[4];  // walk items (csg_cover_walk.glsl.h): a union as its CsgWalkNode4, a sphere as its primitive, else the node
     uint count;     // children used (the other lanes are never reported hit)
     uint unused[3];
 };

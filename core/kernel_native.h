@@ -123,6 +123,20 @@ inline uint csg_walk_box_entry4(const CsgWalkRay& r, const CsgWalkNode4& w, real
     return hit;
 }
 
+// A union's CsgWalkNode4 expanded by the walk: its children whose boxes the ray meets at or
+// after lo, as items (CsgWalkNode4::child holds them ready, less the BELOW bit) and keys.
+inline uint csg_walk_expand4(const CsgWalkRay& r, const CsgWalkNode4& w, real lo, uint below, real pk[4], uint pi[4]) {
+    real keys[4];
+    uint n = 0;
+    for (uint hit = csg_walk_box_entry4(r, w, lo, keys); hit != 0u; hit &= hit - 1u) {
+        const uint j = uint(__builtin_ctz(hit));
+        pk[n] = keys[j];
+        pi[n] = w.child[j] | below;
+        ++n;
+    }
+    return n;
+}
+
 }  // namespace csgray::kernel
 
 #endif

@@ -18,11 +18,16 @@
 
 #define CSG_WALK_HEAP 64
 #define CSG_WALK_SEEDS 16
-// Items: node index << 3 | CSG_WALK_BELOW | kind.
-#define CSG_WALK_BELOW 4u   // under a seed at or after `own`: its crossings in the start window are judged
+// Items: index << 4 | CSG_WALK_BELOW | kind; the index is a node's (NODE), a CsgWalkNode4's
+// (WIDE) or a primitive's (the others), so that a popped item needs no node record to be read
+// first (the node array is larger than the caches: those loads were a fifth of the walk's time).
+#define CSG_WALK_BELOW 8u   // under a seed at or after `own`: its crossings in the start window are judged
+#define CSG_WALK_KIND 7u
 #define CSG_WALK_NODE 0u    // a node whose box the ray meets from the key on (a leaf not yet intersected)
 #define CSG_WALK_ENTRY 1u   // a leaf the ray enters at the key
 #define CSG_WALK_RESUME 2u  // a leaf that is not convex, left at the key: it may be entered again
+#define CSG_WALK_WIDE 3u    // C++: a union, as its CsgWalkNode4 (core/kernel_native.h)
+#define CSG_WALK_SPHERE 4u  // C++: a sphere leaf not yet intersected
 // Outcomes.
 #define CSG_WALK_FAIL 0u
 #define CSG_WALK_OPEN 1u     // nothing covers the start window, and no boundary lies within it
@@ -82,7 +87,11 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
             real e = csg_walk_box_entry(wray, CSG_NODE(sn).box_min, CSG_NODE(sn).box_max, ta);
             if (e < CSG_INF) {
                 pk[0] = e;
-                pi[0] = (sn << 3u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
+                pi[0] = (sn << 4u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
+#ifdef CSG_NATIVE_WALK_BOXES
+                if (ctx.walk_nodes != nullptr && CSG_NODE(sn).info.x == CSG_UNION)
+                    pi[0] = (ctx.walk_node_of[sn] << 4u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_WIDE;
+#endif
                 npush = 1u;
             }
             seed += 1u;
@@ -112,59 +121,66 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
             }
             if (taken >= limit) { steps += taken; return CSG_WALK_FAIL; }
             taken += 1u;
-            uint node = item >> 3u;
-            uint kind = item & 3u;
+            uint index = item >> 4u;
+            uint kind = item & CSG_WALK_KIND;
             uint below = item & CSG_WALK_BELOW;
-            uvec4 info = CSG_NODE(node).info;
-            if (kind == CSG_WALK_NODE && info.x != CSG_LEAF) {
-                if (info.x != CSG_UNION) { steps += taken; return CSG_WALK_FAIL; }
+            uint prim = index;  // the leaf kinds' index
+            bool leaf_item = true;
 #ifdef CSG_NATIVE_WALK_BOXES
-                if (ctx.walk_nodes != nullptr) {
-                    // Two levels at once: the union's grandchildren, four boxes in one test (the
-                    // children's boxes contain theirs, so none is missed by skipping them).
-                    const CsgWalkNode4& w = ctx.walk_nodes[ctx.walk_node_of[node]];
-                    real keys[4];
-                    for (uint hit = csg_walk_box_entry4(wray, w, lo, keys); hit != 0u; hit &= hit - 1u) {
-                        uint j = uint(__builtin_ctz(hit));
-                        pk[npush] = keys[j];
-                        pi[npush] = (w.child[j] << 3u) | below | CSG_WALK_NODE;
-                        npush += 1u;
-                    }
-                } else
+            if (kind == CSG_WALK_WIDE) {
+                // Two levels at once: the union's grandchildren, four boxes in one test (the
+                // children's boxes contain theirs, so none is missed by skipping them).
+                npush = csg_walk_expand4(wray, ctx.walk_nodes[index], lo, below, pk, pi);
+                leaf_item = false;
+            } else
 #endif
-                {
-                    real el = csg_walk_box_entry(wray, CSG_NODE(info.y).box_min, CSG_NODE(info.y).box_max, lo);
-                    real er = csg_walk_box_entry(wray, CSG_NODE(info.z).box_min, CSG_NODE(info.z).box_max, lo);
-                    if (el < CSG_INF) {
-                        pk[0] = el;
-                        pi[0] = (info.y << 3u) | below | CSG_WALK_NODE;
-                        npush = 1u;
-                    }
-                    if (er < CSG_INF) {
-                        pk[npush] = er;
-                        pi[npush] = (info.z << 3u) | below | CSG_WALK_NODE;
-                        npush += 1u;
+            if (kind == CSG_WALK_NODE) {
+                uvec4 info = CSG_NODE(index).info;
+                if (info.x == CSG_LEAF) {
+                    prim = info.y;
+                } else {
+                    leaf_item = false;
+                    if (info.x != CSG_UNION) { steps += taken; return CSG_WALK_FAIL; }
+#ifdef CSG_NATIVE_WALK_BOXES
+                    if (ctx.walk_nodes != nullptr) {
+                        npush = csg_walk_expand4(wray, ctx.walk_nodes[ctx.walk_node_of[index]], lo, below, pk, pi);
+                    } else
+#endif
+                    {
+                        real el = csg_walk_box_entry(wray, CSG_NODE(info.y).box_min, CSG_NODE(info.y).box_max, lo);
+                        real er = csg_walk_box_entry(wray, CSG_NODE(info.z).box_min, CSG_NODE(info.z).box_max, lo);
+                        if (el < CSG_INF) {
+                            pk[0] = el;
+                            pi[0] = (info.y << 4u) | below | CSG_WALK_NODE;
+                            npush = 1u;
+                        }
+                        if (er < CSG_INF) {
+                            pk[npush] = er;
+                            pi[npush] = (info.z << 4u) | below | CSG_WALK_NODE;
+                            npush += 1u;
+                        }
                     }
                 }
-            } else {
-                uint prim = info.y;
+            }
+            if (leaf_item) {
+                // A sphere (known from the item, else from the primitive) takes the inlined path.
+                bool sphere = kind == CSG_WALK_SPHERE || (kind != CSG_WALK_RESUME && CSG_PRIM(prim).info.x == CSG_PRIM_SPHERE);
                 // The leaf's next crossing: known (an entry at the key), or found from where its
                 // unknown part starts (the window, or its own last exit).
                 CsgHit h = csg_miss();
                 bool entering = kind == CSG_WALK_ENTRY;
                 real tn = key;
                 if (!entering) {
-                    h = CSG_PRIM(prim).info.x == CSG_PRIM_SPHERE
-                            ? csg_intersect_sphere_primitive(CSG_CTX_ARG prim, o, d, lo)
-                            : csg_intersect_primitive(CSG_CTX_ARG prim, o, d, kind == CSG_WALK_RESUME ? key : lo);
+                    h = sphere ? csg_intersect_sphere_primitive(CSG_CTX_ARG prim, o, d, lo)
+                               : csg_intersect_primitive(CSG_CTX_ARG prim, o, d, kind == CSG_WALK_RESUME ? key : lo);
                     entering = h.leaf != CSG_NONE && h.enter != 0u;
                     tn = h.t;
                 }
                 if (entering) {
                     if (covered && tn <= reach) {
                         // Entered within the covered stretch: it covers on to its exit.
-                        h = CSG_PRIM(prim).info.x == CSG_PRIM_SPHERE ? csg_intersect_sphere_primitive(CSG_CTX_ARG prim, o, d, tn)
-                                                                      : csg_intersect_primitive(CSG_CTX_ARG prim, o, d, tn);
+                        h = sphere ? csg_intersect_sphere_primitive(CSG_CTX_ARG prim, o, d, tn)
+                                   : csg_intersect_primitive(CSG_CTX_ARG prim, o, d, tn);
                         if (h.leaf == CSG_NONE || h.enter != 0u) { steps += taken; return CSG_WALK_FAIL; }  // a touch
                         entering = false;
                     } else if (kind == CSG_WALK_ENTRY) {
@@ -176,7 +192,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                         if (covered || below == 0u) { steps += taken; return CSG_WALK_FAIL; }
                     } else {
                         pk[0] = tn;
-                        pi[0] = (node << 3u) | below | CSG_WALK_ENTRY;
+                        pi[0] = (prim << 4u) | below | CSG_WALK_ENTRY;
                         npush = 1u;
                     }
                 }
@@ -203,9 +219,9 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                         wr = 2.0 * csg_flush_slack(reach, tie);
                         lo = reach - wr;
                     }
-                    if (!csg_prim_convex(CSG_PRIM(prim).info.x)) {
+                    if (!sphere && !csg_prim_convex(CSG_PRIM(prim).info.x)) {
                         pk[0] = te;
-                        pi[0] = (node << 3u) | below | CSG_WALK_RESUME;
+                        pi[0] = (prim << 4u) | below | CSG_WALK_RESUME;
                         npush = 1u;
                     }
                 }
@@ -214,7 +230,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
         for (uint p = 0u; p < npush; p++) {
             real k = pk[p];
             uint it = pi[p];
-            if (k <= reach && (it & 3u) != CSG_WALK_ENTRY) {
+            if (k <= reach && (it & CSG_WALK_KIND) != CSG_WALK_ENTRY) {
                 if (depth >= uint(CSG_WALK_HEAP)) { steps += taken; return CSG_WALK_FAIL; }
                 skey[depth] = k;
                 sitem[depth] = it;
