@@ -51,9 +51,9 @@ inline real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
 // Why that bound holds: t' = fl(fl(b - o') * inv) is the exact t of a plane b~ with
 // |b~ - b| <= |o' - fl(o')| + 3 eps (|b| + |o'|) (each rounding is a relative error of b - o',
 // i.e. a shift of the plane, whatever the direction's size), so delta = 8 eps (R + |o'|), R the
-// largest coordinate of any node's box (CsgSceneView::walk_scale), covers it twice over. o' is the ray's point at
-// the walk's start (keys are measured from there), so |o'| is of the model's size, not the eye's
-// distance. Ties and order among keys closer than the stored boxes' padding change nothing the
+// largest coordinate of any node's box (CsgSceneView::walk_scale), covers it twice over. o' is
+// the ray's point at the walk's start (keys are measured from there), so |o'| is of the model's
+// size, not the eye's distance. Ties and order among keys closer than the stored boxes' padding change nothing the
 // walk answers (the same leaves are intersected with the same double arithmetic).
 #define CSG_NATIVE_WALK_BOXES
 struct CsgWalkRay {

@@ -16,7 +16,7 @@
 // or a crossing within the start window when nothing covers the start. It fails too on an operation
 // below a seed that is not a union, a full list of waiting items, or the iteration budget.
 
-#define CSG_WALK_HEAP 64
+#define CSG_WALK_HEAP 64  // the stack's and the waiting list's capacity
 #define CSG_WALK_SEEDS 16
 // Items: index << 4 | CSG_WALK_BELOW | kind; the index is a node's (NODE), a CsgWalkNode4's
 // (WIDE) or a primitive's (the others), so that a popped item needs no node record to be read
