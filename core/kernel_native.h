@@ -44,17 +44,18 @@ inline real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
 
 // The covered-stretch walk's box test (csg_cover_walk.glsl.h), in float, one box per SSE
 // register: a third of the double test's instructions. The walk's answer depends on a box only
-// through whether the leaves below it can cross the ray after `tmin` and how early (docs/traversal.md,
-// "Walking the covered stretch"), so a test that sees each box a little larger is exact for it:
-// every box is grown by delta in every axis (folded into the origin, below), and delta bounds the
-// float rounding, so the float interval contains the double one.
-// Why that bound holds: t' = fl(fl(b - o') * inv) is the exact t of a plane b~ with
-// |b~ - b| <= |o' - fl(o')| + 3 eps (|b| + |o'|) (each rounding is a relative error of b - o',
-// i.e. a shift of the plane, whatever the direction's size), so delta = 8 eps (R + |o'|), R the
-// largest coordinate of any node's box (CsgSceneView::walk_scale), covers it twice over. o' is
-// the ray's point at the walk's start (keys are measured from there), so |o'| is of the model's
-// size, not the eye's distance. Ties and order among keys closer than the stored boxes' padding change nothing the
-// walk answers (the same leaves are intersected with the same double arithmetic).
+// through whether the leaves below it can cross the ray after `tmin` and how early
+// (docs/traversal.md, "The C++ walk's own forms"), so a test that sees each box a little larger
+// is exact for it: every box is grown by delta in every axis (folded into the origin, below),
+// and delta bounds the float rounding, so the float interval contains the double one.
+// Why that bound holds: t' = fl(fl(b - p) * fl(inv)), p = fl(fl(o') -+ delta), is the exact t of
+// a plane b~ with |b~ - (b -+ delta)| <= 2 eps |o'| + 3 eps (|b| + |o'| + delta) (each rounding
+// is a relative error of b - p, that is a shift of the plane, whatever the direction's size;
+// rounding o' and p add one eps |o'| each), so delta = 8 eps (R + |o'|), R the largest
+// coordinate of any node's box (CsgSceneView::walk_scale), covers it. o' is the ray's point at
+// the walk's start (keys are measured from there), so |o'| is of the model's size, not the eye's
+// distance. Ties and order among keys closer than the stored boxes' padding
+// change nothing the walk answers (the same leaves are intersected with the same double arithmetic).
 #define CSG_NATIVE_WALK_BOXES
 struct CsgWalkRay {
     __m128 o_lo;   // fl(o') + delta: a box's min planes are tested at b - delta
