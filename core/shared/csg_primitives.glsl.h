@@ -34,7 +34,10 @@ vec3 csg_safe_inverse(vec3 d) {
                 1.0 / (abs(d.z) > e ? d.z : (d.z >= 0.0 ? e : -e)));
 }
 
-// Where the ray enters the box at or after tmin; CSG_INF when it misses the box there.
+// Where the ray enters the box at or after tmin; CSG_INF when it misses the box there. The C++
+// build has its own copy (core/kernel_native.h, CSG_NATIVE_BOX_ENTRY): the same operations in the same
+// order, two axes per SSE2 instruction, so the same bits.
+#ifndef CSG_NATIVE_BOX_ENTRY
 real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
     vec3 a = (csg_xyz(bmin) - o) * inv_d;
     vec3 b = (csg_xyz(bmax) - o) * inv_d;
@@ -44,6 +47,7 @@ real csg_box_entry(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin) {
     real t_far = min(min(hi.x, hi.y), hi.z);
     return t_near <= t_far ? t_near : CSG_INF;
 }
+#endif
 
 // Does the ray meet the box somewhere in [tmin, tmax]?
 bool csg_box_hit(vec4 bmin, vec4 bmax, vec3 o, vec3 inv_d, real tmin, real tmax) {
@@ -102,7 +106,11 @@ CsgHit csg_intersect_sphere(vec3 o, vec3 d, real tmin, uint leaf) {
     real t1 = q != 0.0 ? c / q : t0;
     real tn = min(t0, t1);
     real tf = max(t0, t1);
-    return csg_interval_hit(tn, o + tn * d, tf, o + tf * d, tmin, leaf);
+    // csg_interval_hit's choice, with only the chosen crossing's normal computed.
+    if (tn > tf) return csg_miss();
+    if (tn > tmin && tn < CSG_INF) return csg_hit(tn, o + tn * d, leaf, 1u);
+    if (tf > tmin && tf < CSG_INF) return csg_hit(tf, o + tf * d, leaf, 0u);
+    return csg_miss();
 }
 
 // Frustum 0 <= z <= 1 with radius r(z) = r0 + (r1 - r0) z: the z slab intersected with the
@@ -421,6 +429,23 @@ CsgHit csg_intersect_mesh(CSG_CTX_PARAM vec3 o, vec3 d, uint bvh_root, real tmin
         }
     }
     return best;
+}
+
+// A sphere leaf alone: csg_intersect_primitive's arithmetic for that kind, small enough to be
+// inlined where spheres are the common leaf (the covered-stretch walk through the cheese's holes)
+// instead of a call into the dispatcher of every kind, with its large frame.
+CsgHit csg_intersect_sphere_primitive(CSG_CTX_PARAM uint index, vec3 wo, vec3 wd, real tmin) {
+    vec4 m0 = CSG_PRIM(index).world_to_local[0];
+    vec4 m1 = CSG_PRIM(index).world_to_local[1];
+    vec4 m2 = CSG_PRIM(index).world_to_local[2];
+    vec3 r0 = csg_xyz(m0);
+    vec3 r1 = csg_xyz(m1);
+    vec3 r2 = csg_xyz(m2);
+    vec3 o = vec3(dot(r0, wo) + real(m0.w), dot(r1, wo) + real(m1.w), dot(r2, wo) + real(m2.w));
+    vec3 d = vec3(dot(r0, wd), dot(r1, wd), dot(r2, wd));
+    CsgHit h = csg_intersect_sphere(o, d, tmin, index);
+    if (h.leaf != CSG_NONE) h.n = h.n.x * r0 + h.n.y * r1 + h.n.z * r2;
+    return h;
 }
 
 CsgHit csg_intersect_primitive(CSG_CTX_PARAM uint index, vec3 wo, vec3 wd, real tmin) {
