@@ -1,10 +1,66 @@
 #include "core/mesh_bvh.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/box_bvh.h"
 
 namespace csgray {
+
+namespace {
+
+// A piece whose box is longer than this many times the median triangle's longest side is cut in
+// two at the middle of that side; the total of extra pieces stays below the triangle count, so a
+// mesh of only long triangles (a fan, a lathe) costs at most twice its memory.
+constexpr double kSplitRatio = 2;
+
+// Clipped pieces get this margin (relative to the mesh's largest coordinate) on every side: a
+// ray crossing a piece is then strictly inside its box, whatever the rounding of the clip points
+// and of the kernel's slab and triangle tests.
+constexpr double kPieceMargin = 0x1p-20;
+
+using Polygon = std::vector<Vec3>;
+
+double component(Vec3 v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+
+Box polygon_box(const Polygon& p) {
+    Box b;
+    for (Vec3 v : p) b.expand(v);
+    return b;
+}
+
+int longest_axis(Vec3 e) { return (e.x >= e.y && e.x >= e.z) ? 0 : (e.y >= e.z ? 1 : 2); }
+
+// Sutherland-Hodgman against the plane x[axis] = c: the part at or below it, and the part at or
+// above it.
+void split_polygon(const Polygon& p, int axis, double c, Polygon& below, Polygon& above) {
+    below.clear();
+    above.clear();
+    for (size_t i = 0; i < p.size(); ++i) {
+        Vec3 a = p[i], b = p[(i + 1) % p.size()];
+        double da = component(a, axis) - c, db = component(b, axis) - c;
+        if (da <= 0) below.push_back(a);
+        if (da >= 0) above.push_back(a);
+        if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+            Vec3 x = a + (b - a) * (da / (da - db));
+            below.push_back(x);
+            above.push_back(x);
+        }
+    }
+}
+
+// The float triangle the tracers test (flatten stores float vertices), in double.
+Polygon float_triangle(const TriangleMesh& mesh, const std::array<uint32_t, 3>& tri) {
+    Polygon p;
+    for (uint32_t v : tri) {
+        const Vec3& q = mesh.vertices[v];
+        p.push_back({double(float(q.x)), double(float(q.y)), double(float(q.z))});
+    }
+    return p;
+}
+
+}  // namespace
 
 float round_down(double v) {
     float f = float(v);
@@ -16,12 +72,185 @@ float round_up(double v) {
     return double(f) < v ? std::nextafter(f, INFINITY) : f;
 }
 
+std::vector<TriangleReference> mesh_references(const TriangleMesh& mesh) {
+    const size_t n = mesh.triangles.size();
+    std::vector<TriangleReference> refs(n);
+    std::vector<double> sides(n);
+    Box all;
+    for (size_t i = 0; i < n; ++i) {
+        refs[i].triangle = uint32_t(i);
+        for (uint32_t v : mesh.triangles[i]) refs[i].box.expand(mesh.vertices[v]);
+        Vec3 e = refs[i].box.extent();
+        sides[i] = std::max({e.x, e.y, e.z});
+        all = merge(all, refs[i].box);
+    }
+    if (n < 2) return refs;
+    std::nth_element(sides.begin(), sides.begin() + n / 2, sides.end());
+    const double limit = kSplitRatio * sides[n / 2];
+    if (!(limit > 0)) return refs;
+    const double margin = kPieceMargin * std::max({std::fabs(all.min.x), std::fabs(all.min.y), std::fabs(all.min.z),
+                                                   std::fabs(all.max.x), std::fabs(all.max.y), std::fabs(all.max.z)});
+    size_t budget = n;  // extra pieces left
+    std::vector<Polygon> todo;
+    Polygon below, above;
+    for (size_t i = 0; i < n && budget > 0; ++i) {
+        Vec3 e = refs[i].box.extent();
+        if (std::max({e.x, e.y, e.z}) <= limit) continue;
+        // Halve the longest side until the piece is short enough or the budget is spent.
+        std::vector<Polygon> pieces;
+        todo.assign(1, float_triangle(mesh, mesh.triangles[i]));
+        while (!todo.empty()) {
+            Polygon p = std::move(todo.back());
+            todo.pop_back();
+            Box b = polygon_box(p);
+            Vec3 pe = b.extent();
+            int axis = longest_axis(pe);
+            if (component(pe, axis) <= limit || budget == 0) {
+                pieces.push_back(std::move(p));
+                continue;
+            }
+            split_polygon(p, axis, component(b.center(), axis), below, above);
+            if (below.size() < 3 || above.size() < 3) {
+                pieces.push_back(std::move(p));
+                continue;
+            }
+            budget -= 1;  // one piece becomes two
+            todo.push_back(below);
+            todo.push_back(above);
+        }
+        const Vec3 pad{margin, margin, margin};
+        // A piece's box never reaches past the whole triangle's.
+        const Box whole{refs[i].box.min - pad, refs[i].box.max + pad};
+        for (size_t k = 0; k < pieces.size(); ++k) {
+            Box b = polygon_box(pieces[k]);
+            b = overlap(Box{b.min - pad, b.max + pad}, whole);
+            if (k == 0) refs[i].box = b;
+            else refs.push_back({uint32_t(i), b});
+        }
+    }
+    return refs;
+}
+
+namespace {
+
+struct Pending {
+    uint32_t node, begin, end, depth;
+};
+
+constexpr int kBins = 16;
+// Past this depth splits are at the median, whose depth is logarithmic: the tracers' stack
+// (CSG_BVH_STACK, 64) bounds every BVH's depth.
+constexpr uint32_t kSahDepth = 40;
+
+kernel::vec4 lower(Vec3 v) { return {round_down(v.x), round_down(v.y), round_down(v.z), 0}; }
+kernel::vec4 upper(Vec3 v) { return {round_up(v.x), round_up(v.y), round_up(v.z), 0}; }
+
+// Binned surface-area heuristic over the reference centroids. On example010 (two surface()
+// heightmaps) it opens a quarter fewer boxes per ray than the median split: the median cuts
+// through the grid wherever the count says, the SAH where the walls and the bottom's pieces part
+// from the grid.
+BoxBvh build_sah_bvh(const std::vector<Box>& boxes, uint32_t leaf_size) {
+    const size_t n = boxes.size();
+    std::vector<Vec3> centroid(n);
+    for (size_t i = 0; i < n; ++i) centroid[i] = boxes[i].center();
+    BoxBvh bvh;
+    bvh.order.resize(n);
+    for (size_t i = 0; i < n; ++i) bvh.order[i] = uint32_t(i);
+    bvh.nodes.emplace_back();
+    std::vector<Pending> todo{{0, 0, uint32_t(n), 0}};
+    while (!todo.empty()) {
+        Pending p = todo.back();
+        todo.pop_back();
+        Box box, cbox;
+        for (uint32_t i = p.begin; i < p.end; ++i) {
+            box = merge(box, boxes[bvh.order[i]]);
+            cbox.expand(centroid[bvh.order[i]]);
+        }
+        bvh.nodes[p.node].box_min = lower(box.min);
+        bvh.nodes[p.node].box_max = upper(box.max);
+        Vec3 e = cbox.extent();
+        if (p.end - p.begin <= leaf_size || std::max({e.x, e.y, e.z}) == 0.0) {
+            bvh.nodes[p.node].info = {1u, p.begin, p.end - p.begin, 0u};
+            continue;
+        }
+        uint32_t mid = p.begin;
+        if (p.depth < kSahDepth) {
+            double best = INFINITY;
+            int best_axis = -1, best_bin = 0;
+            for (int axis = 0; axis < 3; ++axis) {
+                if (!(e[axis] > 0)) continue;
+                Box bin_box[kBins];
+                uint32_t count[kBins] = {};
+                const double scale = kBins / e[axis];
+                for (uint32_t i = p.begin; i < p.end; ++i) {
+                    int b = std::min(kBins - 1, int((centroid[bvh.order[i]][axis] - cbox.min[axis]) * scale));
+                    bin_box[b] = merge(bin_box[b], boxes[bvh.order[i]]);
+                    ++count[b];
+                }
+                double right_area[kBins];
+                uint32_t right_count[kBins];
+                Box acc;
+                uint32_t c = 0;
+                for (int b = kBins - 1; b > 0; --b) {
+                    acc = merge(acc, bin_box[b]);
+                    c += count[b];
+                    right_area[b] = acc.surface_area();
+                    right_count[b] = c;
+                }
+                acc = Box{};
+                c = 0;
+                for (int b = 0; b + 1 < kBins; ++b) {
+                    acc = merge(acc, bin_box[b]);
+                    c += count[b];
+                    if (c == 0 || right_count[b + 1] == 0) continue;
+                    double cost = acc.surface_area() * c + right_area[b + 1] * right_count[b + 1];
+                    if (cost < best) best = cost, best_axis = axis, best_bin = b;
+                }
+            }
+            if (best_axis >= 0) {
+                const double scale = kBins / e[best_axis];
+                auto split = std::partition(bvh.order.begin() + p.begin, bvh.order.begin() + p.end, [&](uint32_t r) {
+                    return std::min(kBins - 1, int((centroid[r][best_axis] - cbox.min[best_axis]) * scale)) <= best_bin;
+                });
+                mid = uint32_t(split - bvh.order.begin());
+            }
+        }
+        if (mid == p.begin || mid == p.end) {
+            int axis = (e.x >= e.y && e.x >= e.z) ? 0 : (e.y >= e.z ? 1 : 2);
+            mid = p.begin + (p.end - p.begin) / 2;
+            std::nth_element(bvh.order.begin() + p.begin, bvh.order.begin() + mid, bvh.order.begin() + p.end,
+                             [&](uint32_t a, uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
+        }
+        uint32_t left = uint32_t(bvh.nodes.size());
+        bvh.nodes[p.node].info = {0u, left, left + 1, 0u};
+        bvh.nodes.emplace_back();
+        bvh.nodes.emplace_back();
+        todo.push_back({left, p.begin, mid, p.depth + 1});
+        todo.push_back({left + 1, mid, p.end, p.depth + 1});
+    }
+    return bvh;
+}
+
+}  // namespace
+
 MeshBvh build_mesh_bvh(const TriangleMesh& mesh) {
-    std::vector<Box> boxes(mesh.triangles.size());
-    for (size_t i = 0; i < boxes.size(); ++i)
-        for (uint32_t v : mesh.triangles[i]) boxes[i].expand(mesh.vertices[v]);
-    BoxBvh b = build_box_bvh(boxes, 4);
-    return {std::move(b.nodes), std::move(b.order)};
+    std::vector<TriangleReference> refs = mesh_references(mesh);
+    std::vector<Box> boxes(refs.size());
+    for (size_t i = 0; i < refs.size(); ++i) boxes[i] = refs[i].box;
+    BoxBvh b = build_sah_bvh(boxes, 4);
+    MeshBvh out;
+    out.nodes = std::move(b.nodes);
+    const size_t n = mesh.triangles.size();
+    if (refs.size() == n) {
+        out.triangle_order = std::move(b.order);
+        return out;
+    }
+    out.triangle_order.reserve(n + refs.size());
+    for (size_t i = 0; i < n; ++i) out.triangle_order.push_back(uint32_t(i));
+    for (uint32_t r : b.order) out.triangle_order.push_back(refs[r].triangle);
+    for (kernel::CsgBvhNode& node : out.nodes)
+        if (node.info.x == 1u) node.info.y += uint32_t(n);
+    return out;
 }
 
 }  // namespace csgray

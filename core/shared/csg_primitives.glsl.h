@@ -376,49 +376,76 @@ CsgHit csg_intersect_torus(vec3 o, vec3 d, real m, real tmin, uint leaf) {
 
 // Closest triangle crossing after tmin in a closed mesh, through the mesh's own BVH.
 // A crossing enters when the ray runs against the outward (counter-clockwise) normal.
+// Near child first, the far one kept with its entry t: once a near crossing is found, every box
+// entered beyond it is dropped unopened (a heightmap's grid is otherwise walked back to front).
+// Equal t (a ray through a shared edge) go to the lower triangle index, so the hit is the
+// lexicographic least (t, triangle) whatever the BVH and the visiting order: a box is dropped only
+// when it is entered strictly beyond the best t. A triangle split over several leaves
+// (core/mesh_bvh.h) gives the same t from each.
 CsgHit csg_intersect_mesh(CSG_CTX_PARAM vec3 o, vec3 d, uint bvh_root, real tmin, uint leaf) {
     vec3 inv_d = csg_safe_inverse(d);
     CsgHit best = csg_miss();
     uint todo[CSG_BVH_STACK];
+    real todo_t[CSG_BVH_STACK];
     uint top = 0u;
-    todo[top] = bvh_root;
-    top += 1u;
-    while (top > 0u) {
-        top -= 1u;
-        CsgBvhNode bn = CSG_BVH(todo[top]);
-        if (!csg_box_hit(bn.box_min, bn.box_max, o, inv_d, tmin, best.t)) continue;
+    CsgBvhNode bn = CSG_BVH(bvh_root);
+    if (!(csg_box_entry(bn.box_min, bn.box_max, o, inv_d, tmin) < CSG_INF)) return best;
+    while (true) {
         if (bn.info.x == 0u) {
-            // Two pushes need two free slots; the builder keeps BVHs shallower than the stack.
-            if (top + 2u <= uint(CSG_BVH_STACK)) {
-                todo[top] = bn.info.y;
-                todo[top + 1u] = bn.info.z;
-                top += 2u;
+            CsgBvhNode l = CSG_BVH(bn.info.y);
+            CsgBvhNode r = CSG_BVH(bn.info.z);
+            real tl = csg_box_entry(l.box_min, l.box_max, o, inv_d, tmin);
+            real tr = csg_box_entry(r.box_min, r.box_max, o, inv_d, tmin);
+            bool hl = tl < CSG_INF && tl <= best.t;
+            bool hr = tr < CSG_INF && tr <= best.t;
+            if (hl && hr) {
+                bool left_near = tl <= tr;
+                // One push per level: the builder keeps BVHs shallower than the stack.
+                if (top < uint(CSG_BVH_STACK)) {
+                    todo[top] = left_near ? bn.info.z : bn.info.y;
+                    todo_t[top] = left_near ? tr : tl;
+                    top += 1u;
+                }
+                bn = left_near ? l : r;
+                continue;
             }
-            continue;
-        }
-        for (uint i = 0u; i < bn.info.z; i++) {
-            uvec4 tri = CSG_TRIANGLE(bn.info.y + i);
-            vec3 p0 = csg_xyz(CSG_VERTEX(tri.x));
-            vec3 e1 = csg_xyz(CSG_VERTEX(tri.y)) - p0;
-            vec3 e2 = csg_xyz(CSG_VERTEX(tri.z)) - p0;
-            // Moller-Trumbore, both facings: a closed mesh is crossed from either side.
-            vec3 pv = cross(d, e2);
-            real det = dot(e1, pv);
-            if (det == 0.0) continue;
-            real inv_det = 1.0 / det;
-            vec3 tv = o - p0;
-            real u = dot(tv, pv) * inv_det;
-            if (u < 0.0 || u > 1.0) continue;
-            vec3 qv = cross(tv, e1);
-            real v = dot(d, qv) * inv_det;
-            if (v < 0.0 || u + v > 1.0) continue;
-            real t = dot(e2, qv) * inv_det;
-            if (t > tmin && t < best.t) {
-                vec3 n = cross(e1, e2);
-                best = csg_hit(t, n, leaf, dot(n, d) < 0.0 ? 1u : 0u);
-                best.face = tri.w;
+            if (hl || hr) {
+                bn = hl ? l : r;
+                continue;
+            }
+        } else {
+            for (uint i = 0u; i < bn.info.z; i++) {
+                uvec4 tri = CSG_TRIANGLE(bn.info.y + i);
+                vec3 p0 = csg_xyz(CSG_VERTEX(tri.x));
+                vec3 e1 = csg_xyz(CSG_VERTEX(tri.y)) - p0;
+                vec3 e2 = csg_xyz(CSG_VERTEX(tri.z)) - p0;
+                // Moller-Trumbore, both facings: a closed mesh is crossed from either side.
+                vec3 pv = cross(d, e2);
+                real det = dot(e1, pv);
+                if (det == 0.0) continue;
+                real inv_det = 1.0 / det;
+                vec3 tv = o - p0;
+                real u = dot(tv, pv) * inv_det;
+                if (u < 0.0 || u > 1.0) continue;
+                vec3 qv = cross(tv, e1);
+                real v = dot(d, qv) * inv_det;
+                if (v < 0.0 || u + v > 1.0) continue;
+                real t = dot(e2, qv) * inv_det;
+                if (t > tmin && (t < best.t || (t == best.t && tri.w < best.face))) {
+                    vec3 n = cross(e1, e2);
+                    best = csg_hit(t, n, leaf, dot(n, d) < 0.0 ? 1u : 0u);
+                    best.face = tri.w;
+                }
             }
         }
+        // The latest far child still entered no later than the best crossing.
+        bool more = false;
+        while (top > 0u && !more) {
+            top -= 1u;
+            more = todo_t[top] <= best.t;
+        }
+        if (!more) break;
+        bn = CSG_BVH(todo[top]);
     }
     return best;
 }
