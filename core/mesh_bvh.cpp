@@ -15,10 +15,13 @@ namespace {
 // mesh of only long triangles (a fan, a lathe) costs at most twice its memory.
 constexpr double kSplitRatio = 2;
 
-// Clipped pieces get this margin (relative to the mesh's largest coordinate) on every side: a
-// ray crossing a piece is then strictly inside its box, whatever the rounding of the clip points
-// and of the kernel's slab and triangle tests.
-constexpr double kPieceMargin = 0x1p-20;
+// Every box gets this margin (relative to the mesh's largest coordinate, about one float step
+// there) on every side, so a crossing the triangle test accepts lies strictly inside a box of its
+// triangle whatever the rounding of the clip points and of the kernel's slab and triangle tests.
+// Without it a ray through a vertex on a box's corner (hit by the triangle test, to rounding) can
+// miss the box, and a ray along an axis lying in a box face's plane (an orthographic view's)
+// gets 0 * 1e30 in csg_box_entry and misses at the max face.
+constexpr double kBoxMargin = 0x1p-24;
 
 using Polygon = std::vector<Vec3>;
 
@@ -84,12 +87,15 @@ std::vector<TriangleReference> mesh_references(const TriangleMesh& mesh) {
         sides[i] = std::max({e.x, e.y, e.z});
         all = merge(all, refs[i].box);
     }
+    const double margin = kBoxMargin * std::max({std::fabs(all.min.x), std::fabs(all.min.y), std::fabs(all.min.z),
+                                                 std::fabs(all.max.x), std::fabs(all.max.y), std::fabs(all.max.z)});
+    const Vec3 pad{margin, margin, margin};
+    if (std::isfinite(margin))
+        for (TriangleReference& r : refs) r.box = Box{r.box.min - pad, r.box.max + pad};
     if (n < 2) return refs;
     std::nth_element(sides.begin(), sides.begin() + n / 2, sides.end());
     const double limit = kSplitRatio * sides[n / 2];
     if (!(limit > 0)) return refs;
-    const double margin = kPieceMargin * std::max({std::fabs(all.min.x), std::fabs(all.min.y), std::fabs(all.min.z),
-                                                   std::fabs(all.max.x), std::fabs(all.max.y), std::fabs(all.max.z)});
     size_t budget = n;  // extra pieces left
     std::vector<Polygon> todo;
     Polygon below, above;
@@ -118,9 +124,8 @@ std::vector<TriangleReference> mesh_references(const TriangleMesh& mesh) {
             todo.push_back(below);
             todo.push_back(above);
         }
-        const Vec3 pad{margin, margin, margin};
-        // A piece's box never reaches past the whole triangle's.
-        const Box whole{refs[i].box.min - pad, refs[i].box.max + pad};
+        // A piece's box never reaches past the whole triangle's (already padded).
+        const Box whole = refs[i].box;
         for (size_t k = 0; k < pieces.size(); ++k) {
             Box b = polygon_box(pieces[k]);
             b = overlap(Box{b.min - pad, b.max + pad}, whole);

@@ -431,7 +431,7 @@ CsgHit csg_intersect_mesh(CSG_CTX_PARAM vec3 o, vec3 d, uint bvh_root, real tmin
                 real v = dot(d, qv) * inv_det;
                 if (v < 0.0 || u + v > 1.0) continue;
                 real t = dot(e2, qv) * inv_det;
-                if (t > tmin && (t < best.t || (t == best.t && tri.w < best.face))) {
+                if (t > tmin && (t < best.t || (t == best.t && best.leaf != CSG_NONE && tri.w < best.face))) {
                     vec3 n = cross(e1, e2);
                     best = csg_hit(t, n, leaf, dot(n, d) < 0.0 ? 1u : 0u);
                     best.face = tri.w;

@@ -85,7 +85,7 @@ ScanHit scan(const TriangleMesh& mesh, Vec3 o, Vec3 d, double tmin) {
         double v = dot(d, qv) * inv_det;
         if (v < 0.0 || u + v > 1.0) continue;
         double t = dot(e2, qv) * inv_det;
-        if (t > tmin && (t < best.t || (t == best.t && f < best.face))) best = {t, f};
+        if (t > tmin && (t < best.t || (t == best.t && best.face != kNoIndex && f < best.face))) best = {t, f};
     }
     return best;
 }
@@ -136,11 +136,6 @@ TEST(MeshBvh, LongTrianglesAreSplitAndThePiecesCoverThem) {
                 for (const Box& bx : boxes[f])
                     inside |= p.x > bx.min.x && p.x < bx.max.x && p.y > bx.min.y && p.y < bx.max.y && p.z > bx.min.z &&
                               p.z < bx.max.z;
-                if (boxes[f].size() == 1) inside = true;  // unsplit: the triangle's own box, the old rule
-                if (!inside) {
-                    for (int k = 0; k < 3; ++k) std::printf("c%d %g %g %g\n", k, c[k].x, c[k].y, c[k].z);
-                    for (const Box& bx : boxes[f]) std::printf("box %g %g %g - %g %g %g\n", bx.min.x, bx.min.y, bx.min.z, bx.max.x, bx.max.y, bx.max.z);
-                }
                 ASSERT_TRUE(inside) << "seed " << seed << " triangle " << f << " point " << s;
             }
         }
@@ -185,7 +180,19 @@ TEST(MeshLeaf, SplitBvhFindsTheScansLeastCrossing) {
         FlatScene scene = flatten(tree);
         kernel::TraceContext ctx(scene);
         Box bounds{{0, 0, 0}, {double(n), double(n), 5}};
-        for (const Ray& r : test::random_rays(seed * 31 + 5, bounds, 400)) {
+        std::vector<Ray> rays = test::random_rays(seed * 31 + 5, bounds, 400);
+        // Rays through grid corners: several triangles meet there, so equal t (the tie rule) occur.
+        for (int k = 0; k < 100; ++k) {
+            const TriangleMesh& m = tree.meshes[0];
+            Vec3 corner = m.vertices[size_t(rng() % m.vertices.size())];
+            Vec3 dir = test::random_unit(rng);
+            if (k % 2 == 0) dir = {0, 0, -1};
+            Ray r;
+            r.origin = corner - dir * 7.0;
+            r.direction = dir;
+            rays.push_back(r);
+        }
+        for (const Ray& r : rays) {
             double tmin = 0;
             // Several crossings along the ray, each re-shot from the last: the path the tracer takes.
             for (int k = 0; k < 8; ++k) {
@@ -193,7 +200,9 @@ TEST(MeshLeaf, SplitBvhFindsTheScansLeastCrossing) {
                 kernel::CsgHit got = kernel::intersect_primitive(ctx.view(), 0, {r.origin.x, r.origin.y, r.origin.z},
                                                                  {r.direction.x, r.direction.y, r.direction.z}, tmin);
                 ++checked;
-                ASSERT_EQ(got.leaf == CSG_NONE, want.face == kNoIndex) << "seed " << seed << " crossing " << k;
+                ASSERT_EQ(got.leaf == CSG_NONE, want.face == kNoIndex)
+                    << "seed " << seed << " crossing " << k << " ray " << r.origin.x << " " << r.origin.y << " " << r.origin.z << " d "
+                    << r.direction.x << " " << r.direction.y << " " << r.direction.z << " want t " << want.t << " face " << want.face << " tmin " << tmin;
                 if (want.face == kNoIndex) break;
                 ++hits;
                 ASSERT_EQ(got.t, want.t) << "seed " << seed << " crossing " << k;
