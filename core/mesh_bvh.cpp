@@ -11,8 +11,9 @@ namespace csgray {
 namespace {
 
 // A piece whose box is longer than this many times the median triangle's longest side is cut in
-// two at the middle of that side; the total of extra pieces stays below the triangle count, so a
-// mesh of only long triangles (a fan, a lathe) costs at most twice its memory.
+// two at the middle of that side; the extra pieces are at most half the triangle count, so a
+// mesh of only long triangles (a fan, a lathe) takes at most 1.5 times the BVH references and
+// 2.5 times the triangle slots (core/mesh_bvh.h: each triangle once, then the references).
 constexpr double kSplitRatio = 2;
 
 // Every box gets this margin (relative to the mesh's largest coordinate, about one float step
@@ -93,15 +94,20 @@ std::vector<TriangleReference> mesh_references(const TriangleMesh& mesh) {
     if (std::isfinite(margin))
         for (TriangleReference& r : refs) r.box = Box{r.box.min - pad, r.box.max + pad};
     if (n < 2) return refs;
-    std::nth_element(sides.begin(), sides.begin() + n / 2, sides.end());
-    const double limit = kSplitRatio * sides[n / 2];
+    std::vector<double> sorted = sides;
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    const double limit = kSplitRatio * sorted[n / 2];
     if (!(limit > 0)) return refs;
-    size_t budget = n;  // extra pieces left
+    // Longest first, so a budget spent early has gone to the triangles that overlap most.
+    std::vector<uint32_t> long_ones;
+    for (size_t i = 0; i < n; ++i)
+        if (sides[i] > limit) long_ones.push_back(uint32_t(i));
+    std::stable_sort(long_ones.begin(), long_ones.end(), [&](uint32_t a, uint32_t b) { return sides[a] > sides[b]; });
+    size_t budget = n / 2;  // extra pieces left
     std::vector<Polygon> todo;
     Polygon below, above;
-    for (size_t i = 0; i < n && budget > 0; ++i) {
-        Vec3 e = refs[i].box.extent();
-        if (std::max({e.x, e.y, e.z}) <= limit) continue;
+    for (size_t k0 = 0; k0 < long_ones.size() && budget > 0; ++k0) {
+        const size_t i = long_ones[k0];
         // Halve the longest side until the piece is short enough or the budget is spent.
         std::vector<Polygon> pieces;
         todo.assign(1, float_triangle(mesh, mesh.triangles[i]));

@@ -111,7 +111,7 @@ TEST(MeshBvh, LongTrianglesAreSplitAndThePiecesCoverThem) {
         TriangleMesh m = heightmap(rng, 12 + int(rng() % 16), test::uniform(rng, 0.1, 1.5), seed % 2 == 0);
         std::vector<TriangleReference> refs = mesh_references(m);
         ASSERT_GT(refs.size(), m.triangles.size()) << "seed " << seed << ": no triangle was split";
-        ASSERT_LE(refs.size(), 2 * m.triangles.size());
+        ASSERT_LE(refs.size(), m.triangles.size() + m.triangles.size() / 2);
         std::vector<std::vector<Box>> boxes(m.triangles.size());
         for (const TriangleReference& r : refs) {
             ASSERT_LT(r.triangle, m.triangles.size());
