@@ -149,9 +149,10 @@ struct Pending {
 };
 
 constexpr int kBins = 16;
-// Past this depth splits are at the median, whose depth is logarithmic: the tracers' stack
-// (CSG_BVH_STACK, 64) bounds every BVH's depth.
-constexpr uint32_t kSahDepth = 40;
+// Past this depth splits are at the median, whose depth is logarithmic: 32 levels plus
+// log2(1.5 * 2^25 / 4), under 24, for the most references --max-triangles allows, stays below the
+// tracers' stack (CSG_BVH_STACK, 64), which bounds every BVH's depth.
+constexpr uint32_t kSahDepth = 32;
 
 kernel::vec4 lower(Vec3 v) { return {round_down(v.x), round_down(v.y), round_down(v.z), 0}; }
 kernel::vec4 upper(Vec3 v) { return {round_up(v.x), round_up(v.y), round_up(v.z), 0}; }

@@ -18,7 +18,7 @@ struct MeshBvh {
 };
 
 // Binned surface-area heuristic over the references' centroids (the median on the widest axis
-// below it past depth 40, and where the bins cannot split), at most 4 references a leaf; the
+// below it past depth 32, and where the bins cannot split), at most 4 references a leaf; the
 // depth stays below the tracers' fixed BVH stack (CSG_BVH_STACK) for any triangle count that fits
 // in memory.
 // A triangle much larger than the mesh's typical one (a fan over a heightmap's flat bottom,
