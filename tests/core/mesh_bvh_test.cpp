@@ -168,6 +168,38 @@ TEST(MeshBvh, MeshOfEvenTrianglesKeepsOneSlotPerTriangle) {
     EXPECT_EQ(build_mesh_bvh(m).triangle_order.size(), m.triangles.size());
 }
 
+// Triangles spaced ever wider apart (x = 1.5^(i/2), up to 1e15) and the heightmaps: the tree
+// stays within the tracers' 64-entry BVH stack (a deeper one would silently lose subtrees).
+uint32_t bvh_depth(const MeshBvh& bvh) {
+    uint32_t deepest = 0;
+    std::vector<std::pair<uint32_t, uint32_t>> todo{{0, 0}};
+    while (!todo.empty()) {
+        auto [node, depth] = todo.back();
+        todo.pop_back();
+        deepest = std::max(deepest, depth);
+        const kernel::CsgBvhNode& n = bvh.nodes[node];
+        if (n.info.x == 1u) continue;
+        todo.push_back({n.info.y, depth + 1});
+        todo.push_back({n.info.z, depth + 1});
+    }
+    return deepest;
+}
+
+TEST(MeshBvh, DepthStaysWithinTheTracersStack) {
+    TriangleMesh m;
+    for (uint32_t i = 0; i < 170; ++i) {
+        double x = std::pow(1.5, double(i) / 2);
+        uint32_t v = uint32_t(m.vertices.size());
+        m.vertices.push_back({x, 0, 0});
+        m.vertices.push_back({x * 1.001, 0, 0});
+        m.vertices.push_back({x, x * 1e-3, 0});
+        m.triangles.push_back({v, v + 1, v + 2});
+    }
+    EXPECT_LT(bvh_depth(build_mesh_bvh(m)), 64u);
+    Rng rng(11);
+    for (int k = 0; k < 4; ++k) EXPECT_LT(bvh_depth(build_mesh_bvh(heightmap(rng, 40 + 20 * k, 2.0, k % 2 == 0))), 64u);
+}
+
 // The kernel's crossing through the split BVH is the scan's: same t bit for bit, same triangle.
 TEST(MeshLeaf, SplitBvhFindsTheScansLeastCrossing) {
     uint64_t checked = 0, hits = 0;
