@@ -46,16 +46,31 @@ bool has_chain(const FlatScene& scene) {
 real build_walk_nodes(const FlatScene& scene, std::vector<CsgWalkNode4>& wide, std::vector<uint>& wide_of) {
     const auto& n = scene.nodes;
     wide_of.assign(n.size(), CSG_NONE);
+    // Only the unions a chain's walk expands: those reached from a difference's cutter through
+    // unions alone (the walk fails on any other operation). The rest of a large model gets no
+    // copy per thread; a union without one is expanded a level at a time, with the same hits.
+    std::vector<char> walked(n.size(), 0);
+    std::vector<uint> todo;
+    for (const CsgNode& node : n)
+        if (node.info.x == CSG_DIFFERENCE) todo.push_back(node.info.z);
+    while (!todo.empty()) {
+        const uint k = todo.back();
+        todo.pop_back();
+        if (n[k].info.x != CSG_UNION || walked[k]) continue;
+        walked[k] = 1;
+        todo.push_back(n[k].info.y);
+        todo.push_back(n[k].info.z);
+    }
     uint count = 0;
     float scale = 0;
     for (size_t i = 0; i < n.size(); ++i) {
-        if (n[i].info.x == CSG_UNION) wide_of[i] = count++;
+        if (walked[i]) wide_of[i] = count++;
         for (float c : {n[i].box_min.x, n[i].box_min.y, n[i].box_min.z, n[i].box_max.x, n[i].box_max.y, n[i].box_max.z})
             scale = std::max(scale, std::fabs(c));
     }
     wide.assign(count, CsgWalkNode4{});
     for (size_t i = 0; i < n.size(); ++i) {
-        if (n[i].info.x != CSG_UNION) continue;
+        if (wide_of[i] == CSG_NONE) continue;
         CsgWalkNode4& w = wide[wide_of[i]];
         uint entries[4];
         uint k = 0;
@@ -105,7 +120,8 @@ TraceContext::TraceContext(const FlatScene& scene) : stack_(std::max<uint32_t>(s
     view_.stack_capacity = uint(stack_.size());
     view_.flush_tolerance = flush_tolerance(scene);
     view_.classify_lever = classify_lever_from_environment();
-    view_.cover_walk = has_chain(scene);
+    // Walk items hold an index in 28 bits (csg_cover_walk.glsl.h); a larger scene traces without.
+    view_.cover_walk = has_chain(scene) && scene.nodes.size() < (size_t(1) << 28) && scene.primitives.size() < (size_t(1) << 28);
 #ifdef CSG_NATIVE_WALK_BOXES
     if (view_.cover_walk) {
         view_.walk_scale = build_walk_nodes(scene, walk_nodes_, walk_node_of_);

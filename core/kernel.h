@@ -43,9 +43,10 @@ struct CsgSceneView {
     // The covered-stretch walk (part of the lever): traced by a second copy of the automaton, used
     // only for scenes with a chain of differences that cut unions (TraceContext scans for one), so
     // the others run the loop compiled without it.
-    bool cover_walk = true;
-    // With cover_walk: per flat node its CsgWalkNode4 (CSG_NONE but for unions); null: the walk
-    // expands unions one level at a time, as the GLSL build does.
+    bool cover_walk = false;  // a view made by hand does not walk (no walk_scale for its margin)
+    // With cover_walk: per flat node its CsgWalkNode4 (CSG_NONE but for the unions under a
+    // difference's cutter; any other union, or all when null, is expanded one level at a time,
+    // as the GLSL build does).
     const CsgWalkNode4* walk_nodes = nullptr;
     const uint* walk_node_of = nullptr;
     // With cover_walk: the largest coordinate of any node's box (the C++ walk's float margin).

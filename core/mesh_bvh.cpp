@@ -83,7 +83,9 @@ std::vector<TriangleReference> mesh_references(const TriangleMesh& mesh) {
     Box all;
     for (size_t i = 0; i < n; ++i) {
         refs[i].triangle = uint32_t(i);
-        for (uint32_t v : mesh.triangles[i]) refs[i].box.expand(mesh.vertices[v]);
+        // The float vertices the tracers test: a box of the double ones can miss a float vertex by
+        // its rounding (2^-24 of it), all of the margin below.
+        for (const Vec3& q : float_triangle(mesh, mesh.triangles[i])) refs[i].box.expand(q);
         Vec3 e = refs[i].box.extent();
         sides[i] = std::max({e.x, e.y, e.z});
         all = merge(all, refs[i].box);
@@ -149,6 +151,12 @@ struct Pending {
 };
 
 constexpr int kBins = 16;
+// The bin of a centroid c in [lo, lo + extent]: divided first, so that an extent near the
+// smallest double cannot make an infinite scale (0 * inf, a NaN bin index).
+int bin_of(double c, double lo, double extent) {
+    const double f = (c - lo) / extent;
+    return f >= 1 ? kBins - 1 : f > 0 ? std::min(kBins - 1, int(f * kBins)) : 0;
+}
 // Past this depth splits are at the median, whose depth is logarithmic: 32 levels plus
 // log2(1.5 * 2^25 / 4), under 24, for the most references --max-triangles allows, stays below the
 // tracers' stack (CSG_BVH_STACK, 64), which bounds every BVH's depth.
@@ -193,9 +201,8 @@ BoxBvh build_sah_bvh(const std::vector<Box>& boxes, uint32_t leaf_size) {
                 if (!(e[axis] > 0)) continue;
                 Box bin_box[kBins];
                 uint32_t count[kBins] = {};
-                const double scale = kBins / e[axis];
                 for (uint32_t i = p.begin; i < p.end; ++i) {
-                    int b = std::min(kBins - 1, int((centroid[bvh.order[i]][axis] - cbox.min[axis]) * scale));
+                    int b = bin_of(centroid[bvh.order[i]][axis], cbox.min[axis], e[axis]);
                     bin_box[b] = merge(bin_box[b], boxes[bvh.order[i]]);
                     ++count[b];
                 }
@@ -220,9 +227,8 @@ BoxBvh build_sah_bvh(const std::vector<Box>& boxes, uint32_t leaf_size) {
                 }
             }
             if (best_axis >= 0) {
-                const double scale = kBins / e[best_axis];
                 auto split = std::partition(bvh.order.begin() + p.begin, bvh.order.begin() + p.end, [&](uint32_t r) {
-                    return std::min(kBins - 1, int((centroid[r][best_axis] - cbox.min[best_axis]) * scale)) <= best_bin;
+                    return bin_of(centroid[r][best_axis], cbox.min[best_axis], e[best_axis]) <= best_bin;
                 });
                 mid = uint32_t(split - bvh.order.begin());
             }

@@ -89,7 +89,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                 pk[0] = e;
                 pi[0] = (sn << 4u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_NODE;
 #ifdef CSG_NATIVE_WALK_BOXES
-                if (ctx.walk_nodes != nullptr && CSG_NODE(sn).info.x == CSG_UNION)
+                if (ctx.walk_nodes != nullptr && ctx.walk_node_of[sn] != CSG_NONE)
                     pi[0] = (ctx.walk_node_of[sn] << 4u) | (seed >= own ? CSG_WALK_BELOW : 0u) | CSG_WALK_WIDE;
 #endif
                 npush = 1u;
@@ -142,7 +142,7 @@ uint csg_cover_walk(CSG_CTX_PARAM uint seeds[CSG_WALK_SEEDS], uint count, uint o
                     leaf_item = false;
                     if (info.x != CSG_UNION) { steps += taken; return CSG_WALK_FAIL; }
 #ifdef CSG_NATIVE_WALK_BOXES
-                    if (ctx.walk_nodes != nullptr) {
+                    if (ctx.walk_nodes != nullptr && ctx.walk_node_of[index] != CSG_NONE) {
                         npush = csg_walk_expand4(wray, ctx.walk_nodes[ctx.walk_node_of[index]], lo, below, pk, pi);
                     } else
 #endif
