@@ -102,10 +102,10 @@ def timed(cmd, cwd, env=None, timeout=None):
     return end - start, rc, "".join(out), "".join(err), gap[0]
 
 
-def first_error(stderr):
+def first_error(stderr, width=160):
     for line in stderr.splitlines():
         if "ERROR" in line or "error" in line:
-            return line.strip()[:160]
+            return line.strip()[:width]
     lines = [l for l in stderr.splitlines() if l.strip()]
     return lines[-1].strip()[:160] if lines else ""
 
@@ -130,6 +130,7 @@ def run_model(path, a, name=None, defs=(), corpus=False):
     if corpus:
         r["defines"] = list(defs[1::2])
         r["load_before"] = os.getloadavg()[0]
+        r["timeout_s"] = a.timeout
     work = tempfile.mkdtemp(prefix="exact-mesh-")
     cwd = os.path.dirname(path)
     if corpus:
@@ -170,7 +171,7 @@ def run_model(path, a, name=None, defs=(), corpus=False):
         s, rc, _, err, gap = timed(cmd, cwd, env, a.timeout)
         r["convert_s"] = s if rc == 0 else None
         r["convert_status"] = "ok" if rc == 0 else (
-            "did not finish in %d s" % a.timeout if rc == "timeout" and corpus else "%s: %s" % (rc, first_error(err)))
+            "did not finish in %d s" % a.timeout if rc == "timeout" and corpus else "%s: %s" % (rc, first_error(err, 400 if corpus else 160)))
         r["silent_s"] = gap
         r["progress_lines"] = sum(1 for l in err.splitlines() if "CGAL:" in l)
         r["warnings"] = [l.strip()[:200] for l in err.splitlines() if "warning" in l][:3]
@@ -196,6 +197,8 @@ def run_model(path, a, name=None, defs=(), corpus=False):
                 j = json.load(open(os.path.join(rep, "report.json")))
                 p = j["pairs"][0]
                 r["agree"] = "yes" if p["within_tolerance"] else "no: " + "; ".join(p["violations"])[:200]
+                # Which side has the pixels the other lacks: the first disagreement's clue.
+                r["hits"] = [p.get("hits_a"), p.get("hits_b")]
             except (OSError, ValueError, KeyError, IndexError):
                 r["agree"] = "compare failed (%s): %s" % (rc, first_error(err))
         return r
@@ -272,7 +275,7 @@ def corpus_table(rows, example_rows, a):
             agree += " (openscad's STL made again)"
         out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %.1f / %.1f |" % (
             r["model"][len("corpus/"):] + (" (-D $preview=true)" if r.get("defines") else ""), fmt(r.get("csg_s")),
-            fmt(o) if o else r.get("openscad_status", "–"), fmt(c) if c else r.get("convert_status", "–"), q_text,
+            fmt(o) if o else r.get("openscad_status", "–"), fmt(c) if c else r.get("convert_status", "–").replace("|", "/"), q_text,
             again, fmt(r.get("silent_s"), 1), agree.replace("|", "/"), r.get("load_before", 0), r.get("load_after", 0)))
     qs = [ratio(r) for r in shown if ratio(r)]
     both = qs + [ratio(r) for r in example_rows if ratio(r)]
@@ -327,7 +330,9 @@ def run_corpus(a):
     if a.only:
         names = [m for m in names if any(s in m[0] for s in a.only)]
     rows = read_rows(a.jsonl)
-    if not a.merge:
+    if a.table_only:
+        names = []
+    elif not a.merge:
         rows = {k: r for k, r in rows.items() if not is_corpus(r)}
     for n, p, prev in names:
         r = run_model(p, a, n, ["-D", "$preview=true"] if prev else [], corpus=True)
@@ -343,15 +348,22 @@ def run_corpus(a):
     examples = [rows[k] for k in sorted(rows) if not is_corpus(rows[k])]
     loads = [x for r in corpus for x in (r.get("load_before"), r.get("load_after")) if x is not None]
     dates = sorted(r["date"] for r in corpus if r.get("date"))
+    by_limit = {}
+    for r in corpus:
+        by_limit.setdefault(r.get("timeout_s", a.timeout), []).append(r["model"][len("corpus/"):])
+    limits = sorted(by_limit, key=lambda t: -len(by_limit[t]))
+    limit_text = "%d s" % limits[0] if limits else "–"
+    if len(limits) > 1:
+        limit_text += " (%s)" % "; ".join("%d s for %s" % (t, ", ".join(by_limit[t])) for t in limits[1:])
     head, _ = split_md(a.out)
     section = [CORPUS_HEADING, "",
                "Written by `bench/exact_mesh_speed.py --corpus` (its docstring says what each column measures), rows "
                "measured %s, one process at a time, empty caches, OPENSCADPATH=tests/corpus/scad; load "
                "average %s-%s (2 cores shared with other sessions: compare the ratios within a row). `heavy` models "
-               "(MODELS.txt: BOSL2's fractal_tree) %s. openscad and csgray each stopped after %d s."
+               "(MODELS.txt: BOSL2's fractal_tree) %s. openscad and csgray each stopped after %s."
                % ("%s to %s" % (dates[0], dates[-1]) if dates else "–", fmt(min(loads), 1) if loads else "–",
                   fmt(max(loads), 1) if loads else "–", "included" if a.heavy else "left out (--heavy includes them)",
-                  a.timeout), "",
+                  limit_text), "",
                corpus_table(corpus, examples, a)]
     with open(a.out, "w") as f:
         f.write(head.rstrip("\n") + "\n\n" + "\n".join(section))
@@ -370,6 +382,7 @@ def main():
                     help="keep the rows of --jsonl for the models not run this time (a rerun of --only models)")
     ap.add_argument("--corpus", action="store_true", help="the .scad corpus of tests/corpus/scad/MODELS.txt instead")
     ap.add_argument("--heavy", action="store_true", help="with --corpus: also the models MODELS.txt marks heavy")
+    ap.add_argument("--table-only", action="store_true", help="with --corpus: rebuild the section from --jsonl, run nothing")
     a = ap.parse_args()
     a.csgray = os.path.abspath(a.csgray)
     if a.corpus:
