@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <unordered_map>
@@ -86,6 +87,38 @@ bool round_if_valid(Mesh& mesh, const Affine* map = nullptr) {
         mesh.point(v) = Kernel::Point_3(r.x(), r.y(), r.z());
     }
     return true;
+}
+
+// The mesh with the corners that lie at the same point made one; how many were merged. A
+// polyhedron() built from separate pieces (BOSL2's vnf_polyhedron of several VNFs) repeats the
+// corners the pieces share: by index it is open, as a solid it is closed. OpenSCAD's render
+// quantizes the corners before it builds the Nef polyhedron, so it merges them too.
+size_t weld_equal_corners(const TriangleMesh& in, TriangleMesh& out) {
+    struct Key {
+        double x, y, z;
+        bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+    };
+    struct Hash {
+        size_t operator()(const Key& k) const {
+            const std::hash<double> h;
+            return h(k.x) ^ (h(k.y) * 0x9e3779b97f4a7c15ull) ^ (h(k.z) * 0xc2b2ae3d27d4eb4full);
+        }
+    };
+    std::unordered_map<Key, uint32_t, Hash> first;
+    first.reserve(in.vertices.size());
+    std::vector<uint32_t> to(in.vertices.size());
+    out = {};
+    for (size_t i = 0; i < in.vertices.size(); ++i) {
+        const Vec3& v = in.vertices[i];
+        // +0.0 for -0.0, so that the two zeros are one corner.
+        const Key k{v.x + 0.0, v.y + 0.0, v.z + 0.0};
+        auto [it, fresh] = first.emplace(k, uint32_t(out.vertices.size()));
+        if (fresh) out.vertices.push_back(v);
+        to[i] = it->second;
+    }
+    out.triangles.reserve(in.triangles.size());
+    for (const auto& t : in.triangles) out.triangles.push_back({to[t[0]], to[t[1]], to[t[2]]});
+    return in.vertices.size() - out.vertices.size();
 }
 
 }  // namespace
@@ -161,6 +194,17 @@ Status ExactMesh::from_triangles(const TriangleMesh& in, int32_t leaf_id, const 
         if (mesh.number_of_faces() == 0) return Status::success();
         if (!CGAL::is_closed(mesh)) {
             if (!repair) return Status::error(where, "the leaf's surface is not closed (it has border edges)");
+            TriangleMesh welded;
+            if (const size_t merged = weld_equal_corners(in, welded); merged > 0) {
+                // Built again from the welded corners; it has no two corners alike, so this is
+                // the last try. Closed now, it is used as OpenSCAD's render uses it.
+                const Status st = from_triangles(welded, leaf_id, where, check_self_intersections, out, repair);
+                const std::string merged_text = std::to_string(merged) + (merged == 1 ? " corner" : " corners") +
+                                                " at the same point as another merged, as OpenSCAD's render merges them";
+                *repair = repair->empty() ? merged_text + "; the surface is then closed and is used"
+                                          : merged_text + "; then " + *repair;
+                return st;
+            }
             size_t border = 0;
             for (auto h : mesh.halfedges()) border += mesh.is_border(h);
             // OpenSCAD's render converts each operand of a boolean to a Nef polyhedron; an open

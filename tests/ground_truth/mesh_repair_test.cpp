@@ -192,6 +192,35 @@ TEST(MeshRepair, EdgeSharingPolyhedronAndOpenImportAreLeftOutAsOpenscadDoes) {
     }
 }
 
+// Each face with its own four corners (as BOSL2's vnf_polyhedron of several pieces writes them):
+// open by index, closed as a solid. openscad's render merges the corners at one point and keeps
+// the cube; without the merge it would be left out and only the small cube stay.
+TEST(MeshRepair, PolyhedronWithRepeatedCornersIsMergedAndKeptAsOpenscadDoes) {
+    CSGRAY_REQUIRE_OPENSCAD();
+    test::TempDir dir;
+    const int corners[6][4] = {{0, 1, 2, 3}, {4, 5, 1, 0}, {7, 6, 5, 4}, {5, 6, 2, 1}, {6, 7, 3, 2}, {7, 4, 0, 3}};
+    const char* xyz[8] = {"[0,0,0]", "[10,0,0]", "[10,10,0]", "[0,10,0]", "[0,0,10]", "[10,0,10]", "[10,10,10]", "[0,10,10]"};
+    std::string points, faces;
+    for (int f = 0; f < 6; ++f) {
+        faces += std::string(f ? "," : "") + "[";
+        for (int k = 0; k < 4; ++k) {
+            points += std::string(points.empty() ? "" : ",") + xyz[corners[f][k]];
+            faces += std::string(k ? "," : "") + std::to_string(4 * f + k);
+        }
+        faces += "]";
+    }
+    const std::string scad = polyhedron("[" + points + "]", "[" + faces + "]") + "\ntranslate([20,0,0]) cube(5);";
+    const Export o = openscad_run(dir, scad, "repeated");
+    ASSERT_EQ(o.rc, 0) << o.log;
+    EXPECT_FALSE(has(o.log, "not closed")) << o.log;
+    EXPECT_NEAR(test::scad::volume(o.mesh), 1125, 1e-6);
+    const Export c = csgray_run(dir, "repeated");
+    ASSERT_EQ(c.rc, 0) << c.log;
+    expect_same_volume(c, o);
+    EXPECT_TRUE(located(c.log, "16 corners at the same point as another merged, as OpenSCAD's render merges them",
+                        dir.file("repeated.scad"), true));
+}
+
 TEST(MeshRepair, EveryFaceInwardIsTheSameSolidAsInOpenscad) {
     CSGRAY_REQUIRE_OPENSCAD();
     test::TempDir dir;
