@@ -264,7 +264,7 @@ def corpus_table(rows, example_rows, a):
     for r in shown:
         o, c, q = r.get("openscad_s"), r.get("convert_s"), ratio(r)
         if q is None and o is None and c:
-            q_text = "> %.2f" % (a.timeout / c) if r.get("openscad_status", "").startswith("did not finish") else "–"
+            q_text = "> %.2f" % (r.get("timeout_s", a.timeout) / c) if r.get("openscad_status", "").startswith("did not finish") else "–"
         else:
             q_text = fmt(q)
         again = fmt(r.get("again_s")) + ("" if r.get("again_cached") else " (not cached)") if r.get("again_s") else "–"
