@@ -2,7 +2,7 @@
 """Exact meshes, csgray against OpenSCAD 2021.01 (issue 19): per OpenSCAD 3D example,
 
     bench/exact_mesh_speed.py [--csgray PATH] [--only SUBSTRING ...] [--timeout S] [--no-agree]
-                              [--out FILE.md] [--jsonl FILE] [--merge] [--corpus [--heavy]]
+                              [--out FILE.md] [--jsonl FILE] [--merge] [--corpus [--heavy] [--table-only]]
 
 one process at a time, each under nice -n 10, wall time (time.monotonic) of the whole process:
   openscad  openscad -o x.stl MODEL.scad (CGAL's Nef polyhedra; stopped after --timeout)
