@@ -129,10 +129,17 @@ PolyhedronShape make_polyhedron(const std::vector<Vec3>& points, const Polyhedro
     // OpenSCAD wants faces clockwise seen from outside, but files in the other convention abound;
     // the sign of the enclosed volume says which one this file uses.
     const Vec3 c = box.center();
-    double volume = 0;
-    for (const auto& t : tris) volume += dot(verts[t[0]] - c, cross(verts[t[1]] - c, verts[t[2]] - c));
+    // "No volume" is judged against the terms' own sizes (cancellation), not the box's diagonal
+    // cubed: NopSCADlib clips with slabs of 54 x 37 x 2e10, whose true volume is 1e-5 of that.
+    double volume = 0, magnitude = 0;
+    for (const auto& t : tris) {
+        const double term = dot(verts[t[0]] - c, cross(verts[t[1]] - c, verts[t[2]] - c));
+        volume += term;
+        magnitude += std::fabs(term);
+    }
     volume /= 6;
-    if (!(std::fabs(volume) > 1e-12 * diag * diag * diag)) {
+    magnitude /= 6;
+    if (!(std::fabs(volume) > 1e-9 * magnitude)) {
         warn("polyhedron encloses no volume; it is empty");
         return out;
     }

@@ -625,6 +625,18 @@ TEST(CsgReader, PolyhedronUnderATransformAndLegacyTriangles) {
     EXPECT_EQ(t.polyhedra.at(0).planes.size(), 4u);
 }
 
+// NopSCADlib's box clips with a polyhedron slab of 54 x 37.4 x 2e10 (tests/corpus/scad: box.scad):
+// a solid whose volume is far below its diagonal cubed is still a solid.
+TEST(CsgReader, ThinSlabPolyhedronIsKept) {
+    Diagnostics w;
+    Tree slab = parse_ok("polyhedron(points = [[0, 0, -1e10], [54, 0, -1e10], [54, 37.4, -1e10], [0, 37.4, -1e10], "
+                         "[0, 0, 1e10], [54, 0, 1e10], [54, 37.4, 1e10], [0, 37.4, 1e10]], "
+                         "faces = [[0, 1, 2, 3], [5, 4, 7, 6], [0, 4, 5, 1], [1, 5, 6, 2], [2, 6, 7, 3], [3, 7, 4, 0]]);", &w);
+    ASSERT_FALSE(slab.empty());
+    EXPECT_FALSE(has_warning(w, "encloses no volume"));
+    EXPECT_EQ(only_primitive(slab).kind, PrimitiveKind::ConvexPolyhedron);
+}
+
 TEST(CsgReader, OpenOrFlatPolyhedraWarn) {
     Diagnostics w;
     Tree open = parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3]]);", &w);
@@ -635,6 +647,13 @@ TEST(CsgReader, OpenOrFlatPolyhedraWarn) {
     Tree flat = parse_ok("polyhedron(points = [[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces = [[0, 1, 2], [2, 1, 0]]);", &w2);
     EXPECT_TRUE(flat.empty());
     EXPECT_TRUE(has_warning(w2, "encloses no volume"));
+
+    // Flat but tilted, far from the origin: still no volume.
+    Diagnostics w2b;
+    Tree tilted = parse_ok("polyhedron(points = [[1000, 0, 0], [1003, 1, 2], [1000, 5, 1], [1006, 7, 5]], "
+                           "faces = [[0, 1, 2], [2, 1, 3], [0, 2, 3], [1, 0, 3]]);", &w2b);
+    EXPECT_TRUE(tilted.empty());
+    EXPECT_TRUE(has_warning(w2b, "encloses no volume"));
 
     Diagnostics w3;
     Tree none = parse_ok("polyhedron(points = [], faces = []);", &w3);
