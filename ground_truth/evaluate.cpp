@@ -17,7 +17,7 @@ namespace csgray::ground_truth {
 namespace {
 
 // Bump when the tessellation or the evaluation changes, so old cache files stop matching.
-constexpr uint32_t kEvaluationVersion = 5;  // 5: broken Mesh leaves repaired or left out; warnings cached
+constexpr uint32_t kEvaluationVersion = 6;  // 5: broken Mesh leaves repaired or left out; warnings cached. 6: equal corners welded before a leaf is called open
 
 
 Box reachable_bounds(const Tree& tree) {

@@ -51,6 +51,11 @@ ResultCache& cache() {
 
 // The subtree's text with whitespace outside string literals collapsed: the export indents a
 // module's body by its nesting depth, so the same hull() called at two depths differs only there.
+// Part of every subtree's cache key, so that results a previous csgray stored on disk are not
+// served once the in-process evaluation gives other meshes. Bump it with any such change.
+// 2: zipped AMF and nested <svg> read in-process; a thin polyhedron slab is no longer "no volume".
+constexpr int kEvaluatorVersion = 2;
+
 std::string cache_key(std::string_view source) {
     std::string key;
     key.reserve(source.size());
@@ -230,7 +235,8 @@ struct SubtreeEvaluation::Impl {
         std::vector<std::string> files;
         Keyed k;
         k.text = absolute_file_arguments(source, fs::absolute(options.base_dir.empty() ? "." : options.base_dir), files);
-        k.key = (options.openscad_fallback ? options.openscad.program() : std::string("-")) + '\n' + cache_key(k.text);
+        k.key = "evaluator " + std::to_string(kEvaluatorVersion) + '\n' +
+                (options.openscad_fallback ? options.openscad.program() : std::string("-")) + '\n' + cache_key(k.text);
         for (const std::string& f : files) k.key += "\nreads " + f + " " + identity_of(f);
         return k;
     }
