@@ -60,6 +60,35 @@ void csg_bounds(const RTCBoundsFunctionArguments* args) {
 kernel::vec3 to_kernel(Vec3 v) { return {v.x, v.y, v.z}; }
 Vec3 from_kernel(kernel::vec3 v) { return {v.x, v.y, v.z}; }
 
+// One candidate of one lane: the kernel's hit of the subtree at `root` (in its object's frame
+// when `place` is given), kept in the lane when nearer than its best. Shared by the Embree
+// callback and the direct path, so both do the same arithmetic. True when the best changed.
+inline bool trace_candidate(const kernel::CsgSceneView& view, uint32_t max_iterations, uint32_t root,
+                            const EmbreeRenderer::Placement* place, Lane& lane, uint32_t& max_depth,
+                            uint32_t& max_steps) {
+    kernel::CsgStats stats{};
+    kernel::vec3 origin = lane.origin, dir = lane.dir;
+    if (place) {
+        // Into the object's frame without renormalising: t stays the world t.
+        origin = to_kernel(place->to_object.point(from_kernel(lane.origin)));
+        dir = to_kernel(place->to_object.vector(from_kernel(lane.dir)));
+    }
+    kernel::CsgHit h = kernel::trace(view, origin, dir, lane.tmin, root, max_iterations, stats);
+    if (place && h.leaf != CSG_NONE) {
+        // Normals leave by the transposed inverse: columns of to_object's 3x3 part.
+        const auto& m = place->to_object.m;
+        kernel::vec3 n = h.n;
+        h.n = {m[0][0] * n.x + m[1][0] * n.y + m[2][0] * n.z, m[0][1] * n.x + m[1][1] * n.y + m[2][1] * n.z,
+               m[0][2] * n.x + m[1][2] * n.y + m[2][2] * n.z};
+    }
+    max_depth = std::max(max_depth, stats.max_depth);
+    max_steps = std::max(max_steps, stats.iterations);
+    lane.aborted |= stats.aborted;
+    if (h.leaf == CSG_NONE || h.t >= lane.best.t) return false;
+    lane.best = h;
+    return true;
+}
+
 void csg_intersect(const RTCIntersectFunctionNArguments* args) {
     const auto* data = static_cast<const GeometryData*>(args->geometryUserPtr);
     auto* ctx = reinterpret_cast<CallContext*>(args->context);
@@ -72,28 +101,10 @@ void csg_intersect(const RTCIntersectFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i]) continue;
         Lane& lane = ctx->lanes[RTCRayN_id(rays, args->N, i)];
-        kernel::CsgStats stats{};
-        kernel::vec3 origin = lane.origin, dir = lane.dir;
-        if (place) {
-            // Into the object's frame without renormalising: t stays the world t.
-            origin = to_kernel(place->to_object.point(from_kernel(lane.origin)));
-            dir = to_kernel(place->to_object.vector(from_kernel(lane.dir)));
-        }
-        kernel::CsgHit h = kernel::trace(*ctx->view, origin, dir, lane.tmin, root, ctx->max_iterations, stats);
-        if (place && h.leaf != CSG_NONE) {
-            // Normals leave by the transposed inverse: columns of to_object's 3x3 part.
-            const auto& m = place->to_object.m;
-            kernel::vec3 n = h.n;
-            h.n = {m[0][0] * n.x + m[1][0] * n.y + m[2][0] * n.z, m[0][1] * n.x + m[1][1] * n.y + m[2][1] * n.z,
-                   m[0][2] * n.x + m[1][2] * n.y + m[2][2] * n.z};
-        }
-        ctx->max_depth = std::max(ctx->max_depth, stats.max_depth);
-        ctx->max_steps = std::max(ctx->max_steps, stats.iterations);
-        lane.aborted |= stats.aborted;
-        if (h.leaf == CSG_NONE || h.t >= lane.best.t) continue;
-        lane.best = h;
+        if (!trace_candidate(*ctx->view, ctx->max_iterations, root, place, lane, ctx->max_depth, ctx->max_steps))
+            continue;
         // Embree's float tfar only prunes its BVH; rounding up keeps every closer candidate alive.
-        RTCRayN_tfar(rays, args->N, i) = round_up(h.t);
+        RTCRayN_tfar(rays, args->N, i) = round_up(lane.best.t);
         RTCHitN_geomID(hits, args->N, i) = args->geomID;
         RTCHitN_primID(hits, args->N, i) = args->primID;
     }
@@ -253,6 +264,14 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
                 // scene. That stays exact for rays starting inside an object unless objects overlap there.
                 Vec3 start_point = r.origin + r.direction * r.tmin;
                 RTCScene scene = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
+                if (scene == impl_->whole) {
+                    // The whole scene is one user primitive (the root, unmoved): Embree's BVH is
+                    // then a lone leaf, which it hands every ray without a box test (callgrind: one
+                    // callback per ray), so calling the kernel here gives the same hits without
+                    // Embree's ~220 instructions a ray (bench/README, issue 22, fourth round).
+                    trace_candidate(*ctx.view, ctx.max_iterations, 0, nullptr, lanes[k], ctx.max_depth, ctx.max_steps);
+                    continue;
+                }
                 RTCRayHit single;
                 set_float_ray(single.ray, r, unsigned(k));
                 single.hit = RTCHit{};  // no field left for Embree to read uninitialised
