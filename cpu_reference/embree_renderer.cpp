@@ -245,6 +245,14 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
         if (!context) context = std::make_unique<kernel::TraceContext>(scene_);
         Local& local = locals.local();
         Lane lanes[kRun];
+        // The whole scene is one user primitive (the root, unmoved): Embree's BVH over it is then a
+        // lone leaf, which it hands every ray without a box test (callgrind: one callback per ray),
+        // so calling the kernel here gives the same hits without Embree's ~220 instructions a ray
+        // (bench/README, issue 22, fourth round). Rays for the outside scene still go through
+        // Embree; when that scene is the whole one too, every ray goes direct. The two loops are
+        // separate so the Embree path keeps its per-ray cost.
+        const bool all_direct = impl_->outside == impl_->whole;  // no objects, so nothing moved
+        const RTCScene outside = impl_->outside;
         for (size_t first = range.begin(); first < range.end(); first += kRun) {
             const size_t n = std::min(kRun, range.end() - first);
             CallContext ctx;
@@ -252,7 +260,7 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
             ctx.view = &context->view();
             ctx.max_iterations = options_.max_iterations;
             ctx.lanes = lanes;
-            for (size_t k = 0; k < n; ++k) {
+            auto start_lane = [&](size_t k) -> const Ray& {
                 const Ray& r = rays[first + k];
                 lanes[k].origin = to_kernel(r.origin);
                 lanes[k].dir = to_kernel(r.direction);
@@ -260,25 +268,33 @@ Status EmbreeRenderer::trace(std::span<const Ray> rays, std::span<RayHit> hits, 
                 lanes[k].best.t = CSG_INF;
                 lanes[k].best.leaf = CSG_NONE;
                 lanes[k].aborted = 0;
-                // Once objects have moved, nodes[0] (the scene as loaded) is stale: the objects are the
-                // scene. That stays exact for rays starting inside an object unless objects overlap there.
-                Vec3 start_point = r.origin + r.direction * r.tmin;
-                RTCScene scene = !moving_ && inside_box(scene_.nodes[0], start_point) ? impl_->whole : impl_->outside;
-                if (scene == impl_->whole) {
-                    // The whole scene is one user primitive (the root, unmoved): Embree's BVH is
-                    // then a lone leaf, which it hands every ray without a box test (callgrind: one
-                    // callback per ray), so calling the kernel here gives the same hits without
-                    // Embree's ~220 instructions a ray (bench/README, issue 22, fourth round).
+                return r;
+            };
+            if (all_direct) {
+                for (size_t k = 0; k < n; ++k) {
+                    start_lane(k);
                     trace_candidate(*ctx.view, ctx.max_iterations, 0, nullptr, lanes[k], ctx.max_depth, ctx.max_steps);
-                    continue;
                 }
-                RTCRayHit single;
-                set_float_ray(single.ray, r, unsigned(k));
-                single.hit = RTCHit{};  // no field left for Embree to read uninitialised
-                single.hit.geomID = single.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-                // One ray a call: packets and streams were measured and did not pay (bench/README,
-                // "Issue 22 point 2: levers").
-                rtcIntersect1(scene, &ctx.base, &single);
+            } else {
+                for (size_t k = 0; k < n; ++k) {
+                    const Ray& r = start_lane(k);
+                    // Once objects have moved, nodes[0] (the scene as loaded) is stale: the objects are
+                    // the scene. That stays exact for rays starting inside an object unless objects
+                    // overlap there.
+                    Vec3 start_point = r.origin + r.direction * r.tmin;
+                    if (!moving_ && inside_box(scene_.nodes[0], start_point)) {
+                        trace_candidate(*ctx.view, ctx.max_iterations, 0, nullptr, lanes[k], ctx.max_depth,
+                                        ctx.max_steps);
+                        continue;
+                    }
+                    RTCRayHit single;
+                    set_float_ray(single.ray, r, unsigned(k));
+                    single.hit = RTCHit{};  // no field left for Embree to read uninitialised
+                    single.hit.geomID = single.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                    // One ray a call: packets and streams were measured and did not pay (bench/README,
+                    // "Issue 22 point 2: levers").
+                    rtcIntersect1(outside, &ctx.base, &single);
+                }
             }
             local.max_depth = std::max(local.max_depth, ctx.max_depth);
             local.max_steps = std::max(local.max_steps, ctx.max_steps);
