@@ -15,6 +15,7 @@
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
+#include "in_process_load.h"
 #include "xml_entity_targets.h"
 
 using namespace csgray;
@@ -125,15 +126,7 @@ TEST(AmfImport, ModelLoadsWithoutOpenscadSubprocesses) {
     test::write_file(dir.file("two.amf"), amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 1, 1, 1, 6, 2, 2)));
     const std::string path = dir.file("m.scad");
     test::write_file(path, "hull() import(\"two.amf\");\ntranslate([10, 0, 0]) import(\"two.amf\");\n");
-    ScadOptions options;
-    SubtreeEvaluationStats stats;
-    options.subtree_stats = &stats;
-    Tree t;
-    const Status st = read_scad_file(path, t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats.in_process, 2u);
-    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
-    EXPECT_EQ(stats.openscad_runs, 0u);
+    test_support::expect_loads_in_process(path, 2);
 }
 
 // A zip of `entries` (deflated, as libzip writes them) at `path`.
@@ -226,15 +219,7 @@ TEST(AmfImport, ZippedModelLoadsWithoutOpenscadSubprocesses) {
     write_zip(dir.file("z.amf"), {{"z.amf", amf(box_object(0, 0, 0, 0, 2, 3, 4) + box_object(1, 1, 1, 1, 6, 2, 2))}});
     const std::string path = dir.file("m.scad");
     test::write_file(path, "hull() import(\"z.amf\");\ntranslate([10, 0, 0]) import(\"z.amf\");\n");
-    ScadOptions options;
-    SubtreeEvaluationStats stats;
-    options.subtree_stats = &stats;
-    Tree t;
-    const Status st = read_scad_file(path, t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats.in_process, 2u);
-    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
-    EXPECT_EQ(stats.openscad_runs, 0u);
+    test_support::expect_loads_in_process(path, 2);
 }
 
 // .csg input takes the same in-process evaluation (no openscad involved at all: no export either).
@@ -243,15 +228,7 @@ TEST(AmfImport, ZippedAmfInCsgInputIsEvaluatedInProcess) {
     write_zip(dir.file("z.amf"), {{"z.amf", amf(box_object(0, 0, 0, 0, 2, 3, 4))}});
     test::write_file(dir.file("m.csg"), "hull() {\n\timport(file = \"z.amf\", layer = \"\", origin = [0, 0], scale = 1, "
                                         "convexity = 1, $fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n}\n");
-    CsgReadOptions options;
-    SubtreeEvaluationStats stats;
-    options.subtree_stats = &stats;
-    Tree t;
-    const Status st = read_csg_file(dir.file("m.csg"), t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats.in_process, 1u);
-    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
-    EXPECT_EQ(stats.openscad_runs, 0u);
+    test_support::expect_loads_in_process(dir.file("m.csg"), 1);
 }
 
 }  // namespace
@@ -275,13 +252,7 @@ TEST(ThreeMfImport, OpenscadsOwnExportReadsBack) {
     EXPECT_TRUE(scad::same_point_set(ours[0].vertices, theirs.vertices));
     // And a model importing it loads with no openscad run beyond the export.
     test::write_file(dir.file("m.scad"), "import(\"part.3mf\");\n");
-    ScadOptions options;
-    SubtreeEvaluationStats stats;
-    options.subtree_stats = &stats;
-    Tree t;
-    ASSERT_TRUE(read_scad_file(dir.file("m.scad"), t, nullptr, options).ok);
-    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
-    EXPECT_EQ(stats.openscad_runs, 0u);
+    test_support::expect_loads_in_process(dir.file("m.scad"));
 }
 
 // An external entity is never read: one naming a file that holds a number leaves that number

@@ -15,6 +15,7 @@
 #include "importers/openscad/scad_runner.h"
 #include "openscad_oracle.h"
 #include "test_helpers.h"
+#include "in_process_load.h"
 #include "xml_entity_targets.h"
 
 using namespace csgray;
@@ -218,23 +219,9 @@ TEST(SvgImport, SvgLoadsWithoutOpenscadSubprocesses) {
     test::write_file(dir.file("b.svg"), page("width=\"10mm\" height=\"10mm\"", "<svg><rect width=\"1\" height=\"1\"/></svg>"));
     const std::string path = dir.file("m.scad");
     test::write_file(path, "linear_extrude(2) import(\"a.svg\");\n");
-    ScadOptions options;
-    SubtreeEvaluationStats stats;
-    options.subtree_stats = &stats;
-    Tree t;
-    Status st = read_scad_file(path, t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
-    EXPECT_EQ(stats.openscad_runs, 0u);
+    test_support::expect_loads_in_process(path);
     test::write_file(path, "linear_extrude(2) import(\"b.svg\");\n");
-    SubtreeEvaluationStats stats2;
-    options.subtree_stats = &stats2;
-    Tree t2;
-    st = read_scad_file(path, t2, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats2.in_process, 1u);
-    EXPECT_EQ(stats2.by_openscad, 0u) << stats2.first_fallback;
-    EXPECT_EQ(stats2.openscad_runs, 0u);
+    test_support::expect_loads_in_process(path, 1);
 }
 
 // .csg input takes the same in-process evaluation (no openscad involved at all: no export either).
@@ -244,15 +231,7 @@ TEST(SvgImport, NestedSvgInCsgInputIsEvaluatedInProcess) {
     test::write_file(dir.file("m.csg"), "linear_extrude(height = 2, center = false, convexity = 1, scale = [1, 1], $fn = 0, "
                                         "$fa = 12, $fs = 2) {\n\timport(file = \"b.svg\", layer = \"\", origin = [0, 0], "
                                         "scale = 1, convexity = 1, $fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n}\n");
-    CsgReadOptions options;
-    SubtreeEvaluationStats stats;
-    options.subtree_stats = &stats;
-    Tree t;
-    const Status st = read_csg_file(dir.file("m.csg"), t, nullptr, options);
-    ASSERT_TRUE(st.ok) << st.to_string();
-    EXPECT_EQ(stats.in_process, 1u);
-    EXPECT_EQ(stats.by_openscad, 0u) << stats.first_fallback;
-    EXPECT_EQ(stats.openscad_runs, 0u);
+    test_support::expect_loads_in_process(dir.file("m.csg"), 1);
 }
 
 }  // namespace
