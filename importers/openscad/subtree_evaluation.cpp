@@ -49,13 +49,13 @@ ResultCache& cache() {
     return c;
 }
 
-// The subtree's text with whitespace outside string literals collapsed: the export indents a
-// module's body by its nesting depth, so the same hull() called at two depths differs only there.
 // Part of every subtree's cache key, so that results a previous csgray stored on disk are not
 // served once the in-process evaluation gives other meshes. Bump it with any such change.
 // 2: zipped AMF and nested <svg> read in-process; a thin polyhedron slab is no longer "no volume".
 constexpr int kEvaluatorVersion = 2;
 
+// The subtree's text with whitespace outside string literals collapsed: the export indents a
+// module's body by its nesting depth, so the same hull() called at two depths differs only there.
 std::string cache_key(std::string_view source) {
     std::string key;
     key.reserve(source.size());
