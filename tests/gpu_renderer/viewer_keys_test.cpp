@@ -171,8 +171,9 @@ void expect_preset(const std::string& key, double rx, double rz) {
     std::vector<Rgb> expected = render(model, camera_flag(s.camera, rx, rz), dir);
     EXPECT_LE(differing(s.px, expected), kEdgeSlack);
     // The expected picture is not the default one, so a key that did nothing would fail.
-    if (angle_diff(rx, 55) > 1 || angle_diff(rz, 25) > 1)
+    if (angle_diff(rx, 55) > 1 || angle_diff(rz, 25) > 1) {
         EXPECT_GT(differing(expected, render(model, camera_flag(s.camera, 55, 25), dir)), size_t(kW * kH / 50));
+    }
 }
 
 // OpenSCAD: Top object_rot (90, 0, 0), Bottom (270, 0, 0), Left (0, 0, 90), Right (0, 0, 270),
@@ -320,8 +321,10 @@ TEST(ViewerFps, FramesPrintsAParsableFpsLine) {
         << out;
     EXPECT_EQ(std::stoi(m[1]), 3);  // the first frame is not counted
     EXPECT_GT(std::stod(m[2]), 0.0);
-    // FPS = frames / seconds, to the printed digits.
-    EXPECT_NEAR(std::stod(m[3]) * std::stod(m[2]), 3.0, 0.15);
+    // FPS = frames / seconds, to the printed digits: seconds to 0.0005 and FPS to 0.05, so the
+    // product is off by up to 0.0005 FPS + 0.05 s (three fast frames of 5.6 ms print as 0.006 s).
+    const double seconds = std::stod(m[2]), fps = std::stod(m[3]);
+    EXPECT_NEAR(fps * seconds, 3.0, 0.0005 * fps + 0.05 * seconds + 1e-9);
     EXPECT_EQ(m[4], "cpu");
     // Spinning frames are coarse while the view moves; the last one is full resolution.
     EXPECT_EQ(std::stoi(m[5]), 2);
